@@ -1,0 +1,4 @@
+//! One module per figure.
+
+pub mod campbell;
+pub mod four_panel;
