@@ -1,0 +1,138 @@
+//! Small dense kernels used inside the step loop: column-major matrix–vector
+//! products and an in-place LU factorisation with partial pivoting.
+//!
+//! LU: for a square `A` (column-major, `a[i + j·n]`) find a permutation `P`,
+//! unit lower-triangular `L` and upper-triangular `U` with `P A = L U`,
+//! stored over `A` (Doolittle, row interchanges chosen by the largest
+//! magnitude in the pivot column). Solving `A x = b` is then `L y = P b`,
+//! `U x = y`. Cost ≈ n³/3 multiply–adds; nothing allocates, so event
+//! sub-steps with a different Δt can refactorise inside the step loop.
+
+/// `y = A x` for a column-major `rows × cols` matrix `a`.
+#[inline]
+pub(crate) fn matvec(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
+    y[..rows].fill(0.0);
+    matvec_acc(a, rows, x, y);
+}
+
+/// `y += A x` for a column-major `rows × cols` matrix `a` (cols = x.len()).
+#[inline]
+pub(crate) fn matvec_acc(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
+    let y = &mut y[..rows];
+    for (col, &xj) in a.chunks_exact(rows).zip(x.iter()) {
+        if xj != 0.0 {
+            for (yi, &aij) in y.iter_mut().zip(col.iter()) {
+                *yi += aij * xj;
+            }
+        }
+    }
+}
+
+/// In-place LU with partial pivoting of the column-major `n × n` matrix `a`.
+/// `piv[k]` receives the row swapped with row `k` at stage `k`.
+/// Returns `false` when a pivot is exactly zero or not finite (singular).
+pub(crate) fn lu_in_place(a: &mut [f64], n: usize, piv: &mut [usize]) -> bool {
+    for k in 0..n {
+        // pivot search in column k
+        let mut p = k;
+        let mut best = a[k + k * n].abs();
+        for i in (k + 1)..n {
+            let v = a[i + k * n].abs();
+            if v > best {
+                best = v;
+                p = i;
+            }
+        }
+        if best == 0.0 || !best.is_finite() {
+            return false;
+        }
+        piv[k] = p;
+        if p != k {
+            for j in 0..n {
+                a.swap(k + j * n, p + j * n);
+            }
+        }
+        let inv = 1.0 / a[k + k * n];
+        for i in (k + 1)..n {
+            a[i + k * n] *= inv;
+        }
+        for j in (k + 1)..n {
+            let akj = a[k + j * n];
+            if akj != 0.0 {
+                for i in (k + 1)..n {
+                    a[i + j * n] -= a[i + k * n] * akj;
+                }
+            }
+        }
+    }
+    true
+}
+
+/// Solves `A x = b` in place (`b` becomes `x`) with the factors from
+/// [`lu_in_place`].
+pub(crate) fn lu_solve(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
+    for k in 0..n {
+        let p = piv[k];
+        if p != k {
+            b.swap(k, p);
+        }
+    }
+    // forward: L y = b (unit diagonal), column oriented
+    for j in 0..n {
+        let bj = b[j];
+        if bj != 0.0 {
+            for i in (j + 1)..n {
+                b[i] -= lu[i + j * n] * bj;
+            }
+        }
+    }
+    // backward: U x = y
+    for j in (0..n).rev() {
+        b[j] /= lu[j + j * n];
+        let bj = b[j];
+        if bj != 0.0 {
+            for i in 0..j {
+                b[i] -= lu[i + j * n] * bj;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Residual check of LU solve on sizes 1..=9 with a non-symmetric,
+    /// pivoting-requiring matrix; tolerance 1e-12 (condition number of these
+    /// matrices is below 1e3, so rounding gives < 1e-13).
+    #[test]
+    fn lu_solves_nonsymmetric_systems() {
+        for n in 1..=9 {
+            let mut a = vec![0.0; n * n];
+            for j in 0..n {
+                for i in 0..n {
+                    a[i + j * n] =
+                        ((i * 7 + j * 3) % 5) as f64 - 2.0 + if i == j { 0.5 } else { 0.0 };
+                }
+                a[j * n] += 0.1 * j as f64; // break structure
+            }
+            a[0] = 0.0; // force a pivot swap at stage 0
+            let x_true: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
+            let mut b = vec![0.0; n];
+            matvec(&a, n, &x_true, &mut b);
+            let mut lu = a.clone();
+            let mut piv = vec![0; n];
+            if !lu_in_place(&mut lu, n, &mut piv) {
+                continue; // exactly singular sample: nothing to check
+            }
+            lu_solve(&lu, n, &piv, &mut b);
+            let mut r = vec![0.0; n];
+            matvec(&a, n, &b, &mut r);
+            let mut bb = vec![0.0; n];
+            matvec(&a, n, &x_true, &mut bb);
+            for i in 0..n {
+                assert!((r[i] - bb[i]).abs() < 1e-12 * (1.0 + bb[i].abs()), "n={n}");
+            }
+        }
+    }
+}

@@ -1,0 +1,165 @@
+//! Nonlinear force elements: one trait, one file per element.
+//!
+//! An element acts on a few global DOFs `q_e = (q[d₀], q[d₁], …)` and returns
+//! the force it applies to them, `f_e(t, Ω, q_e, q̇_e)` (N, or N·m on a
+//! rotation DOF; positive along the DOF), together with its exact tangents
+//! `∂f_e/∂q_e` and `∂f_e/∂q̇_e` (row-major `k × k`, row = force component,
+//! column = DOF). The solver adds `f_e` to the right-hand side of
+//! `M q̈ + (C + ΩG) q̇ + K q = F(t) + Σ_e P_e f_e` and knows nothing else
+//! about the element.
+//!
+//! Branch switches (gap opening or closing, a looseness piece boundary, slip
+//! reversal) are described by *switching functions*: continuous scalar
+//! functions of the element state whose sign changes mark a switch. The
+//! integrator locates their zero crossings inside a step and splits the step
+//! there.
+//!
+//! To add an element (misalignment, crack, nonlinear bearing): write one file
+//! implementing [`NonlinearElement`] and add one match arm in
+//! [`elements_from_faults`].
+
+mod looseness;
+mod rub;
+
+pub use looseness::LoosenessElement;
+pub use rub::RubElement;
+
+use crate::error::TransientError;
+use rotordyn_fe::{DofMap, FaultSpec};
+use serde::{Deserialize, Serialize};
+use std::fmt::Debug;
+
+/// Name and unit of one scalar output of an element (for probes and extrema).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct OutputSpec {
+    /// Short name, e.g. `normal_force`.
+    pub name: &'static str,
+    /// SI unit, e.g. `N`.
+    pub unit: &'static str,
+}
+
+/// A nonlinear force element acting on a few global DOFs.
+///
+/// All slices passed in and out have the element's local size `k =
+/// self.dofs().len()` (`k × k`, row-major, for tangents). Implementations must
+/// not allocate in [`evaluate`](Self::evaluate), [`switching`](Self::switching),
+/// [`state_code`](Self::state_code) or [`outputs`](Self::outputs), and must
+/// return finite values for every finite input.
+pub trait NonlinearElement: Debug + Send + Sync {
+    /// Human-readable name used in probes, summaries and errors
+    /// (e.g. `rub@node4`).
+    fn name(&self) -> &str;
+
+    /// Global DOF indices the element acts on, in local order.
+    fn dofs(&self) -> &[usize];
+
+    /// Force on the element DOFs and its exact tangents.
+    ///
+    /// * `t` time (s), `omega` spin speed Ω (rad/s, positive from x to y);
+    /// * `q`, `v`: local displacements and velocities;
+    /// * `force[i]`: force on local DOF `i` (positive along the DOF);
+    /// * `dfdq[i·k + j] = ∂force[i]/∂q[j]`, `dfdv[i·k + j] = ∂force[i]/∂v[j]`.
+    fn evaluate(
+        &self,
+        t: f64,
+        omega: f64,
+        q: &[f64],
+        v: &[f64],
+        force: &mut [f64],
+        dfdq: &mut [f64],
+        dfdv: &mut [f64],
+    );
+
+    /// Number of switching functions.
+    fn n_switching(&self) -> usize;
+
+    /// Switching functions at a state; a sign change marks a branch switch.
+    /// Must be continuous in `q`, `v` (units are the element's choice).
+    fn switching(&self, omega: f64, q: &[f64], v: &[f64], out: &mut [f64]);
+
+    /// Branch or contact state at a state, an index into
+    /// [`state_labels`](Self::state_labels).
+    fn state_code(&self, q: &[f64], v: &[f64]) -> usize;
+
+    /// Labels of the state codes (e.g. `["free", "contact"]`).
+    fn state_labels(&self) -> &'static [&'static str];
+
+    /// Scalar outputs recorded as probes (forces, penetration, …).
+    fn output_specs(&self) -> &'static [OutputSpec];
+
+    /// Values of the outputs at a state, in the order of
+    /// [`output_specs`](Self::output_specs).
+    fn outputs(&self, t: f64, omega: f64, q: &[f64], v: &[f64], out: &mut [f64]);
+
+    /// Characteristic length of the element (m): clearance, gap. Used to
+    /// scale Newton tolerances and the runaway bound.
+    fn length_scale(&self) -> f64;
+
+    /// Local indices (x, y) of a lateral pair whose whirl direction is
+    /// meaningful for divergence diagnosis, if any.
+    fn whirl_pair(&self) -> Option<(usize, usize)> {
+        None
+    }
+
+    /// A likely cause of divergence given the whirl direction at the element
+    /// (`backward`: the orbit turns against Ω) and the growth rate of its
+    /// orbit radius (1/s). `None` when the element has nothing to say.
+    fn divergence_hint(&self, _backward_whirl: bool, _growth_rate: f64) -> Option<String> {
+        None
+    }
+}
+
+/// Builds the nonlinear elements of a system from its resolved fault specs.
+///
+/// `dofs` is the system's DOF map: it validates the indices and names the
+/// elements (`looseness@node6.y`, `rub@node4`).
+pub fn elements_from_faults(
+    faults: &[FaultSpec],
+    dofs: &DofMap,
+) -> Result<Vec<Box<dyn NonlinearElement>>, TransientError> {
+    let n_dofs = dofs.len();
+    let mut out: Vec<Box<dyn NonlinearElement>> = Vec::with_capacity(faults.len());
+    for f in faults {
+        let e: Box<dyn NonlinearElement> = match f {
+            FaultSpec::Looseness(s) => Box::new(LoosenessElement::from_spec(
+                s,
+                format!("looseness@{}", dofs.name(s.dof)),
+            )?),
+            FaultSpec::Rub(s) => Box::new(RubElement::from_spec(s, format!("rub@node{}", s.node))?),
+        };
+        for &d in e.dofs() {
+            if d >= n_dofs {
+                return Err(TransientError::DofOutOfRange {
+                    what: format!("element `{}`", e.name()),
+                    index: d,
+                    n: n_dofs,
+                });
+            }
+        }
+        out.push(e);
+    }
+    Ok(out)
+}
+
+pub(crate) fn check_positive(
+    element: &str,
+    field: &'static str,
+    value: f64,
+    allow_zero: bool,
+) -> Result<(), TransientError> {
+    let ok = value.is_finite() && (value > 0.0 || (allow_zero && value == 0.0));
+    if ok {
+        Ok(())
+    } else {
+        Err(TransientError::InvalidElement {
+            element: element.to_string(),
+            field,
+            value: format!("{value}"),
+            allowed: if allow_zero {
+                "finite, >= 0"
+            } else {
+                "finite, > 0"
+            },
+        })
+    }
+}

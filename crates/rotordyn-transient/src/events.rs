@@ -1,0 +1,94 @@
+//! Event location inside a step.
+//!
+//! Over a step of length `L` from `(q₀, v₀)` to the converged `(q₁, v₁)` the
+//! state is interpolated by the cubic Hermite polynomial, θ ∈ [0, 1]:
+//!
+//! ```text
+//! q(θ) = h₀₀ q₀ + h₁₀ L v₀ + h₀₁ q₁ + h₁₁ L v₁
+//! h₀₀ = 2θ³ − 3θ² + 1, h₁₀ = θ³ − 2θ² + θ, h₀₁ = −2θ³ + 3θ², h₁₁ = θ³ − θ²
+//! ```
+//!
+//! and `v(θ) = dq/dt`. A switching function whose sign differs at θ = 0 and
+//! θ = 1 has its zero located by the Illinois variant of regula falsi on the
+//! interpolant (superlinear, always bracketed).
+
+/// Hermite interpolation of one DOF: returns (q(θ), v(θ)).
+#[inline]
+pub(crate) fn hermite(theta: f64, len: f64, q0: f64, v0: f64, q1: f64, v1: f64) -> (f64, f64) {
+    let t = theta;
+    let t2 = t * t;
+    let t3 = t2 * t;
+    let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
+    let h10 = t3 - 2.0 * t2 + t;
+    let h01 = -2.0 * t3 + 3.0 * t2;
+    let h11 = t3 - t2;
+    let d00 = 6.0 * t2 - 6.0 * t;
+    let d10 = 3.0 * t2 - 4.0 * t + 1.0;
+    let d01 = -6.0 * t2 + 6.0 * t;
+    let d11 = 3.0 * t2 - 2.0 * t;
+    let q = h00 * q0 + h10 * len * v0 + h01 * q1 + h11 * len * v1;
+    let v = (d00 * q0 + d01 * q1) / len + d10 * v0 + d11 * v1;
+    (q, v)
+}
+
+/// Zero of `g` on [0, 1] given `g(0) = g0`, `g(1) = g1` of opposite signs
+/// (Illinois regula falsi, to |Δθ| < 1e-14 or 60 iterations).
+pub(crate) fn illinois(mut g: impl FnMut(f64) -> f64, g0: f64, g1: f64) -> f64 {
+    let (mut a, mut fa, mut b, mut fb) = (0.0_f64, g0, 1.0_f64, g1);
+    let mut c = b;
+    for _ in 0..60 {
+        let denom = fb - fa;
+        c = if denom != 0.0 {
+            (a * fb - b * fa) / denom
+        } else {
+            0.5 * (a + b)
+        };
+        if !(c > a.min(b) && c < a.max(b)) {
+            c = 0.5 * (a + b);
+        }
+        let fc = g(c);
+        if fc == 0.0 {
+            return c;
+        }
+        if fc * fb < 0.0 {
+            a = b;
+            fa = fb;
+        } else {
+            fa *= 0.5;
+        }
+        b = c;
+        fb = fc;
+        if (b - a).abs() < 1e-14 {
+            break;
+        }
+    }
+    c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Hermite interpolant reproduces a cubic exactly (its defining
+    /// property): q = 1 + 2t − t² + 0.5t³ on [0, 0.3]; tolerance 1e-14 (rounding).
+    #[test]
+    fn hermite_exact_for_cubics() {
+        let f = |t: f64| 1.0 + 2.0 * t - t * t + 0.5 * t * t * t;
+        let df = |t: f64| 2.0 - 2.0 * t + 1.5 * t * t;
+        let len = 0.3;
+        for k in 0..=10 {
+            let th = k as f64 / 10.0;
+            let (q, v) = hermite(th, len, f(0.0), df(0.0), f(len), df(len));
+            assert!((q - f(th * len)).abs() < 1e-14);
+            assert!((v - df(th * len)).abs() < 1e-13);
+        }
+    }
+
+    /// Illinois finds the root of cos(θ) − θ (0.7390851332151607) to 1e-13.
+    #[test]
+    fn illinois_root() {
+        let g = |t: f64| t.cos() - t;
+        let r = illinois(g, g(0.0), g(1.0));
+        assert!((r - 0.739_085_133_215_160_7).abs() < 1e-13);
+    }
+}

@@ -1,0 +1,787 @@
+//! The stepping engine: implicit Newmark-β / HHT-α with full Newton on the
+//! nonlinear DOFs, event location at switching surfaces and step cutting.
+//!
+//! One grid step `[t_k, t_k + Δt]`:
+//! 1. try the whole remaining interval with the pre-factorised base operator
+//!    (or the scratch operator for a shorter sub-step);
+//! 2. Newton on the m nonlinear DOFs `u`:
+//!    `R(u) = u − u_lin − (1+α) S f(u, v(u)) = 0`, `v(u) = ṽ_m + γ/(βh)(u − q̃_m)`,
+//!    Jacobian `I − (1+α) S (∂f/∂q + γ/(βh) ∂f/∂q̇)`; converged when both
+//!    ‖R‖∞ and the next Newton increment are below their tolerances (× the
+//!    element length scale L);
+//! 3. if Newton fails: halve the sub-step (up to `max_step_cuts` times);
+//! 4. if a switching function changes sign over the sub-step: locate the
+//!    crossing fraction θ on the Hermite interpolant, retry the sub-step with
+//!    length θ·h (so the step ends on the switching surface), then continue
+//!    to the grid point: the grid stays aligned and the kink or jump no longer
+//!    lies inside a step, which keeps the method second order;
+//! 5. accept: `q₁ = q_lin + (1+α) Z f₁`, `a₁ = (q₁ − q̃)/(βh²)`, `v₁ = ṽ + γ h a₁`.
+//!
+//! Nothing allocates inside [`Integrator::step`].
+
+use crate::dense::{lu_in_place, lu_solve};
+use crate::elements::NonlinearElement;
+use crate::error::TransientError;
+use crate::events::{hermite, illinois};
+use crate::model::LinearModel;
+use crate::operator::StepOperator;
+use crate::response::EnergyBalance;
+use crate::settings::{NewtonSettings, Start, TransientSettings};
+use rotordyn_fe::RotorSystem;
+
+/// Counters kept by the integrator.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Stats {
+    pub steps: u64,
+    pub substeps: u64,
+    pub cuts: u64,
+    pub events: u64,
+    pub newton_iterations: u64,
+    pub newton_solves: u64,
+    pub newton_max: u32,
+}
+
+#[derive(Clone, Debug, Default)]
+struct EnergyAcc {
+    work_unb: f64,
+    work_nl: f64,
+    dissipated: f64,
+    t0: f64,
+    v0: f64,
+    q_start: Vec<f64>,
+}
+
+struct NewtonFail {
+    residual: f64,
+    iterations: usize,
+    nl_index: usize,
+}
+
+/// Time integrator over a [`RotorSystem`] at a fixed speed Ω, stepping on the
+/// grid `t_k = t₀ + kΔt`.
+pub struct Integrator<'e> {
+    pub(crate) model: LinearModel,
+    pub(crate) elements: &'e [Box<dyn NonlinearElement>],
+    base: StepOperator,
+    scratch: StepOperator,
+    newton: NewtonSettings,
+    event_location: bool,
+    max_events: usize,
+    event_tol: f64,
+    max_cuts: usize,
+    energy_check: bool,
+    pub(crate) h: f64,
+    pub(crate) t_origin: f64,
+    pub(crate) k: u64,
+    pub(crate) t: f64,
+    /// Current state [q; v; a] (3n).
+    pub(crate) x: Vec<f64>,
+    /// Nonlinear forces at the current state (m).
+    pub(crate) f0: Vec<f64>,
+    sw0: Vec<f64>,
+    // candidate end state
+    xb: Vec<f64>,
+    fb: Vec<f64>,
+    sw1: Vec<f64>,
+    // work
+    q_t: Vec<f64>,
+    v_t: Vec<f64>,
+    q_lin: Vec<f64>,
+    u: Vec<f64>,
+    u_lin: Vec<f64>,
+    vu: Vec<f64>,
+    res: Vec<f64>,
+    du: Vec<f64>,
+    fq: Vec<f64>,
+    fv: Vec<f64>,
+    jac: Vec<f64>,
+    piv: Vec<usize>,
+    eq: Vec<f64>,
+    ev: Vec<f64>,
+    ef: Vec<f64>,
+    edq: Vec<f64>,
+    edv: Vec<f64>,
+    sw_local: Vec<f64>,
+    out_local: Vec<f64>,
+    /// Offsets of each element's switching functions in `sw0`.
+    sw_off: Vec<usize>,
+    pub(crate) stats: Stats,
+    energy: EnergyAcc,
+    /// Time in each state, per element.
+    pub(crate) state_time: Vec<Vec<f64>>,
+    /// Per element, per output: (min, max).
+    pub(crate) extrema: Vec<Vec<(f64, f64)>>,
+    pub(crate) length_scale: f64,
+    trace: Vec<f64>,
+}
+
+impl<'e> Integrator<'e> {
+    /// Prepares the integrator: validates, assembles the step operators
+    /// (one LU of K_eff), sets the start state and its consistent
+    /// acceleration `M a₀ = F(t₀) + P f(q₀, q̇₀) − C_Ω q̇₀ − K q₀`.
+    pub fn new(
+        sys: &RotorSystem,
+        omega: f64,
+        elements: &'e [Box<dyn NonlinearElement>],
+        settings: &TransientSettings,
+        start: &Start,
+    ) -> Result<Self, TransientError> {
+        settings.validate()?;
+        let model = LinearModel::new(sys, omega, elements)?;
+        let period = match settings.period_s {
+            Some(p) => p,
+            None => {
+                if !(omega.is_finite() && omega.abs() > 0.0) {
+                    return Err(TransientError::InvalidSetting {
+                        field: "period_s",
+                        value: "None".into(),
+                        allowed: "a period in s when omega = 0 (one revolution is undefined)",
+                    });
+                }
+                2.0 * std::f64::consts::PI / omega.abs()
+            }
+        };
+        let h = period / settings.steps_per_period as f64;
+        let (gamma, beta, alpha) = settings.scheme.coefficients();
+        let base = StepOperator::base(&model, h, gamma, beta, alpha)?;
+        let scratch = StepOperator::scratch(&model, gamma, beta, alpha);
+        let n = model.n;
+        let m = model.nl_dofs.len();
+        let kmax = elements.iter().map(|e| e.dofs().len()).max().unwrap_or(0);
+        let swmax = elements.iter().map(|e| e.n_switching()).max().unwrap_or(0);
+        let outmax = elements
+            .iter()
+            .map(|e| e.output_specs().len())
+            .max()
+            .unwrap_or(0);
+        let mut sw_off = Vec::with_capacity(elements.len() + 1);
+        let mut acc = 0;
+        for e in elements {
+            sw_off.push(acc);
+            acc += e.n_switching();
+        }
+        sw_off.push(acc);
+        let length_scale = elements
+            .iter()
+            .map(|e| e.length_scale())
+            .fold(0.0_f64, f64::max);
+        let length_scale = if length_scale > 0.0 {
+            length_scale
+        } else {
+            1.0
+        };
+        let mut me = Self {
+            model,
+            elements,
+            base,
+            scratch,
+            newton: settings.newton,
+            event_location: settings.event_location,
+            max_events: settings.max_events_per_step,
+            event_tol: settings.event_tolerance,
+            max_cuts: settings.max_step_cuts,
+            energy_check: settings.energy_check,
+            h,
+            t_origin: 0.0,
+            k: 0,
+            t: 0.0,
+            x: vec![0.0; 3 * n],
+            f0: vec![0.0; m],
+            sw0: vec![0.0; acc],
+            xb: vec![0.0; 3 * n],
+            fb: vec![0.0; m],
+            sw1: vec![0.0; acc],
+            q_t: vec![0.0; n],
+            v_t: vec![0.0; n],
+            q_lin: vec![0.0; n],
+            u: vec![0.0; m],
+            u_lin: vec![0.0; m],
+            vu: vec![0.0; m],
+            res: vec![0.0; m],
+            du: vec![0.0; m],
+            fq: vec![0.0; m * m],
+            fv: vec![0.0; m * m],
+            jac: vec![0.0; m * m],
+            piv: vec![0; m.max(n)],
+            eq: vec![0.0; kmax],
+            ev: vec![0.0; kmax],
+            ef: vec![0.0; kmax],
+            edq: vec![0.0; kmax * kmax],
+            edv: vec![0.0; kmax * kmax],
+            sw_local: vec![0.0; swmax],
+            out_local: vec![0.0; outmax],
+            sw_off,
+            stats: Stats::default(),
+            energy: EnergyAcc::default(),
+            state_time: elements
+                .iter()
+                .map(|e| vec![0.0; e.state_labels().len()])
+                .collect(),
+            extrema: elements
+                .iter()
+                .map(|e| vec![(f64::INFINITY, f64::NEG_INFINITY); e.output_specs().len()])
+                .collect(),
+            length_scale,
+            trace: Vec::with_capacity(settings.newton.max_iterations + 2),
+        };
+        me.set_start(start)?;
+        Ok(me)
+    }
+
+    fn set_start(&mut self, start: &Start) -> Result<(), TransientError> {
+        let n = self.model.n;
+        match start {
+            Start::Rest => {
+                self.t_origin = 0.0;
+                self.x.fill(0.0);
+            }
+            Start::State { t0_s, q, v } => {
+                for (what, vec) in [("start q", q), ("start v", v)] {
+                    if vec.len() != n {
+                        return Err(TransientError::DimensionMismatch {
+                            what: if what == "start q" {
+                                "start displacement q"
+                            } else {
+                                "start velocity v"
+                            },
+                            expected: n,
+                            got: vec.len(),
+                        });
+                    }
+                }
+                if !t0_s.is_finite() || q.iter().chain(v.iter()).any(|x| !x.is_finite()) {
+                    return Err(TransientError::InvalidSetting {
+                        field: "start",
+                        value: "non-finite entry".into(),
+                        allowed: "finite t0, q, v",
+                    });
+                }
+                self.t_origin = *t0_s;
+                self.x[..n].copy_from_slice(q);
+                self.x[n..2 * n].copy_from_slice(v);
+            }
+        }
+        self.t = self.t_origin;
+        self.k = 0;
+        // consistent acceleration
+        let mut rhs = vec![0.0; n];
+        self.model.external_force(self.t, &mut rhs);
+        self.gather_start();
+        self.eval_forces(self.t, false);
+        let f0 = self.fb.clone();
+        self.f0.copy_from_slice(&f0);
+        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+            rhs[d] += f0[b];
+        }
+        for j in 0..n {
+            let (qj, vj) = (self.x[j], self.x[n + j]);
+            for i in 0..n {
+                rhs[i] -= self.model.damp_gyro[i + j * n] * vj + self.model.stiff[i + j * n] * qj;
+            }
+        }
+        let mut lu = self.model.mass.clone();
+        let mut piv = vec![0; n];
+        if !lu_in_place(&mut lu, n, &mut piv) {
+            return Err(TransientError::Singular {
+                what: "mass matrix M (a consistent initial acceleration needs M invertible)".into(),
+            });
+        }
+        lu_solve(&lu, n, &piv, &mut rhs);
+        self.x[2 * n..].copy_from_slice(&rhs);
+        let x = std::mem::take(&mut self.x);
+        let mut sw = std::mem::take(&mut self.sw0);
+        self.switching_at(&x, &mut sw);
+        self.x = x;
+        self.sw0 = sw;
+        let (t0, v0) = self.model.energies(&self.x[..n], &self.x[n..2 * n]);
+        self.energy = EnergyAcc {
+            t0,
+            v0,
+            q_start: self.x[..n].to_vec(),
+            ..Default::default()
+        };
+        Ok(())
+    }
+
+    /// Loads u, vu from the current state x (for the start force evaluation).
+    fn gather_start(&mut self) {
+        let n = self.model.n;
+        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+            self.u[b] = self.x[d];
+            self.vu[b] = self.x[n + d];
+        }
+    }
+
+    /// Evaluates all elements at (u, vu): forces into `fb`, tangents into
+    /// fq, fv (column-major m × m) when `tangents`.
+    fn eval_forces(&mut self, t: f64, tangents: bool) {
+        let m = self.model.nl_dofs.len();
+        self.fb.fill(0.0);
+        if tangents {
+            self.fq.fill(0.0);
+            self.fv.fill(0.0);
+        }
+        let omega = self.model.omega;
+        for (e, map) in self.elements.iter().zip(&self.model.elem_map) {
+            let k = map.len();
+            for (a, &ia) in map.iter().enumerate() {
+                self.eq[a] = self.u[ia];
+                self.ev[a] = self.vu[ia];
+            }
+            e.evaluate(
+                t,
+                omega,
+                &self.eq[..k],
+                &self.ev[..k],
+                &mut self.ef[..k],
+                &mut self.edq[..k * k],
+                &mut self.edv[..k * k],
+            );
+            for (a, &ia) in map.iter().enumerate() {
+                self.fb[ia] += self.ef[a];
+                if tangents {
+                    for (b, &ib) in map.iter().enumerate() {
+                        self.fq[ia + ib * m] += self.edq[a * k + b];
+                        self.fv[ia + ib * m] += self.edv[a * k + b];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Switching functions of every element at the state `x` ([q; v; …]).
+    fn switching_at(&mut self, x: &[f64], out: &mut [f64]) {
+        let n = self.model.n;
+        let omega = self.model.omega;
+        for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
+            let k = map.len();
+            for (a, &ia) in map.iter().enumerate() {
+                let d = self.model.nl_dofs[ia];
+                self.eq[a] = x[d];
+                self.ev[a] = x[n + d];
+            }
+            let off = self.sw_off[ei];
+            let ns = self.sw_off[ei + 1] - off;
+            e.switching(omega, &self.eq[..k], &self.ev[..k], &mut out[off..off + ns]);
+        }
+    }
+
+    /// Newton solve of one sub-step with `use_base` (else scratch) operator.
+    /// On success the candidate end state is in `xb`, its forces in `fb`.
+    fn solve_substep(&mut self, use_base: bool) -> Result<u32, NewtonFail> {
+        let n = self.model.n;
+        let m = self.model.nl_dofs.len();
+        let op = if use_base {
+            &mut self.base
+        } else {
+            &mut self.scratch
+        };
+        op.predict(
+            &self.model,
+            &self.x,
+            self.t,
+            &self.f0,
+            &mut self.q_lin,
+            &mut self.q_t,
+            &mut self.v_t,
+        );
+        let c = op.coef;
+        let w = 1.0 + c.alpha;
+        let t1 = self.t + c.h;
+        let mut iters: u32 = 0;
+        self.trace.clear();
+        if m > 0 {
+            // u_lin and the initial guess u = u_lin + (1+α) S f₀
+            for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+                self.u_lin[b] = self.q_lin[d];
+            }
+            let op = if use_base { &self.base } else { &self.scratch };
+            for a in 0..m {
+                let mut acc = self.u_lin[a];
+                for b in 0..m {
+                    acc += w * op.s[a + b * m] * self.f0[b];
+                }
+                self.u[a] = acc;
+            }
+            let tol_r = self.newton.tol_residual * self.length_scale;
+            let tol_i = self.newton.tol_increment * self.length_scale;
+            let mut converged = false;
+            let mut last_res = f64::INFINITY;
+            let mut worst_idx = 0;
+            for it in 0..=self.newton.max_iterations {
+                for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+                    self.vu[b] = self.v_t[d] + c.a1c * (self.u[b] - self.q_t[d]);
+                }
+                self.eval_forces(t1, true);
+                let op = if use_base { &self.base } else { &self.scratch };
+                let mut rn: f64 = 0.0;
+                for a in 0..m {
+                    let mut sf = 0.0;
+                    for b in 0..m {
+                        sf += op.s[a + b * m] * self.fb[b];
+                    }
+                    let r = self.u[a] - self.u_lin[a] - w * sf;
+                    self.res[a] = r;
+                    if r.abs() > rn || r.is_nan() {
+                        rn = r.abs();
+                        worst_idx = a;
+                    }
+                }
+                self.trace.push(rn);
+                last_res = rn;
+                // J = I − (1+α) S (Fq + a1c Fv)
+                for b in 0..m {
+                    for a in 0..m {
+                        let mut acc = 0.0;
+                        for l in 0..m {
+                            acc +=
+                                op.s[a + l * m] * (self.fq[l + b * m] + c.a1c * self.fv[l + b * m]);
+                        }
+                        self.jac[a + b * m] = if a == b { 1.0 } else { 0.0 } - w * acc;
+                    }
+                }
+                if !lu_in_place(&mut self.jac, m, &mut self.piv) {
+                    break;
+                }
+                for a in 0..m {
+                    self.du[a] = -self.res[a];
+                }
+                lu_solve(&self.jac, m, &self.piv, &mut self.du);
+                let dn = self.du.iter().fold(0.0_f64, |acc, &x| {
+                    if x.abs() > acc || x.is_nan() {
+                        x.abs()
+                    } else {
+                        acc
+                    }
+                });
+                if rn <= tol_r && dn <= tol_i {
+                    converged = true;
+                    iters = it as u32;
+                    break;
+                }
+                if !rn.is_finite() || !dn.is_finite() || it == self.newton.max_iterations {
+                    break;
+                }
+                for a in 0..m {
+                    self.u[a] += self.du[a];
+                }
+            }
+            if !converged {
+                return Err(NewtonFail {
+                    residual: last_res / self.length_scale,
+                    iterations: self.newton.max_iterations,
+                    nl_index: worst_idx,
+                });
+            }
+        }
+        // q₁ = q_lin + (1+α) Z f₁; a₁, v₁
+        let op = if use_base { &self.base } else { &self.scratch };
+        let (qb, rest) = self.xb.split_at_mut(n);
+        let (vb, ab) = rest.split_at_mut(n);
+        qb.copy_from_slice(&self.q_lin);
+        for b in 0..m {
+            let fbw = w * self.fb[b];
+            if fbw != 0.0 {
+                for (qi, &zz) in qb.iter_mut().zip(&op.z[b * n..(b + 1) * n]) {
+                    *qi += zz * fbw;
+                }
+            }
+        }
+        // nonlinear DOFs exactly at the Newton solution
+        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+            qb[d] = self.u[b];
+        }
+        let gh = c.a1c / c.a0c; // γ h
+        for i in 0..n {
+            let a1 = c.a0c * (qb[i] - self.q_t[i]);
+            ab[i] = a1;
+            vb[i] = self.v_t[i] + gh * a1;
+        }
+        Ok(iters)
+    }
+
+    /// Earliest switching crossing fraction θ ∈ (0, 1) over a candidate
+    /// sub-step of length `len` (needs `sw1` filled).
+    fn earliest_crossing(&mut self, len: f64) -> Option<f64> {
+        let n = self.model.n;
+        let omega = self.model.omega;
+        let mut best: Option<f64> = None;
+        for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
+            let off = self.sw_off[ei];
+            let ns = self.sw_off[ei + 1] - off;
+            let k = map.len();
+            for j in 0..ns {
+                let (s0, s1) = (self.sw0[off + j], self.sw1[off + j]);
+                if s0 * s1 >= 0.0 || s0.is_nan() || s1.is_nan() {
+                    continue;
+                }
+                let x0 = &self.x;
+                let x1 = &self.xb;
+                let nl = &self.model.nl_dofs;
+                let (eq, ev, sl) = (&mut self.eq, &mut self.ev, &mut self.sw_local);
+                let theta = illinois(
+                    |th| {
+                        for (a, &ia) in map.iter().enumerate() {
+                            let d = nl[ia];
+                            let (q, v) = hermite(th, len, x0[d], x0[n + d], x1[d], x1[n + d]);
+                            eq[a] = q;
+                            ev[a] = v;
+                        }
+                        e.switching(omega, &eq[..k], &ev[..k], &mut sl[..ns]);
+                        sl[j]
+                    },
+                    s0,
+                    s1,
+                );
+                if best.is_none_or(|b| theta < b) {
+                    best = Some(theta);
+                }
+            }
+        }
+        best
+    }
+
+    /// Bookkeeping for an accepted sub-step of length `len` (x → xb).
+    fn accept(&mut self, len: f64) {
+        let n = self.model.n;
+        let m = self.model.nl_dofs.len();
+        if self.energy_check {
+            let (s0, c0) = (self.model.omega * self.t).sin_cos();
+            let (s1, c1) = (self.model.omega * (self.t + len)).sin_cos();
+            let mut wu = 0.0;
+            for &i in &self.model.unb_nz {
+                let f0 = c0 * self.model.fc[i] + s0 * self.model.fs[i];
+                let f1 = c1 * self.model.fc[i] + s1 * self.model.fs[i];
+                wu += (self.xb[i] - self.x[i]) * 0.5 * (f0 + f1);
+            }
+            let mut d = 0.0;
+            for &(i, j, cij) in &self.model.damp_nz {
+                d += (self.xb[i] - self.x[i]) * cij * 0.5 * (self.x[n + j] + self.xb[n + j]);
+            }
+            let mut wn = 0.0;
+            for (b, &dd) in self.model.nl_dofs.iter().enumerate() {
+                wn += (self.xb[dd] - self.x[dd]) * 0.5 * (self.f0[b] + self.fb[b]);
+            }
+            self.energy.work_unb += wu;
+            self.energy.dissipated += d;
+            self.energy.work_nl += wn;
+        }
+        // state times at the midpoint, output extrema at the end
+        let omega = self.model.omega;
+        let t_end = self.t + len;
+        for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
+            let k = map.len();
+            for (a, &ia) in map.iter().enumerate() {
+                let d = self.model.nl_dofs[ia];
+                let (q, v) = hermite(
+                    0.5,
+                    len,
+                    self.x[d],
+                    self.x[n + d],
+                    self.xb[d],
+                    self.xb[n + d],
+                );
+                self.eq[a] = q;
+                self.ev[a] = v;
+            }
+            let code = e.state_code(&self.eq[..k], &self.ev[..k]);
+            if let Some(slot) = self.state_time[ei].get_mut(code) {
+                *slot += len;
+            }
+            for (a, &ia) in map.iter().enumerate() {
+                let d = self.model.nl_dofs[ia];
+                self.eq[a] = self.xb[d];
+                self.ev[a] = self.xb[n + d];
+            }
+            let no = e.output_specs().len();
+            e.outputs(
+                t_end,
+                omega,
+                &self.eq[..k],
+                &self.ev[..k],
+                &mut self.out_local[..no],
+            );
+            for (slot, &val) in self.extrema[ei].iter_mut().zip(&self.out_local[..no]) {
+                slot.0 = slot.0.min(val);
+                slot.1 = slot.1.max(val);
+            }
+        }
+        std::mem::swap(&mut self.x, &mut self.xb);
+        std::mem::swap(&mut self.sw0, &mut self.sw1);
+        self.f0[..m].copy_from_slice(&self.fb[..m]);
+        self.t = t_end;
+    }
+
+    /// Advances one grid step Δt (with event splits and cuts inside).
+    pub fn step(&mut self) -> Result<(), TransientError> {
+        let t_end = self.t_origin + (self.k + 1) as f64 * self.h;
+        let tiny = 1e-10 * self.h;
+        let ev_tol = self.event_tol * self.h;
+        let mut events_here = 0;
+        let mut depth = 0usize;
+        let mut first = true;
+        let mut try_len = t_end - self.t;
+        loop {
+            let rem = t_end - self.t;
+            if rem <= tiny {
+                break;
+            }
+            if try_len > rem - tiny {
+                try_len = rem;
+            }
+            let use_base = first && (try_len - self.h).abs() <= tiny;
+            first = false;
+            if !use_base && !self.scratch.refactor(&self.model, try_len) {
+                return Err(TransientError::Singular {
+                    what: format!("effective matrix K_eff at dt = {try_len:e} s"),
+                });
+            }
+            match self.solve_substep(use_base) {
+                Err(fail) => {
+                    depth += 1;
+                    self.stats.cuts += 1;
+                    if depth > self.max_cuts {
+                        let ei = self
+                            .model
+                            .elem_map
+                            .iter()
+                            .position(|map| map.contains(&fail.nl_index))
+                            .unwrap_or(0);
+                        return Err(TransientError::NewtonFailed {
+                            t: self.t,
+                            dt: try_len,
+                            cuts: depth - 1,
+                            residual: fail.residual,
+                            iterations: fail.iterations,
+                            element: self
+                                .elements
+                                .get(ei)
+                                .map(|e| e.name().to_string())
+                                .unwrap_or_default(),
+                        });
+                    }
+                    try_len *= 0.5;
+                    continue;
+                }
+                Ok(iters) => {
+                    self.stats.newton_iterations += iters as u64;
+                    self.stats.newton_solves += 1;
+                    self.stats.newton_max = self.stats.newton_max.max(iters);
+                    if !self.sw1.is_empty() {
+                        let xb = std::mem::take(&mut self.xb);
+                        let mut sw1 = std::mem::take(&mut self.sw1);
+                        self.switching_at(&xb, &mut sw1);
+                        self.xb = xb;
+                        self.sw1 = sw1;
+                        if self.event_location && events_here < self.max_events {
+                            if let Some(theta) = self.earliest_crossing(try_len) {
+                                let split = theta * try_len;
+                                if split > ev_tol && try_len - split > ev_tol {
+                                    events_here += 1;
+                                    self.stats.events += 1;
+                                    try_len = split;
+                                    continue;
+                                }
+                            }
+                        }
+                    }
+                    if !use_base {
+                        self.stats.substeps += 1;
+                    }
+                    let done = try_len;
+                    self.accept(done);
+                    try_len = if depth > 0 {
+                        self.h / (1u64 << depth.min(62)) as f64
+                    } else {
+                        t_end - self.t
+                    };
+                }
+            }
+        }
+        self.k += 1;
+        self.t = t_end;
+        self.stats.steps += 1;
+        Ok(())
+    }
+
+    /// Current time (s).
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// Grid step Δt (s).
+    pub fn dt(&self) -> f64 {
+        self.h
+    }
+
+    /// Current displacements q (length n).
+    pub fn q(&self) -> &[f64] {
+        &self.x[..self.model.n]
+    }
+
+    /// Current velocities q̇ (length n).
+    pub fn v(&self) -> &[f64] {
+        &self.x[self.model.n..2 * self.model.n]
+    }
+
+    /// Current accelerations q̈ (length n).
+    pub fn a(&self) -> &[f64] {
+        &self.x[2 * self.model.n..]
+    }
+
+    /// Scaled residual norms ‖R‖∞/L of every Newton iteration of the last
+    /// accepted or attempted sub-step (for convergence-rate checks).
+    pub fn last_newton_residuals(&self) -> Vec<f64> {
+        self.trace.iter().map(|r| r / self.length_scale).collect()
+    }
+
+    /// Replaces the state difference to a reference: `x ← x_ref + s (x − x_ref)`
+    /// on [q; v; a], then re-evaluates forces and switching functions.
+    pub(crate) fn rescale_towards(&mut self, x_ref: &[f64], s: f64) {
+        for (xi, &ri) in self.x.iter_mut().zip(x_ref) {
+            *xi = ri + s * (*xi - ri);
+        }
+        self.gather_start();
+        self.eval_forces(self.t, false);
+        let m = self.model.nl_dofs.len();
+        self.f0[..m].copy_from_slice(&self.fb[..m]);
+        let x = std::mem::take(&mut self.x);
+        let mut sw = std::mem::take(&mut self.sw0);
+        self.switching_at(&x, &mut sw);
+        self.x = x;
+        self.sw0 = sw;
+    }
+
+    /// Energy balance from the start to the current state.
+    pub(crate) fn energy_balance(&self) -> Option<EnergyBalance> {
+        if !self.energy_check {
+            return None;
+        }
+        let n = self.model.n;
+        let (t1, v1) = self.model.energies(&self.x[..n], &self.x[n..2 * n]);
+        let mut wg = 0.0;
+        for i in 0..n {
+            wg += self.model.fg[i] * (self.x[i] - self.energy.q_start[i]);
+        }
+        let e = &self.energy;
+        let dk = t1 - e.t0;
+        let dp = v1 - e.v0;
+        let resid = dk + dp - (e.work_unb + wg + e.work_nl - e.dissipated);
+        let scale = [dk, dp, e.work_unb, wg, e.work_nl, e.dissipated, t1 + v1]
+            .iter()
+            .fold(0.0_f64, |a, &b| a.max(b.abs()));
+        Some(EnergyBalance {
+            delta_kinetic: dk,
+            delta_potential: dp,
+            work_unbalance: e.work_unb,
+            work_gravity: wg,
+            work_nonlinear: e.work_nl,
+            dissipated: e.dissipated,
+            relative_residual: if scale > 0.0 {
+                resid.abs() / scale
+            } else {
+                0.0
+            },
+        })
+    }
+}

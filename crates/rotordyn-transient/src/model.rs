@@ -1,0 +1,196 @@
+//! The linear part of the equation of motion prepared for time stepping at
+//! one speed Ω:
+//!
+//! ```text
+//! M q̈ + (C(Ω) + ΩG) q̇ + K(Ω) q = Fc cos Ωt + Fs sin Ωt + F_g + P f(q_m, q̇_m, t)
+//! ```
+//!
+//! Unbalance U at phase φ on DOFs (x, y): `U Ω² cos(Ωt + φ)` on x and
+//! `U Ω² sin(Ωt + φ)` on y, split into `Fc` (the cos Ωt part: `U Ω² (cos φ, sin φ)`)
+//! and `Fs` (the sin Ωt part: `U Ω² (−sin φ, cos φ)`). `P` selects the
+//! nonlinear DOFs `q_m` (the union of the elements' DOFs, m of them).
+//! Matrices are stored column-major in flat vectors.
+
+use crate::elements::NonlinearElement;
+use crate::error::TransientError;
+use faer::Mat;
+use rotordyn_fe::RotorSystem;
+
+/// Linear stiffness and damping at Ω. The one place that reads `K(Ω)`,
+/// `C(Ω)` from the system.
+// TODO(assembly): switch to `sys.k_at(omega)` / `sys.c_at(omega)` once they land.
+fn linear_k_c(sys: &RotorSystem, _omega: f64) -> (&Mat<f64>, &Mat<f64>) {
+    (&sys.k, &sys.c)
+}
+
+pub(crate) fn to_col_major(a: &Mat<f64>) -> Vec<f64> {
+    let (r, c) = (a.nrows(), a.ncols());
+    let mut out = Vec::with_capacity(r * c);
+    for j in 0..c {
+        for i in 0..r {
+            out.push(a[(i, j)]);
+        }
+    }
+    out
+}
+
+/// Prepared linear model plus the element → nonlinear-DOF map.
+#[derive(Clone, Debug)]
+pub(crate) struct LinearModel {
+    pub n: usize,
+    pub omega: f64,
+    pub mass: Vec<f64>,
+    pub stiff: Vec<f64>,
+    /// C(Ω) + ΩG.
+    pub damp_gyro: Vec<f64>,
+    /// Nonzeros (i, j, c_ij) of C(Ω) alone (for the dissipation integral).
+    pub damp_nz: Vec<(usize, usize, f64)>,
+    pub fc: Vec<f64>,
+    pub fs: Vec<f64>,
+    pub fg: Vec<f64>,
+    /// Indices where Fc or Fs is nonzero.
+    pub unb_nz: Vec<usize>,
+    /// Global indices of the nonlinear DOFs.
+    pub nl_dofs: Vec<usize>,
+    /// Per element: its local DOFs as indices into `nl_dofs`.
+    pub elem_map: Vec<Vec<usize>>,
+}
+
+impl LinearModel {
+    pub fn new(
+        sys: &RotorSystem,
+        omega: f64,
+        elements: &[Box<dyn NonlinearElement>],
+    ) -> Result<Self, TransientError> {
+        let n = sys.dofs.len();
+        for (what, a) in [("M", &sys.m), ("C", &sys.c), ("K", &sys.k), ("G", &sys.g)] {
+            if a.nrows() != n || a.ncols() != n {
+                return Err(TransientError::DimensionMismatch {
+                    what: match what {
+                        "M" => "mass matrix rows/cols",
+                        "C" => "damping matrix rows/cols",
+                        "K" => "stiffness matrix rows/cols",
+                        _ => "gyroscopic matrix rows/cols",
+                    },
+                    expected: n,
+                    got: if a.nrows() != n { a.nrows() } else { a.ncols() },
+                });
+            }
+        }
+        if !omega.is_finite() {
+            return Err(TransientError::InvalidSetting {
+                field: "omega",
+                value: format!("{omega}"),
+                allowed: "finite",
+            });
+        }
+        let (k, c) = linear_k_c(sys, omega);
+        let mass = to_col_major(&sys.m);
+        let stiff = to_col_major(k);
+        let cmat = to_col_major(c);
+        let g = to_col_major(&sys.g);
+        let damp_gyro: Vec<f64> = cmat.iter().zip(&g).map(|(c, g)| c + omega * g).collect();
+        let mut damp_nz = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                let v = cmat[i + j * n];
+                if v != 0.0 {
+                    damp_nz.push((i, j, v));
+                }
+            }
+        }
+        let mut fc = vec![0.0; n];
+        let mut fs = vec![0.0; n];
+        let w2 = omega * omega;
+        for u in &sys.unbalance {
+            for d in [u.dof_x, u.dof_y] {
+                if d >= n {
+                    return Err(TransientError::DofOutOfRange {
+                        what: format!("unbalance at node {}", u.node),
+                        index: d,
+                        n,
+                    });
+                }
+            }
+            let a = u.magnitude_kg_m * w2;
+            let (s, co) = u.phase_rad.sin_cos();
+            fc[u.dof_x] += a * co;
+            fc[u.dof_y] += a * s;
+            fs[u.dof_x] -= a * s;
+            fs[u.dof_y] += a * co;
+        }
+        let unb_nz = (0..n).filter(|&i| fc[i] != 0.0 || fs[i] != 0.0).collect();
+        let fg = if sys.gravity.is_empty() {
+            vec![0.0; n]
+        } else if sys.gravity.len() == n {
+            sys.gravity.clone()
+        } else {
+            return Err(TransientError::DimensionMismatch {
+                what: "gravity vector",
+                expected: n,
+                got: sys.gravity.len(),
+            });
+        };
+        let mut nl_dofs: Vec<usize> = Vec::new();
+        let mut elem_map = Vec::with_capacity(elements.len());
+        for e in elements {
+            let mut map = Vec::with_capacity(e.dofs().len());
+            for &d in e.dofs() {
+                if d >= n {
+                    return Err(TransientError::DofOutOfRange {
+                        what: format!("element `{}`", e.name()),
+                        index: d,
+                        n,
+                    });
+                }
+                let idx = match nl_dofs.iter().position(|&x| x == d) {
+                    Some(p) => p,
+                    None => {
+                        nl_dofs.push(d);
+                        nl_dofs.len() - 1
+                    }
+                };
+                map.push(idx);
+            }
+            elem_map.push(map);
+        }
+        Ok(Self {
+            n,
+            omega,
+            mass,
+            stiff,
+            damp_gyro,
+            damp_nz,
+            fc,
+            fs,
+            fg,
+            unb_nz,
+            nl_dofs,
+            elem_map,
+        })
+    }
+
+    /// External (unbalance + gravity) force at time t into `out` (length n).
+    pub fn external_force(&self, t: f64, out: &mut [f64]) {
+        let (s, c) = (self.omega * t).sin_cos();
+        for i in 0..self.n {
+            out[i] = c * self.fc[i] + s * self.fs[i] + self.fg[i];
+        }
+    }
+
+    /// ½ q̇ᵀ M q̇ and ½ qᵀ K q.
+    pub fn energies(&self, q: &[f64], v: &[f64]) -> (f64, f64) {
+        let n = self.n;
+        let (mut t, mut p) = (0.0, 0.0);
+        for j in 0..n {
+            let (mut mv, mut kq) = (0.0, 0.0);
+            for i in 0..n {
+                mv += self.mass[i + j * n] * v[i];
+                kq += self.stiff[i + j * n] * q[i];
+            }
+            t += mv * v[j];
+            p += kq * q[j];
+        }
+        (0.5 * t, 0.5 * p)
+    }
+}

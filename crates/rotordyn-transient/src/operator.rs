@@ -1,0 +1,320 @@
+//! Step operators: the linear algebra of one implicit step of length `h`.
+//!
+//! With `q̃ = q₀ + h v₀ + h²(½ − β) a₀`, `ṽ = v₀ + h(1 − γ) a₀`,
+//! `a₁ = (q₁ − q̃)/(β h²)`, `v₁ = ṽ + γ/(β h)·(q₁ − q̃)`, the HHT-α equilibrium
+//! (α = 0: Newmark) `M a₁ + (1+α)(C_Ω v₁ + K q₁) − α(C_Ω v₀ + K q₀) =
+//! (1+α)F₁ − αF₀` (C_Ω = C + ΩG) becomes
+//!
+//! ```text
+//! K_eff q₁ = A_q q₀ + A_v v₀ + A_a a₀ + (1+α)F_ext(t₁) − αF_ext(t₀) + P[(1+α) f₁ − α f₀]
+//! K_eff = a₀ M + (1+α)(a₁ C_Ω + K),  a₀ = 1/(βh²), a₁ = γ/(βh)
+//! A_q = a₀ M + (1+α) a₁ C_Ω + α K
+//! A_v = a₀ h M + ((1+α)(a₁ h − 1) + α) C_Ω
+//! A_a = a₀ h²(½−β) M + (1+α)(a₁ h²(½−β) − h(1−γ)) C_Ω
+//! ```
+//!
+//! so `q₁ = q_lin + (1+α) Z f₁` with `Z = K_eff⁻¹ P` (n × m) and the linear
+//! predictor `q_lin = T [q₀; v₀; a₀] + c_c w_c + c_s w_s + w_g − α Z f₀`,
+//! `T = K_eff⁻¹ [A_q A_v A_a]` (n × 3n), `w_• = K_eff⁻¹ F_•`. On the nonlinear
+//! DOFs `u = Pᵀ q₁` this leaves the m-dimensional problem
+//! `u = Pᵀ q_lin + (1+α) S f(u, v(u))`, `S = Pᵀ Z` (Woodbury / Schur
+//! complement on the nonlinear DOFs).
+//!
+//! The *base* operator (the grid step) is factorised once with faer's LU and
+//! stores `T`: a step costs one dense n × 3n product. The *scratch* operator
+//! (event and cut sub-steps of any length) refactorises in place with a small
+//! dense LU and forms the predictor from M, C_Ω, K products; it caches the
+//! last length.
+
+use crate::dense::{lu_in_place, lu_solve, matvec, matvec_acc};
+use crate::error::TransientError;
+use crate::model::LinearModel;
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+
+/// Newmark/HHT coefficients for one step length.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Coef {
+    pub h: f64,
+    pub alpha: f64,
+    pub a0c: f64,
+    pub a1c: f64,
+    /// h²(½ − β)
+    pub qa: f64,
+    /// h(1 − γ)
+    pub va: f64,
+}
+
+impl Coef {
+    pub fn new(h: f64, gamma: f64, beta: f64, alpha: f64) -> Self {
+        Self {
+            h,
+            alpha,
+            a0c: 1.0 / (beta * h * h),
+            a1c: gamma / (beta * h),
+            qa: h * h * (0.5 - beta),
+            va: h * (1.0 - gamma),
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+enum Kind {
+    Base {
+        t_map: Vec<f64>,
+        wc: Vec<f64>,
+        ws: Vec<f64>,
+        wg: Vec<f64>,
+    },
+    Scratch {
+        lu: Vec<f64>,
+        piv: Vec<usize>,
+        rhs: Vec<f64>,
+        tmp: Vec<f64>,
+    },
+}
+
+/// One step operator (see module docs).
+#[derive(Clone, Debug)]
+pub(crate) struct StepOperator {
+    pub coef: Coef,
+    /// Z = K_eff⁻¹ P, column-major n × m.
+    pub z: Vec<f64>,
+    /// S = Pᵀ Z, column-major m × m.
+    pub s: Vec<f64>,
+    kind: Kind,
+    gamma: f64,
+    beta: f64,
+}
+
+fn fill_keff(model: &LinearModel, c: &Coef, out: &mut [f64]) {
+    let w = 1.0 + c.alpha;
+    for idx in 0..out.len() {
+        out[idx] = c.a0c * model.mass[idx] + w * (c.a1c * model.damp_gyro[idx] + model.stiff[idx]);
+    }
+}
+
+impl StepOperator {
+    /// Base operator for the grid step `h`, factorised with faer.
+    pub fn base(
+        model: &LinearModel,
+        h: f64,
+        gamma: f64,
+        beta: f64,
+        alpha: f64,
+    ) -> Result<Self, TransientError> {
+        let n = model.n;
+        let m = model.nl_dofs.len();
+        let c = Coef::new(h, gamma, beta, alpha);
+        let mut keff = vec![0.0; n * n];
+        fill_keff(model, &c, &mut keff);
+        let a = Mat::<f64>::from_fn(n, n, |i, j| keff[i + j * n]);
+        let w = 1.0 + alpha;
+        let cols = 3 * n + 3 + m;
+        let rhs = Mat::<f64>::from_fn(n, cols, |i, j| {
+            let idx = |jj: usize| i + jj * n;
+            if j < n {
+                c.a0c * model.mass[idx(j)]
+                    + w * c.a1c * model.damp_gyro[idx(j)]
+                    + alpha * model.stiff[idx(j)]
+            } else if j < 2 * n {
+                let jj = j - n;
+                c.a0c * h * model.mass[idx(jj)]
+                    + (w * (c.a1c * h - 1.0) + alpha) * model.damp_gyro[idx(jj)]
+            } else if j < 3 * n {
+                let jj = j - 2 * n;
+                c.a0c * c.qa * model.mass[idx(jj)]
+                    + w * (c.a1c * c.qa - c.va) * model.damp_gyro[idx(jj)]
+            } else if j == 3 * n {
+                model.fc[i]
+            } else if j == 3 * n + 1 {
+                model.fs[i]
+            } else if j == 3 * n + 2 {
+                model.fg[i]
+            } else {
+                let k = j - 3 * n - 3;
+                if model.nl_dofs[k] == i {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+        });
+        let lu = a.partial_piv_lu();
+        let sol = lu.solve(&rhs);
+        let mut all_finite = true;
+        let mut col = |j0: usize, j1: usize| -> Vec<f64> {
+            let mut v = Vec::with_capacity(n * (j1 - j0));
+            for j in j0..j1 {
+                for i in 0..n {
+                    let x = sol[(i, j)];
+                    all_finite &= x.is_finite();
+                    v.push(x);
+                }
+            }
+            v
+        };
+        let t_map = col(0, 3 * n);
+        let wc = col(3 * n, 3 * n + 1);
+        let ws = col(3 * n + 1, 3 * n + 2);
+        let wg = col(3 * n + 2, 3 * n + 3);
+        let z = col(3 * n + 3, cols);
+        // residual check of the factorisation on T: catches a singular K_eff
+        let mut ok = all_finite;
+        if ok {
+            // backward-stable LU: |K_eff x − b| ≲ n ε |K_eff| |x|; allow 1e4 × that
+            let kmax = keff.iter().fold(0.0_f64, |a, &b| a.max(b.abs()));
+            let mut r = vec![0.0; n];
+            for j in 0..n {
+                let xj = &t_map[j * n..(j + 1) * n];
+                matvec(&keff, n, xj, &mut r);
+                let xmax = xj.iter().fold(0.0_f64, |a, &b| a.max(b.abs()));
+                for i in 0..n {
+                    let bound = 1e4 * (n as f64) * f64::EPSILON * (kmax * xmax + rhs[(i, j)].abs());
+                    if (r[i] - rhs[(i, j)]).abs() > bound.max(f64::MIN_POSITIVE) {
+                        ok = false;
+                    }
+                }
+            }
+            ok &= kmax > 0.0;
+        }
+        if !ok {
+            return Err(TransientError::Singular {
+                what: format!("effective matrix K_eff at dt = {h:e} s"),
+            });
+        }
+        let mut s = vec![0.0; m * m];
+        for b in 0..m {
+            for a in 0..m {
+                s[a + b * m] = z[model.nl_dofs[a] + b * n];
+            }
+        }
+        Ok(Self {
+            coef: c,
+            z,
+            s,
+            kind: Kind::Base { t_map, wc, ws, wg },
+            gamma,
+            beta,
+        })
+    }
+
+    /// Scratch operator: buffers only; call [`Self::refactor`] before use.
+    pub fn scratch(model: &LinearModel, gamma: f64, beta: f64, alpha: f64) -> Self {
+        let n = model.n;
+        let m = model.nl_dofs.len();
+        Self {
+            coef: Coef::new(f64::NAN, gamma, beta, alpha),
+            z: vec![0.0; n * m],
+            s: vec![0.0; m * m],
+            kind: Kind::Scratch {
+                lu: vec![0.0; n * n],
+                piv: vec![0; n],
+                rhs: vec![0.0; n],
+                tmp: vec![0.0; n],
+            },
+            gamma,
+            beta,
+        }
+    }
+
+    /// Refactorises a scratch operator for step length `h` (no-op when
+    /// already at `h`). Returns false when K_eff is singular.
+    pub fn refactor(&mut self, model: &LinearModel, h: f64) -> bool {
+        if self.coef.h == h {
+            return true;
+        }
+        let n = model.n;
+        let m = model.nl_dofs.len();
+        let c = Coef::new(h, self.gamma, self.beta, self.coef.alpha);
+        let Kind::Scratch { lu, piv, .. } = &mut self.kind else {
+            return true;
+        };
+        fill_keff(model, &c, lu);
+        if !lu_in_place(lu, n, piv) {
+            self.coef.h = f64::NAN;
+            return false;
+        }
+        for b in 0..m {
+            let col = &mut self.z[b * n..(b + 1) * n];
+            col.fill(0.0);
+            col[model.nl_dofs[b]] = 1.0;
+            lu_solve(lu, n, piv, col);
+        }
+        for b in 0..m {
+            for a in 0..m {
+                self.s[a + b * m] = self.z[model.nl_dofs[a] + b * n];
+            }
+        }
+        self.coef = c;
+        true
+    }
+
+    /// Linear predictor q_lin (see module docs) for a step from (x = [q₀; v₀; a₀], t₀)
+    /// with nonlinear start forces `f0`. Also writes q̃ and ṽ.
+    pub fn predict(
+        &mut self,
+        model: &LinearModel,
+        x: &[f64],
+        t0: f64,
+        f0: &[f64],
+        q_lin: &mut [f64],
+        q_t: &mut [f64],
+        v_t: &mut [f64],
+    ) {
+        let n = model.n;
+        let c = self.coef;
+        let (q0, rest) = x.split_at(n);
+        let (v0, a0) = rest.split_at(n);
+        for i in 0..n {
+            q_t[i] = q0[i] + c.h * v0[i] + c.qa * a0[i];
+            v_t[i] = v0[i] + c.va * a0[i];
+        }
+        let w = 1.0 + c.alpha;
+        let om = model.omega;
+        let (s0, c0) = (om * t0).sin_cos();
+        let (s1, c1) = (om * (t0 + c.h)).sin_cos();
+        let cc = w * c1 - c.alpha * c0;
+        let cs = w * s1 - c.alpha * s0;
+        match &mut self.kind {
+            Kind::Base { t_map, wc, ws, wg } => {
+                matvec(t_map, n, x, q_lin);
+                for i in 0..n {
+                    q_lin[i] += cc * wc[i] + cs * ws[i] + wg[i];
+                }
+            }
+            Kind::Scratch { lu, piv, rhs, tmp } => {
+                for i in 0..n {
+                    tmp[i] = c.a0c * q_t[i];
+                }
+                matvec(&model.mass, n, tmp, rhs);
+                for i in 0..n {
+                    tmp[i] = w * (c.a1c * q_t[i] - v_t[i]) + c.alpha * v0[i];
+                }
+                matvec_acc(&model.damp_gyro, n, tmp, rhs);
+                if c.alpha != 0.0 {
+                    for i in 0..n {
+                        tmp[i] = c.alpha * q0[i];
+                    }
+                    matvec_acc(&model.stiff, n, tmp, rhs);
+                }
+                for i in 0..n {
+                    rhs[i] += cc * model.fc[i] + cs * model.fs[i] + model.fg[i];
+                }
+                lu_solve(lu, n, piv, rhs);
+                q_lin[..n].copy_from_slice(&rhs[..n]);
+            }
+        }
+        if c.alpha != 0.0 {
+            let m = f0.len();
+            for b in 0..m {
+                let fb = -c.alpha * f0[b];
+                if fb != 0.0 {
+                    for (ql, &zz) in q_lin.iter_mut().zip(&self.z[b * n..(b + 1) * n]) {
+                        *ql += zz * fb;
+                    }
+                }
+            }
+        }
+    }
+}
