@@ -1,0 +1,1 @@
+//! Bundled analysis of one observation point (in progress: see the next commit).

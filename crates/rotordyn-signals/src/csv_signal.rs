@@ -1,0 +1,1 @@
+//! Measured signals from CSV files (in progress: see the next commit).

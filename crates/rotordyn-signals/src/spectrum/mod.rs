@@ -1,0 +1,264 @@
+//! One-sided amplitude spectrum in true amplitude units.
+//!
+//! For a record x[n], n = 0..N−1, sampled at f_s, windowed by w[n]:
+//!
+//! X_k = Σ_n w[n] x[n] e^{−2πi kn/N},   f_k = k f_s / N,
+//!
+//! A_k = 2|X_k| / Σ w  (0 < k < N/2),   A_0 = |X_0| / Σ w,   A_{N/2} = |X_{N/2}| / Σ w,
+//!
+//! φ_k = arg X_k.
+//!
+//! **Normalization:** a component A cos(2π f t + φ) lying on bin k reads A_k = A and
+//! φ_k = φ (radians; time origin t = 0 at the first sample of the record). This holds
+//! for every window here: the periodic windows have a real, positive DFT at zero
+//! offset (Σ w), so on a bin the window only scales the line, and the scale is undone
+//! by Σ w. Frequencies are in Hz; the order axis is f / f_rev, f_rev the running speed
+//! in Hz (rev/s).
+//!
+//! **Usage:** [`SpectrumPlan`] builds the FFT plan and buffers once and computes many
+//! records of the same length without allocating; [`amplitude_spectrum`] is the
+//! owning convenience form.
+
+mod measures;
+mod orders;
+mod window;
+
+pub use measures::{harmonic_power_fraction, line_power_fraction, spectral_flatness};
+pub use orders::{order_table, standard_orders, Order, OrderLine, OrderTable};
+pub use window::Window;
+
+use crate::error::{check_finite, check_positive, Result, SignalError};
+use realfft::num_complex::Complex;
+use realfft::{RealFftPlanner, RealToComplex};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+/// One-sided amplitude spectrum of a real record.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Spectrum {
+    /// Frequency of each bin, Hz (f_k = k f_s / N, or the kept bins after decimation).
+    pub freq_hz: Vec<f64>,
+    /// The same axis in orders of the running speed: f_k / f_rev (1.0 = 1X).
+    pub order: Vec<f64>,
+    /// Amplitude of each bin in the units of the signal (peak, not RMS).
+    pub amplitude: Vec<f64>,
+    /// Phase of each bin, rad, of a cosine referenced to the first sample:
+    /// x ≈ A cos(2π f t + φ). With the Hann and flat-top windows, which are even about
+    /// the record centre, the phase read on a bin is still that of the cosine at t = 0
+    /// because the periodic window's DFT is real and positive at the tone.
+    pub phase_rad: Vec<f64>,
+    /// Window used.
+    pub window: Window,
+    /// Sampling frequency, Hz.
+    pub fs_hz: f64,
+    /// Running speed, Hz (revolutions per second).
+    pub rev_hz: f64,
+    /// Record length N in samples.
+    pub n_samples: usize,
+    /// Bin spacing f_s/N, Hz (before decimation).
+    pub bin_hz: f64,
+    /// True when the bins were decimated for output (see [`Spectrum::decimated`]).
+    pub decimated: bool,
+}
+
+impl Spectrum {
+    /// Peak-preserving decimation for plots and reports: keeps bins with
+    /// `order ≤ max_order` (when given) and, if more than `max_points` remain, groups
+    /// consecutive bins and keeps in each group the bin of largest amplitude (so no
+    /// spectral line disappears). `max_points = 0` keeps all bins.
+    pub fn decimated(&self, max_order: Option<f64>, max_points: usize) -> Spectrum {
+        let keep = match max_order {
+            Some(m) => self.order.iter().take_while(|&&o| o <= m).count(),
+            None => self.order.len(),
+        };
+        let mut out = Spectrum {
+            freq_hz: Vec::new(),
+            order: Vec::new(),
+            amplitude: Vec::new(),
+            phase_rad: Vec::new(),
+            decimated: true,
+            ..self.clone()
+        };
+        let group = if max_points == 0 || keep <= max_points {
+            1
+        } else {
+            keep.div_ceil(max_points)
+        };
+        let mut start = 0;
+        while start < keep {
+            let end = (start + group).min(keep);
+            let mut best = start;
+            for i in start..end {
+                if self.amplitude[i] > self.amplitude[best] {
+                    best = i;
+                }
+            }
+            out.freq_hz.push(self.freq_hz[best]);
+            out.order.push(self.order[best]);
+            out.amplitude.push(self.amplitude[best]);
+            out.phase_rad.push(self.phase_rad[best]);
+            start = end;
+        }
+        out.decimated = group > 1 || keep < self.order.len();
+        out
+    }
+}
+
+/// Reusable FFT plan, window and buffers for records of one length.
+pub struct SpectrumPlan {
+    n: usize,
+    window: Window,
+    w: Vec<f64>,
+    w_sum: f64,
+    fft: Arc<dyn RealToComplex<f64>>,
+    input: Vec<f64>,
+    output: Vec<Complex<f64>>,
+    scratch: Vec<Complex<f64>>,
+}
+
+impl std::fmt::Debug for SpectrumPlan {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SpectrumPlan")
+            .field("n", &self.n)
+            .field("window", &self.window)
+            .finish()
+    }
+}
+
+impl SpectrumPlan {
+    /// Plans an N-point real FFT with the given window. N ≥ 2.
+    pub fn new(n: usize, window: Window) -> Result<Self> {
+        if n < 2 {
+            return Err(SignalError::TooShort {
+                what: "spectrum",
+                found: n,
+                needed: 2,
+            });
+        }
+        let mut planner = RealFftPlanner::<f64>::new();
+        let fft = planner.plan_fft_forward(n);
+        let w = window.coefficients_of_length(n);
+        let w_sum = w.iter().sum();
+        Ok(Self {
+            n,
+            window,
+            input: fft.make_input_vec(),
+            output: fft.make_output_vec(),
+            scratch: fft.make_scratch_vec(),
+            w,
+            w_sum,
+            fft,
+        })
+    }
+
+    /// Number of one-sided bins, N/2 + 1.
+    pub fn n_bins(&self) -> usize {
+        self.n / 2 + 1
+    }
+
+    /// Record length N.
+    pub fn len(&self) -> usize {
+        self.n
+    }
+
+    /// Always false (N ≥ 2); present for API symmetry.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// Sum of the window, Σ w[n] (N for rectangular).
+    pub fn window_sum(&self) -> f64 {
+        self.w_sum
+    }
+
+    /// Computes amplitude and phase into caller buffers of length N/2+1 without
+    /// allocating. `x` must have length N.
+    pub fn compute_into(
+        &mut self,
+        x: &[f64],
+        amplitude: &mut [f64],
+        phase: &mut [f64],
+    ) -> Result<()> {
+        let nb = self.n_bins();
+        if x.len() != self.n {
+            return Err(SignalError::LengthMismatch {
+                what: "spectrum record vs plan",
+                a: x.len(),
+                b: self.n,
+            });
+        }
+        if amplitude.len() != nb || phase.len() != nb {
+            return Err(SignalError::LengthMismatch {
+                what: "spectrum output buffers vs N/2+1",
+                a: amplitude.len().min(phase.len()),
+                b: nb,
+            });
+        }
+        for ((inp, &xi), &wi) in self.input.iter_mut().zip(x).zip(&self.w) {
+            *inp = xi * wi;
+        }
+        self.fft
+            .process_with_scratch(&mut self.input, &mut self.output, &mut self.scratch)
+            .map_err(|_| SignalError::LengthMismatch {
+                what: "FFT buffers",
+                a: x.len(),
+                b: self.n,
+            })?;
+        let nyquist = if self.n % 2 == 0 {
+            Some(self.n / 2)
+        } else {
+            None
+        };
+        for (k, c) in self.output.iter().enumerate() {
+            let scale = if k == 0 || Some(k) == nyquist {
+                1.0
+            } else {
+                2.0
+            };
+            amplitude[k] = scale * c.norm() / self.w_sum;
+            phase[k] = c.im.atan2(c.re);
+        }
+        Ok(())
+    }
+
+    /// Complex one-sided DFT of the last computed record (X_k, unscaled).
+    pub fn last_dft(&self) -> &[Complex<f64>] {
+        &self.output
+    }
+
+    /// The window samples.
+    pub fn window_samples(&self) -> &[f64] {
+        &self.w
+    }
+}
+
+/// One-sided amplitude spectrum of `x` sampled at `fs_hz` (Hz), with the order axis
+/// referred to the running speed `rev_hz` (rev/s).
+///
+/// Errors: `fs_hz` or `rev_hz` not finite/positive, fewer than 2 samples, non-finite
+/// samples.
+pub fn amplitude_spectrum(x: &[f64], fs_hz: f64, rev_hz: f64, window: Window) -> Result<Spectrum> {
+    check_positive("fs_hz", fs_hz)?;
+    check_positive("rev_hz", rev_hz)?;
+    check_finite("spectrum input", x)?;
+    let mut plan = SpectrumPlan::new(x.len(), window)?;
+    let nb = plan.n_bins();
+    let mut amplitude = vec![0.0; nb];
+    let mut phase_rad = vec![0.0; nb];
+    plan.compute_into(x, &mut amplitude, &mut phase_rad)?;
+    let bin_hz = fs_hz / x.len() as f64;
+    let freq_hz: Vec<f64> = (0..nb).map(|k| k as f64 * bin_hz).collect();
+    let order = freq_hz.iter().map(|f| f / rev_hz).collect();
+    Ok(Spectrum {
+        freq_hz,
+        order,
+        amplitude,
+        phase_rad,
+        window,
+        fs_hz,
+        rev_hz,
+        n_samples: x.len(),
+        bin_hz,
+        decimated: false,
+    })
+}
