@@ -175,10 +175,18 @@ mod tests {
         let mut m = DofMap::new();
         for node in 1..=2 {
             for dir in [Direction::X, Direction::Y, Direction::Rx, Direction::Ry] {
-                m.push(Dof { node, dir, kind: NodeKind::Shaft });
+                m.push(Dof {
+                    node,
+                    dir,
+                    kind: NodeKind::Shaft,
+                });
             }
         }
-        m.push(Dof { node: 3, dir: Direction::Y, kind: NodeKind::Pedestal });
+        m.push(Dof {
+            node: 3,
+            dir: Direction::Y,
+            kind: NodeKind::Pedestal,
+        });
         assert_eq!(m.index_by_name("node2.y"), Some(5));
         assert_eq!(m.index_by_name("y3"), Some(8));
         assert_eq!(m.index_by_name("3.x"), None);

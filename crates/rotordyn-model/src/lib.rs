@@ -1,1 +1,114 @@
-//! rotordyn-model
+//! Rotor-bearing model files for rotordyn: schema, validation, presets,
+//! numeric overrides and a stable model hash.
+//!
+//! A model is a TOML file in SI units (speeds in rpm) describing materials, a
+//! stepped/hollow shaft subdivided into beam elements, rigid disks, point
+//! masses, linear bearings (constant or tabulated against speed), pedestals
+//! with linear or looseness supports, unbalances, rub faults, gravity, the
+//! looseness linearisation choice of linear analyses, transient-solver
+//! settings and output probes. See `docs/model-file.md` for every key.
+//!
+//! # Usage
+//!
+//! ```
+//! use rotordyn_model::{presets, Model};
+//! let text = presets::toml("paper").unwrap();
+//! let model = Model::from_toml_str(text, "paper.toml").unwrap();
+//! assert_eq!(model.n_shaft_nodes(), 5);
+//! assert_eq!(model.pedestal_node(0), 6);
+//! // numeric overrides by dotted path (aliases: `speed`, `rub.k_r`, `looseness.kf2`)
+//! let m2 = rotordyn_model::apply_overrides(text, "paper.toml", &[("speed", 6000.0)]).unwrap();
+//! assert_eq!(m2.operating.speed_rpm, 6000.0);
+//! ```
+//!
+//! # Errors
+//!
+//! Every error is one line: `file:line:col: path = value: rule (unit)`, e.g.
+//! `paper.toml:14:5: bearings[1].k = -5: must be finite and >= 0 (N/m)`.
+
+pub mod derived;
+pub mod error;
+pub mod overrides;
+pub mod presets;
+pub mod schema;
+pub mod spans;
+pub mod validate;
+
+pub use derived::{
+    annulus_disk, hertz_a_eq4, hertz_a_eq5, shear_coefficient, ElementGeometry, Mesh,
+};
+pub use error::{Location, ModelError};
+pub use overrides::{apply_overrides, numeric_paths};
+pub use schema::*;
+pub use validate::parse_probe;
+
+use spans::SpanIndex;
+use validate::Checker;
+
+impl Model {
+    /// Parses and validates a model from TOML text; `source_name` (a file
+    /// name) prefixes every error message.
+    pub fn from_toml_str(text: &str, source_name: &str) -> Result<Model, ModelError> {
+        let spans = SpanIndex::new(text);
+        let model: Model =
+            toml::from_str(text).map_err(|e| parse_error(&e, source_name, &spans))?;
+        validate::validate(&model, &Checker::new(source_name, &spans))?;
+        Ok(model)
+    }
+
+    /// Reads, parses and validates a model file.
+    pub fn from_file(path: impl AsRef<std::path::Path>) -> Result<Model, ModelError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Model::from_toml_str(&text, &path.display().to_string())
+    }
+
+    /// Validates a model built in code (errors carry no line numbers).
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let spans = SpanIndex::default();
+        validate::validate(self, &Checker::new("model", &spans))
+    }
+
+    /// The model as canonical TOML (all defaults written out); parsing it
+    /// back gives an equal model.
+    pub fn to_toml_string(&self) -> Result<String, ModelError> {
+        toml::to_string_pretty(self).map_err(|e| ModelError::Serialize(e.to_string()))
+    }
+
+    /// Stable hash of the canonical TOML: SHA-256 hex (64 characters).
+    pub fn model_hash(&self) -> Result<String, ModelError> {
+        use sha2::{Digest, Sha256};
+        let text = self.to_toml_string()?;
+        let digest = Sha256::digest(text.as_bytes());
+        Ok(digest.iter().map(|b| format!("{b:02x}")).collect())
+    }
+}
+
+/// Converts a TOML/serde error into a one-line [`ModelError::Parse`].
+pub(crate) fn parse_error(e: &toml::de::Error, source_name: &str, spans: &SpanIndex) -> ModelError {
+    let (line_col, path) = match e.span() {
+        Some(s) => (
+            Some(spans.line_col(s.start)),
+            spans.path_at(s.start).unwrap_or_default(),
+        ),
+        None => (None, String::new()),
+    };
+    let message = e
+        .message()
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join("; ");
+    ModelError::Parse {
+        location: Location {
+            source_name: source_name.to_string(),
+            line_col,
+        },
+        path,
+        message,
+    }
+}

@@ -1,0 +1,148 @@
+//! Source positions of model-file fields.
+//!
+//! The TOML text is parsed once more into `toml::de::DeTable` (which keeps the
+//! byte span of every key and value); the tree is flattened into a list of
+//! field paths (`bearings[1].k`, `shaft.sections[0].length`) with their spans.
+//! Validation errors look a path up to get `line:column`; deserialisation
+//! errors, which carry only a span, are mapped back to the nearest path.
+
+use toml::de::{DeTable, DeValue};
+
+/// One field path with the byte span of its key and of its value.
+#[derive(Clone, Debug)]
+struct Entry {
+    path: String,
+    key_start: usize,
+    value: std::ops::Range<usize>,
+}
+
+/// Field paths of one source text with their byte spans.
+#[derive(Clone, Debug, Default)]
+pub struct SpanIndex {
+    entries: Vec<Entry>,
+    line_starts: Vec<usize>,
+    text_len: usize,
+}
+
+impl SpanIndex {
+    /// Builds the index; an unparsable text gives an index without paths
+    /// (line:column of offsets still works).
+    pub fn new(text: &str) -> Self {
+        let mut line_starts = vec![0];
+        for (i, b) in text.bytes().enumerate() {
+            if b == b'\n' {
+                line_starts.push(i + 1);
+            }
+        }
+        let mut idx = SpanIndex {
+            entries: Vec::new(),
+            line_starts,
+            text_len: text.len(),
+        };
+        if let Ok(doc) = DeTable::parse(text) {
+            idx.walk_table(doc.get_ref(), "");
+        }
+        idx
+    }
+
+    fn walk_table(&mut self, table: &DeTable<'_>, prefix: &str) {
+        for (k, v) in table.iter() {
+            let path = if prefix.is_empty() {
+                k.get_ref().to_string()
+            } else {
+                format!("{prefix}.{}", k.get_ref())
+            };
+            self.entries.push(Entry {
+                path: path.clone(),
+                key_start: k.span().start,
+                value: v.span(),
+            });
+            self.walk_value(v.get_ref(), &path);
+        }
+    }
+
+    fn walk_value(&mut self, v: &DeValue<'_>, path: &str) {
+        match v {
+            DeValue::Table(t) => self.walk_table(t, path),
+            DeValue::Array(a) => {
+                for (i, item) in a.iter().enumerate() {
+                    let p = format!("{path}[{i}]");
+                    let span = item.span();
+                    self.entries.push(Entry {
+                        path: p.clone(),
+                        key_start: span.start,
+                        value: span,
+                    });
+                    self.walk_value(item.get_ref(), &p);
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// 1-based (line, column) of a byte offset.
+    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        let offset = offset.min(self.text_len);
+        let line = match self.line_starts.binary_search(&offset) {
+            Ok(i) => i,
+            Err(i) => i.saturating_sub(1),
+        };
+        let start = self.line_starts.get(line).copied().unwrap_or(0);
+        (line + 1, offset - start + 1)
+    }
+
+    /// Position (line, column) of the value at a field path, or of the
+    /// closest enclosing table that exists in the text.
+    pub fn locate(&self, path: &str) -> Option<(usize, usize)> {
+        let mut p = path.to_string();
+        loop {
+            if let Some(e) = self.entries.iter().find(|e| e.path == p) {
+                return Some(self.line_col(e.value.start));
+            }
+            // strip the last segment: `.name` or `[i]`
+            let cut = match (p.rfind('.'), p.rfind('[')) {
+                (Some(a), Some(b)) => a.max(b),
+                (Some(a), None) => a,
+                (None, Some(b)) => b,
+                (None, None) => return None,
+            };
+            p.truncate(cut);
+        }
+    }
+
+    /// The field path whose key or value is nearest before `offset`: the
+    /// entry with the latest start ≤ offset (ties → the deepest path).
+    pub fn path_at(&self, offset: usize) -> Option<String> {
+        self.entries
+            .iter()
+            .filter(|e| e.key_start <= offset)
+            .max_by_key(|e| (e.key_start, e.path.len()))
+            .map(|e| e.path.clone())
+    }
+
+    /// Every field path in the text (for suggestions).
+    pub fn paths(&self) -> impl Iterator<Item = &str> {
+        self.entries.iter().map(|e| e.path.as_str())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paths_and_positions() {
+        let text = "a = 1\n[[b]]\nk = 2\n[[b]]\nk = -5\n[c.d]\ne = [1, 2]\n";
+        let idx = SpanIndex::new(text);
+        assert_eq!(idx.locate("a"), Some((1, 5)));
+        assert_eq!(idx.locate("b[1].k"), Some((5, 5)));
+        assert_eq!(idx.locate("c.d.e[1]"), Some((7, 9)));
+        // missing leaf falls back to its table
+        assert!(idx.locate("b[1]").is_some());
+        assert_eq!(idx.locate("b[1].zz"), idx.locate("b[1]"));
+        assert_eq!(
+            idx.path_at(text.find("-5").unwrap()).as_deref(),
+            Some("b[1].k")
+        );
+    }
+}
