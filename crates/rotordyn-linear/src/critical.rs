@@ -1,0 +1,225 @@
+//! Critical speeds: spin speeds Ω at which a natural frequency equals an
+//! excitation harmonic, ω_d(Ω) = k·Ω (k = 1 for unbalance, 2 for twice-per-rev).
+//!
+//! The modes are followed by shape over a coarse speed grid (see `campbell`); on
+//! each track g(Ω) = ω_d(Ω) − kΩ is bracketed by a sign change between grid
+//! points, then the root is refined with Brent's method to a relative tolerance of
+//! 1e-10 in Ω. Inside a bracket ω_d(Ω) is evaluated on the mode whose shape best
+//! matches (MAC) the track's shape at the bracket's lower end. Every crossing is
+//! reported with the whirl of the mode at the critical speed (forward critical
+//! speeds are the ones a synchronous unbalance excites in an isotropic rotor).
+
+use crate::campbell::{score, track};
+use crate::error::LinearError;
+use crate::modal::{ModalSolver, ModeCore};
+use crate::operators;
+use crate::root::brent;
+use crate::whirl::Whirl;
+use rotordyn_fe::{Linearization, RotorSystem};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Options of [`critical_speeds_with`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CriticalOptions {
+    /// Speed range searched (rad/s), start < end.
+    pub range_rad_s: (f64, f64),
+    /// Excitation harmonic k (1 = synchronous, 2 = 2X); > 0.
+    pub harmonic: f64,
+    /// Number of grid speeds used to bracket the crossings (≥ 2).
+    pub n_grid: usize,
+    /// Number of modes followed (the lowest at the range start).
+    pub n_modes: usize,
+    /// Relative tolerance of the root in Ω.
+    pub rel_tol: f64,
+}
+
+impl CriticalOptions {
+    /// Defaults for a range: 1X, 81 grid speeds, 8 modes, rel. tolerance 1e-10.
+    pub fn new(range_rad_s: (f64, f64)) -> Self {
+        CriticalOptions {
+            range_rad_s,
+            harmonic: 1.0,
+            n_grid: 81,
+            n_modes: 8,
+            rel_tol: 1e-10,
+        }
+    }
+}
+
+/// One critical speed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CriticalSpeed {
+    /// Critical spin speed (rad/s).
+    pub speed_rad_s: f64,
+    /// Critical spin speed (rpm).
+    pub speed_rpm: f64,
+    /// Natural frequency at the crossing, = k·Ω/2π (Hz).
+    pub frequency_hz: f64,
+    /// Whirl of the mode at the crossing.
+    pub whirl: Whirl,
+    /// Forward share of the mode at the crossing.
+    pub forward_share: f64,
+    /// Damping ratio of the mode at the crossing.
+    pub damping_ratio: f64,
+    /// Campbell track the crossing lies on (rank at the range start).
+    pub track: usize,
+    /// Residual |ω_d − kΩ| / (kΩ) at the returned speed.
+    pub residual_rel: f64,
+}
+
+/// Result of [`critical_speeds`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CriticalSpeedsResult {
+    /// Linearisation of nonlinear supports.
+    pub linearization: Linearization,
+    /// Excitation harmonic k.
+    pub harmonic: f64,
+    /// Range searched (rad/s).
+    pub range_rad_s: (f64, f64),
+    /// Critical speeds of the system as given (with damping), sorted by speed.
+    pub damped: Vec<CriticalSpeed>,
+    /// Critical speeds of the undamped system (C = 0, see [`undamped`](crate::undamped)).
+    pub undamped: Vec<CriticalSpeed>,
+}
+
+/// Critical speeds ω_d(Ω) = k·Ω in `range_rad_s` for the damped and the undamped
+/// system, with default options ([`CriticalOptions::new`]) and `harmonic` = k.
+pub fn critical_speeds(
+    sys: &RotorSystem,
+    range_rad_s: (f64, f64),
+    lin: Linearization,
+    harmonic: u32,
+) -> Result<CriticalSpeedsResult, LinearError> {
+    let mut opt = CriticalOptions::new(range_rad_s);
+    opt.harmonic = f64::from(harmonic);
+    critical_speeds_with(sys, lin, &opt)
+}
+
+/// Critical speeds with explicit options.
+pub fn critical_speeds_with(
+    sys: &RotorSystem,
+    lin: Linearization,
+    opt: &CriticalOptions,
+) -> Result<CriticalSpeedsResult, LinearError> {
+    let (a, b) = opt.range_rad_s;
+    operators::check_speed("range start", a)?;
+    operators::check_speed("range end", b)?;
+    if a >= b {
+        return Err(LinearError::param(
+            "range",
+            format!("({a}, {b})"),
+            "start < end (rad/s)",
+        ));
+    }
+    if !(opt.harmonic.is_finite() && opt.harmonic > 0.0) {
+        return Err(LinearError::param("harmonic", opt.harmonic, "> 0"));
+    }
+    if opt.n_grid < 2 {
+        return Err(LinearError::param("n_grid", opt.n_grid, ">= 2"));
+    }
+    if opt.n_modes == 0 {
+        return Err(LinearError::param("n_modes", 0, ">= 1"));
+    }
+    if !(opt.rel_tol.is_finite() && opt.rel_tol > 0.0) {
+        return Err(LinearError::param("rel_tol", opt.rel_tol, "> 0"));
+    }
+    let damped = crossings(sys, lin, opt)?;
+    let und = operators::undamped(sys);
+    let undamped = crossings(&und, lin, opt)?;
+    Ok(CriticalSpeedsResult {
+        linearization: lin,
+        harmonic: opt.harmonic,
+        range_rad_s: opt.range_rad_s,
+        damped,
+        undamped,
+    })
+}
+
+/// The mode at Ω best matching a reference shape.
+fn matched(
+    solver: &mut ModalSolver<'_>,
+    omega: f64,
+    reference: &ModeCore,
+    n_cand: usize,
+) -> Result<Option<ModeCore>, LinearError> {
+    let trans = solver.translational().to_vec();
+    let (mut cores, _, _) = solver.cores(omega)?;
+    cores.truncate(n_cand);
+    let mut best: Option<(f64, ModeCore)> = None;
+    for c in cores {
+        let (s, _) = score(reference, &c, &trans);
+        if best.as_ref().is_none_or(|(bs, _)| s > *bs) {
+            best = Some((s, c));
+        }
+    }
+    Ok(best.map(|(_, c)| c))
+}
+
+fn crossings(
+    sys: &RotorSystem,
+    lin: Linearization,
+    opt: &CriticalOptions,
+) -> Result<Vec<CriticalSpeed>, LinearError> {
+    let (a, b) = opt.range_rad_s;
+    let n = opt.n_grid;
+    let grid: Vec<f64> = (0..n)
+        .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
+        .collect();
+    let mut solver = ModalSolver::new(sys, lin)?;
+    let tracked = track(&mut solver, &grid, opt.n_modes)?;
+    let k = opt.harmonic;
+    let n_cand = 2 * opt.n_modes + 4;
+    let mut out = Vec::new();
+    for (t, hist) in tracked.modes.iter().enumerate() {
+        for i in 0..hist.len().saturating_sub(1) {
+            let (w0, w1) = (grid[i], grid[i + 1]);
+            let g0 = hist[i].lambda.im - k * w0;
+            let g1 = hist[i + 1].lambda.im - k * w1;
+            if !(g0 > 0.0 && g1 <= 0.0 || g0 < 0.0 && g1 >= 0.0) {
+                continue;
+            }
+            let reference = hist[i].clone();
+            let mut last: Option<ModeCore> = None;
+            let (root, _) = brent(
+                |w| -> Result<f64, LinearError> {
+                    let m = matched(&mut solver, w, &reference, n_cand)?;
+                    let g = m.as_ref().map_or(f64::NAN, |m| m.lambda.im - k * w);
+                    last = m;
+                    Ok(g)
+                },
+                w0,
+                w1,
+                g0,
+                g1,
+                opt.rel_tol,
+                0.0,
+                200,
+            )?;
+            let mode = match matched(&mut solver, root, &reference, n_cand)? {
+                Some(m) => m,
+                None => match last {
+                    Some(m) => m,
+                    None => continue,
+                },
+            };
+            let kw = k * root;
+            out.push(CriticalSpeed {
+                speed_rad_s: root,
+                speed_rpm: root * 30.0 / PI,
+                frequency_hz: mode.lambda.im / (2.0 * PI),
+                whirl: Whirl::from_share(mode.share),
+                forward_share: mode.share,
+                damping_ratio: mode.zeta(),
+                track: t,
+                residual_rel: if kw != 0.0 {
+                    ((mode.lambda.im - kw) / kw).abs()
+                } else {
+                    f64::NAN
+                },
+            });
+        }
+    }
+    out.sort_by(|x, y| x.speed_rad_s.total_cmp(&y.speed_rad_s));
+    Ok(out)
+}
