@@ -87,6 +87,12 @@ pub enum WaveletError {
         /// Largest allowed factor.
         max: usize,
     },
+    /// The resampled record would not fit in memory.
+    #[error("resampled output of {len} samples cannot be allocated")]
+    OutputTooLarge {
+        /// Requested output length.
+        len: usize,
+    },
     /// Decomposition level zero was requested.
     #[error("decomposition level must be >= 1, got 0")]
     LevelZero,

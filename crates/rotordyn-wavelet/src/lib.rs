@@ -47,12 +47,24 @@
 //!   record is fine. No function returns NaN for finite input or panics on user
 //!   input.
 //!
+//! ## Accuracy (measured by the test suite against `shared/reference/wavelet/`)
+//!
+//! * db1..db45 table: bit-identical to the reference `f64` values (2070 taps).
+//!   [`daubechies_computed`] differs from it by ≤ 2.3e-15 per tap, orthonormality
+//!   error ≤ 1e-14, for db46..db96 orthonormality ≤ 1.2e-14.
+//! * Wavelet packet coefficients vs PyWavelets 1.8: ≤ 3.3e-15·max|x|; band
+//!   ratios over 80 cases (4 wavelets × 2 modes × 10 signals, both orders): ≤ 4.5e-16.
+//! * [`resample_poly`] vs scipy 1.17 `resample_poly(x, 128, 625)`: ≤ 8.5e-15
+//!   (filter taps ≤ 9.5e-16).
+//!
 //! ## Performance
 //!
 //! The tree reuses three buffers ([`PacketWorkspace`]); after the first call no
 //! allocation happens per node or coefficient. Cost per level ≈ n·L
 //! multiply-adds (db44: 88 per input sample and level). See
 //! `benches/band_energies.rs`.
+
+#![warn(missing_docs)]
 
 mod bands;
 mod daubechies;

@@ -80,7 +80,7 @@ impl<'a> PacketLeaves<'a> {
     /// p ≥ 2^level.
     pub fn node(&self, p: usize) -> Option<&'a [f64]> {
         let start = p.checked_mul(self.node_len)?;
-        self.data.get(start..start + self.node_len)
+        self.data.get(start..start.checked_add(self.node_len)?)
     }
 
     /// All nodes in natural (Paley) order.

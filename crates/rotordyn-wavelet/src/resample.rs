@@ -109,11 +109,12 @@ fn design(up: usize, down: usize) -> Vec<f64> {
 
 /// Output length ⌈n·up/down⌉ of [`resample_poly`] (gcd-reduced factors give the
 /// same value).
+/// Saturates at `usize::MAX` (and returns 0 for `down` = 0).
 pub fn resample_len(n: usize, up: usize, down: usize) -> usize {
     if down == 0 {
         return 0;
     }
-    (n as u128 * up as u128).div_ceil(down as u128) as usize
+    usize::try_from((n as u128 * up as u128).div_ceil(down as u128)).unwrap_or(usize::MAX)
 }
 
 /// Resamples `x` by up/down: scipy `resample_poly(x, up, down)` with default
@@ -124,7 +125,8 @@ pub fn resample_len(n: usize, up: usize, down: usize) -> usize {
 ///
 /// # Errors
 /// [`WaveletError::EmptySignal`], [`WaveletError::NonFiniteSample`],
-/// [`WaveletError::InvalidFactors`], [`WaveletError::FactorTooLarge`].
+/// [`WaveletError::InvalidFactors`], [`WaveletError::FactorTooLarge`],
+/// [`WaveletError::OutputTooLarge`].
 pub fn resample_poly(x: &[f64], up: usize, down: usize) -> Result<Vec<f64>> {
     check_signal(x, "x")?;
     let (up, down) = reduce(up, down)?;
@@ -137,26 +139,26 @@ pub fn resample_poly(x: &[f64], up: usize, down: usize) -> Result<Vec<f64>> {
     let n_out = resample_len(n_in, up, down);
     let n_pre_pad = down - half_len % down;
     let n_pre_remove = (half_len + n_pre_pad) / down;
+    let mut y = Vec::new();
+    y.try_reserve_exact(n_out)
+        .map_err(|_| WaveletError::OutputTooLarge { len: n_out })?;
     let lh = h.len() as i128;
     let (up_i, down_i) = (up as i128, down as i128);
-    let y = (n_pre_remove..n_pre_remove + n_out)
-        .map(|k| {
-            // y[k] = Σ_i x[i] h[u − i·up], u = k·down − n_pre, 0 ≤ u − i·up < len(h).
-            let u = k as i128 * down_i - n_pre_pad as i128;
-            let i_hi = u.div_euclid(up_i).min(n_in as i128 - 1);
-            let i_lo =
-                (u - lh + 1).div_euclid(up_i) + i128::from((u - lh + 1).rem_euclid(up_i) != 0);
-            let i_lo = i_lo.max(0);
-            let mut acc = 0.0;
-            let mut i = i_hi;
-            while i >= i_lo {
-                let tap = (u - i * up_i) as usize;
-                acc += x[i as usize] * h[tap];
-                i -= 1;
-            }
-            acc
-        })
-        .collect();
+    y.extend((n_pre_remove..n_pre_remove + n_out).map(|k| {
+        // y[k] = Σ_i x[i] h[u − i·up], u = k·down − n_pre, 0 ≤ u − i·up < len(h).
+        let u = k as i128 * down_i - n_pre_pad as i128;
+        let i_hi = u.div_euclid(up_i).min(n_in as i128 - 1);
+        let i_lo = (u - lh + 1).div_euclid(up_i) + i128::from((u - lh + 1).rem_euclid(up_i) != 0);
+        let i_lo = i_lo.max(0);
+        let mut acc = 0.0;
+        let mut i = i_hi;
+        while i >= i_lo {
+            let tap = (u - i * up_i) as usize;
+            acc += x[i as usize] * h[tap];
+            i -= 1;
+        }
+        acc
+    }));
     Ok(y)
 }
 

@@ -61,6 +61,7 @@ fn computed_matches_table() {
 /// filters (README §1.3 test list).
 #[test]
 fn orthonormality_sum_and_moments() {
+    let mut worst = [0.0f64; 3];
     for n in 1..=45 {
         for (what, h) in [
             ("table", daubechies_table(n).unwrap().to_vec()),
@@ -72,14 +73,21 @@ fn orthonormality_sum_and_moments() {
             assert!(o <= 1e-13, "{what} db{n}: orthonormality {o:e}");
             assert!(v <= 1e-13, "{what} db{n}: moments {v:e}");
             assert!(s.abs() <= 1e-14, "{what} db{n}: sum {s:e}");
+            if what == "computed" {
+                worst = [worst[0].max(o), worst[1].max(v), worst[2].max(s.abs())];
+            }
         }
     }
+    eprintln!(
+        "computed db1..db45 worst: orthonormality {:e}, moments {:e}, sum {:e}",
+        worst[0], worst[1], worst[2]
+    );
 }
 
 /// The f64 fallback beyond the table (db46..db96) has no outside reference; it is
 /// checked by the properties that define dbN uniquely (orthonormality, N
 /// vanishing moments, length 2N, minimum phase ⇒ largest tap near the front).
-/// Tolerance 1e-12: the construction's error grows slowly with N.
+/// Tolerance 1e-13, as for db1..db45 (measured ~1.2e-14 up to db96).
 #[test]
 fn fallback_beyond_table() {
     for n in [46, 50, 64, 80, MAX_COMPUTED_ORDER] {
@@ -88,7 +96,8 @@ fn fallback_beyond_table() {
         assert_eq!(h.len(), 2 * n);
         let o = orthonormality_error(h);
         let v = vanishing_moment_error(h, n);
-        assert!(o <= 1e-12 && v <= 1e-12, "db{n}: orth {o:e} vm {v:e}");
+        assert!(o <= 1e-13 && v <= 1e-13, "db{n}: orth {o:e} vm {v:e}");
+        eprintln!("fallback db{n}: orthonormality {o:e}, moments {v:e}");
         let peak = h
             .iter()
             .enumerate()
