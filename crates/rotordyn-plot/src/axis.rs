@@ -33,6 +33,7 @@ pub(crate) struct Axis {
     hi: f64,
     scale: AxisScale,
     max_ticks: usize,
+    step: Option<f64>,
 }
 
 /// Default upper bound on the number of labelled ticks.
@@ -73,6 +74,7 @@ impl Axis {
             hi,
             scale,
             max_ticks: DEFAULT_TICKS,
+            step: None,
         }
     }
 
@@ -111,10 +113,31 @@ impl Axis {
     }
 
     /// Same axis with at most `n` labelled ticks (at least 2).
-    #[allow(dead_code)]
     pub(crate) fn with_ticks(mut self, n: usize) -> Self {
         self.max_ticks = n.max(2);
         self
+    }
+
+    /// Same (linear) axis with ticks on multiples of `step`, doubled until they fit
+    /// (e.g. 90° for phase, 1 for band numbers). Ignored on log axes.
+    pub(crate) fn with_step(mut self, step: f64) -> Self {
+        if step.is_finite() && step > 0.0 {
+            self.step = Some(step);
+        }
+        self
+    }
+
+    /// Step of the linear major ticks.
+    fn linear_step(&self, max_n: usize) -> f64 {
+        match self.step {
+            Some(mut s) => {
+                while ticks_with_step(self.lo, self.hi, s).len() > max_n.max(2) {
+                    s *= 2.0;
+                }
+                s
+            }
+            None => linear_ticks(self.lo, self.hi, max_n).1,
+        }
     }
 
     pub(crate) fn lo(&self) -> f64 {
@@ -125,7 +148,6 @@ impl Axis {
         self.hi
     }
 
-    #[allow(dead_code)]
     pub(crate) fn scale(&self) -> AxisScale {
         self.scale
     }
@@ -165,7 +187,7 @@ impl Axis {
     pub(crate) fn major_ticks(&self, max_n: usize) -> Vec<f64> {
         let max_n = max_n.max(2);
         match self.scale {
-            AxisScale::Linear => linear_ticks(self.lo, self.hi, max_n).0,
+            AxisScale::Linear => ticks_with_step(self.lo, self.hi, self.linear_step(max_n)),
             AxisScale::Log => self.log_ticks(max_n).0,
         }
     }
@@ -175,7 +197,10 @@ impl Axis {
         let max_major = max_major.max(2);
         let v = match self.scale {
             AxisScale::Linear => {
-                let (_, step) = linear_ticks(self.lo, self.hi, max_major);
+                let step = self.linear_step(max_major);
+                if self.step.is_some() {
+                    return Vec::new();
+                }
                 let m = mantissa(step);
                 let minor = if (m - 2.0).abs() < 1e-9 {
                     step / 4.0
@@ -259,7 +284,7 @@ impl Axis {
     pub(crate) fn label(&self, v: f64) -> String {
         match self.scale {
             AxisScale::Linear => {
-                let (_, step) = linear_ticks(self.lo, self.hi, self.max_ticks);
+                let step = self.linear_step(self.max_ticks);
                 format_with_step(v, step, self.lo.abs().max(self.hi.abs()))
             }
             AxisScale::Log => {
@@ -489,6 +514,18 @@ mod tests {
         assert!((b.fraction(0.0) - 0.25).abs() < 1e-12);
         assert_eq!(a.fraction(-1.0), -4.0);
         assert_eq!(b.fraction(f64::NAN), -4.0);
+    }
+
+    // Phase axis −200°..10° with a 90° step: ticks −180, −90, 0.
+    #[test]
+    fn fixed_step_ticks() {
+        let a = Axis::new(-200.0, 10.0, AxisScale::Linear).with_step(90.0);
+        assert_eq!(a.major_ticks(7), vec![-180.0, -90.0, 0.0]);
+        let b = Axis::new(0.5, 16.5, AxisScale::Linear)
+            .with_step(1.0)
+            .with_ticks(20);
+        assert_eq!(b.major_ticks(20).len(), 16);
+        assert_eq!(b.label(3.0), "3");
     }
 
     #[test]

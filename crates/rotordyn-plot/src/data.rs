@@ -5,8 +5,6 @@
 
 use std::path::Path;
 
-use serde::{Deserialize, Serialize};
-
 use crate::axis::Axis;
 use crate::error::PlotError;
 
@@ -44,28 +42,6 @@ impl Ctx<'_> {
                 field,
                 format!("length {b} differs from the matching axis length {a}"),
             ))
-        }
-    }
-}
-
-/// One named curve `y(x)`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Series {
-    /// Legend text (empty: no legend entry).
-    pub label: String,
-    /// Abscissae.
-    pub x: Vec<f64>,
-    /// Ordinates, same length as `x`. Non-finite entries are gaps.
-    pub y: Vec<f64>,
-}
-
-impl Series {
-    /// Series from a label and two equally long vectors.
-    pub fn new(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
-        Series {
-            label: label.into(),
-            x,
-            y,
         }
     }
 }

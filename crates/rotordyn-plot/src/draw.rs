@@ -212,7 +212,6 @@ pub(crate) struct LegendEntry {
 }
 
 #[derive(Clone, Copy, Debug)]
-#[allow(dead_code)]
 pub(crate) enum LegendKind {
     Line(Dash),
     Dot,
@@ -221,7 +220,6 @@ pub(crate) enum LegendKind {
 
 /// Where a legend goes inside the plotting rectangle.
 #[derive(Clone, Copy, Debug)]
-#[allow(dead_code)]
 pub(crate) enum Corner {
     UpperRight,
     UpperLeft,
@@ -310,6 +308,36 @@ pub(crate) fn legend<DB: DrawingBackend>(
         area.draw(&Text::new(
             e.label.clone(),
             (kx + key + pad, cy),
+            anchored(SMALL, HPos::Left, VPos::Center),
+        ))
+        .map_err(de)?;
+    }
+    Ok(())
+}
+
+/// A legend drawn as a column of colour swatches and labels in its own area (outside the
+/// plot), starting `top` px below the area's top edge.
+pub(crate) fn legend_column<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(String, RGBColor)],
+    top: i32,
+) -> Result<(), DrawError> {
+    let row = (SMALL * 1.5) as i32;
+    for (i, (label, color)) in entries.iter().enumerate() {
+        let y = top + row * i as i32;
+        area.draw(&Rectangle::new(
+            [(4, y), (4 + 26, y + row - 8)],
+            color.filled(),
+        ))
+        .map_err(de)?;
+        area.draw(&Rectangle::new(
+            [(4, y), (4 + 26, y + row - 8)],
+            INK.mix(0.6).stroke_width(1),
+        ))
+        .map_err(de)?;
+        area.draw(&Text::new(
+            label.clone(),
+            (40, y + (row - 8) / 2),
             anchored(SMALL, HPos::Left, VPos::Center),
         ))
         .map_err(de)?;

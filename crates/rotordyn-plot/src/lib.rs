@@ -34,11 +34,21 @@ mod save;
 mod style;
 
 pub use axis::AxisScale;
-pub use data::Series;
 pub use error::{PlotError, Result};
+pub use figures::band_bars::{band_bars, BandBarsData, BandGroup};
+pub use figures::bifurcation::{bifurcation, BifurcationData, Category};
+pub use figures::bode::{bode, BodeCurve, BodeData};
 pub use figures::campbell::{campbell, CampbellData, CampbellMode, CriticalSpeed, Whirl};
 pub use figures::four_panel::{
     four_panel, FourPanelData, Orbit, Poincare, PoincareOrdinate, Spectrum, SpectrumStyle,
     TimeWaveform,
 };
+pub use figures::motion::MotionClass;
+pub use figures::motion_map::{motion_map, MotionMapData};
+pub use figures::rotor_drawing::{
+    rotor_drawing, BearingMark, DiskMark, NodeMark, PedestalMark, RotorDrawingData, RubMark,
+    ShaftSection,
+};
+pub use figures::waterfall::{waterfall, waterfall_map, SpeedSpectrum, WaterfallData};
+pub use figures::xy_lines::{xy_lines, LegendPosition, LineKind, Series, XyLinesData};
 pub use save::{output_paths, Format};

@@ -1,0 +1,505 @@
+//! Schematic side view of the rotor: stepped shaft sections, disks, bearings to ground
+//! (housing triangle + spring), an optional pedestal mass block with its own support spring
+//! (marked "loose" when the support has a looseness fault), casing clearance lines at rub
+//! disks, and node numbers on the centre-line.
+//!
+//! The axial coordinate `z` is drawn to scale (x axis in m). Radial sizes are exaggerated by a
+//! stated factor so that thin shafts stay visible: the largest disk radius fills 26 % of the
+//! plot height, shafts are at least 3 px thick. Clearances are drawn at least 8 px wide and
+//! labelled with their true value.
+
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, VPos};
+use serde::{Deserialize, Serialize};
+
+use crate::axis::{Axis, AxisScale};
+use crate::data::Ctx;
+use crate::draw::{dash_pieces, stroke_pixels, Geo};
+use crate::error::Result;
+use crate::ink::Target;
+use crate::palette::{series, GUIDE, INK, LIGHT};
+use crate::save::{de, render, DrawError, Figure, Format};
+use crate::style::{anchored, chart, text, titled, Frame, LABEL, SMALL, TICK};
+
+/// A shaft section of constant cross-section.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ShaftSection {
+    /// Axial start (m).
+    pub z_start_m: f64,
+    /// Axial end (m), > `z_start_m`.
+    pub z_end_m: f64,
+    /// Outer diameter (m), > 0.
+    pub outer_diameter_m: f64,
+    /// Inner (bore) diameter (m), 0 for a solid shaft.
+    pub inner_diameter_m: f64,
+}
+
+/// A rigid disk.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct DiskMark {
+    /// Axial position of the disk's mid-plane (m).
+    pub z_m: f64,
+    /// Outer diameter (m).
+    pub outer_diameter_m: f64,
+    /// Axial width (m).
+    pub width_m: f64,
+    /// Label, e.g. `disk 1`.
+    pub label: String,
+}
+
+/// A pedestal mass between a bearing and the ground.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct PedestalMark {
+    /// Whether the pedestal support has a looseness fault (drawn with a gap and a "loose" tag).
+    pub loose: bool,
+    /// Label of the pedestal block, e.g. `m6`.
+    pub label: String,
+}
+
+/// A bearing (spring to ground, optionally through a pedestal).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BearingMark {
+    /// Axial position (m).
+    pub z_m: f64,
+    /// Label, e.g. `k_b2`.
+    pub label: String,
+    /// Pedestal mass under this bearing, if any.
+    pub pedestal: Option<PedestalMark>,
+}
+
+/// A casing (stator) clearance around a disk or shaft station where rub can occur.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RubMark {
+    /// Axial position (m); drawn around the disk at this position if there is one.
+    pub z_m: f64,
+    /// Radial clearance (m), ≥ 0.
+    pub clearance_m: f64,
+    /// Label, e.g. `casing`.
+    pub label: String,
+}
+
+/// A finite-element node.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct NodeMark {
+    /// Node number as used in the model.
+    pub number: usize,
+    /// Axial position (m).
+    pub z_m: f64,
+}
+
+/// Input of [`rotor_drawing`].
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RotorDrawingData {
+    /// Figure title.
+    pub title: String,
+    /// Shaft sections (at least one).
+    pub shaft: Vec<ShaftSection>,
+    /// Disks.
+    pub disks: Vec<DiskMark>,
+    /// Bearings.
+    pub bearings: Vec<BearingMark>,
+    /// Rub locations.
+    pub rubs: Vec<RubMark>,
+    /// Nodes.
+    pub nodes: Vec<NodeMark>,
+}
+
+struct Prepared<'a> {
+    d: &'a RotorDrawingData,
+    x: Axis,
+    r_max: f64,
+}
+
+fn finite(ctx: &Ctx<'_>, field: String, v: f64, positive: bool) -> Result<()> {
+    if !v.is_finite() || (positive && v <= 0.0) {
+        let want = if positive {
+            "a positive finite length"
+        } else {
+            "a finite value"
+        };
+        return Err(ctx.invalid(field, format!("{v} is not {want}")));
+    }
+    Ok(())
+}
+
+/// Writes the rotor schematic (1400×700 px).
+///
+/// Errors: no shaft section → `EmptyData`; non-finite positions, non-positive diameters or
+/// widths, `z_end ≤ z_start`, negative bore or clearance → `InvalidData`.
+pub fn rotor_drawing(data: &RotorDrawingData, path_stem: &Path, format: Format) -> Result<()> {
+    let ctx = Ctx {
+        figure: "rotor_drawing",
+        path: path_stem,
+    };
+    if data.shaft.is_empty() {
+        return Err(ctx.empty("shaft"));
+    }
+    let mut r_max = 0.0f64;
+    let (mut z0, mut z1) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (i, s) in data.shaft.iter().enumerate() {
+        finite(&ctx, format!("shaft[{i}].z_start_m"), s.z_start_m, false)?;
+        finite(&ctx, format!("shaft[{i}].z_end_m"), s.z_end_m, false)?;
+        finite(
+            &ctx,
+            format!("shaft[{i}].outer_diameter_m"),
+            s.outer_diameter_m,
+            true,
+        )?;
+        if !(s.inner_diameter_m.is_finite()
+            && s.inner_diameter_m >= 0.0
+            && s.inner_diameter_m < s.outer_diameter_m)
+        {
+            return Err(ctx.invalid(
+                format!("shaft[{i}].inner_diameter_m"),
+                format!("{} must be in [0, outer diameter)", s.inner_diameter_m),
+            ));
+        }
+        if s.z_end_m <= s.z_start_m {
+            return Err(ctx.invalid(
+                format!("shaft[{i}].z_end_m"),
+                format!("{} ≤ z_start_m = {}", s.z_end_m, s.z_start_m),
+            ));
+        }
+        r_max = r_max.max(s.outer_diameter_m / 2.0);
+        z0 = z0.min(s.z_start_m);
+        z1 = z1.max(s.z_end_m);
+    }
+    for (i, d) in data.disks.iter().enumerate() {
+        finite(&ctx, format!("disks[{i}].z_m"), d.z_m, false)?;
+        finite(
+            &ctx,
+            format!("disks[{i}].outer_diameter_m"),
+            d.outer_diameter_m,
+            true,
+        )?;
+        finite(&ctx, format!("disks[{i}].width_m"), d.width_m, true)?;
+        r_max = r_max.max(d.outer_diameter_m / 2.0);
+        z0 = z0.min(d.z_m - d.width_m / 2.0);
+        z1 = z1.max(d.z_m + d.width_m / 2.0);
+    }
+    for (i, b) in data.bearings.iter().enumerate() {
+        finite(&ctx, format!("bearings[{i}].z_m"), b.z_m, false)?;
+        z0 = z0.min(b.z_m);
+        z1 = z1.max(b.z_m);
+    }
+    for (i, r) in data.rubs.iter().enumerate() {
+        finite(&ctx, format!("rubs[{i}].z_m"), r.z_m, false)?;
+        if !(r.clearance_m.is_finite() && r.clearance_m >= 0.0) {
+            return Err(ctx.invalid(
+                format!("rubs[{i}].clearance_m"),
+                format!("{} is not a clearance ≥ 0", r.clearance_m),
+            ));
+        }
+    }
+    for (i, n) in data.nodes.iter().enumerate() {
+        finite(&ctx, format!("nodes[{i}].z_m"), n.z_m, false)?;
+    }
+    let x = Axis::padded(z0, z1, AxisScale::Linear, 0.06);
+    render(&Prepared { d: data, x, r_max }, path_stem, format)
+}
+
+/// Zig-zag spring from `a` (top) to `b` (bottom), vertical, `w` px wide, with straight leads.
+fn spring(a: (f64, f64), b: (f64, f64), w: f64) -> Vec<(f64, f64)> {
+    let len = b.1 - a.1;
+    let lead = len * 0.18;
+    let n = 6;
+    let mut v = vec![a, (a.0, a.1 + lead)];
+    let zig = (len - 2.0 * lead) / n as f64;
+    for k in 0..n {
+        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+        v.push((a.0 + s * w / 2.0, a.1 + lead + zig * (k as f64 + 0.5)));
+    }
+    v.push((a.0, b.1 - lead));
+    v.push(b);
+    v
+}
+
+fn fmt_len(m: f64) -> String {
+    if m < 1e-3 {
+        format!("{:.0} µm", m * 1e6)
+    } else {
+        format!("{:.2} mm", m * 1e3)
+    }
+}
+
+impl Figure for Prepared<'_> {
+    fn size(&self) -> (u32, u32) {
+        (1400, 700)
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        target: Target,
+    ) -> std::result::Result<(), DrawError> {
+        let d = self.d;
+        let body = titled(root, &d.title)?;
+        let frame = Frame {
+            left: 30,
+            right: 30,
+            ..Frame::default()
+        };
+        let mut ch = chart(&body, frame, self.x, Axis::new(0.0, 1.0, AxisScale::Linear))?;
+        ch.configure_mesh()
+            .disable_mesh()
+            .disable_y_axis()
+            .x_desc("axial position z (m)")
+            .label_style(text(TICK))
+            .axis_desc_style(text(LABEL))
+            .axis_style(INK)
+            .x_labels(12)
+            .draw()
+            .map_err(de)?;
+        let geo = Geo::of(&ch);
+        let area = ch.plotting_area().strip_coord_spec();
+        let base = area.get_base_pixel();
+        let rect = geo.rect;
+        let h = rect.y1 - rect.y0;
+        let yc = rect.y0 + 0.36 * h;
+        let y_ground = rect.y0 + 0.93 * h;
+        let k = 0.26 * h / self.r_max; // px per m, radial
+        let zpx = |z: f64| geo.px((z, 0.0)).0;
+        let axial_k = (zpx(self.x.hi()) - zpx(self.x.lo())) / (self.x.hi() - self.x.lo());
+        let rel = |p: (f64, f64)| (p.0.round() as i32 - base.0, p.1.round() as i32 - base.1);
+        let box_ = |a: (f64, f64), b: (f64, f64)| [rel(a), rel(b)];
+        let steel = RGBColor(176, 190, 205);
+        let disk_c = RGBColor(120, 140, 165);
+
+        // Centre-line (dash-dot approximated by long dashes).
+        let cl = dash_pieces(&[(rect.x0, yc), (rect.x1, yc)], 22.0, 6.0);
+        stroke_pixels(&area, target, &rect, &cl, GUIDE, 1.0)?;
+
+        // Shaft sections.
+        let shaft_r = |z: f64| -> f64 {
+            d.shaft
+                .iter()
+                .filter(|s| z >= s.z_start_m && z <= s.z_end_m)
+                .map(|s| (s.outer_diameter_m / 2.0 * k).max(1.5))
+                .fold(1.5, f64::max)
+        };
+        for s in &d.shaft {
+            let r = (s.outer_diameter_m / 2.0 * k).max(1.5);
+            let (xa, xb) = (zpx(s.z_start_m), zpx(s.z_end_m));
+            area.draw(&Rectangle::new(
+                box_((xa, yc - r), (xb, yc + r)),
+                steel.filled(),
+            ))
+            .map_err(de)?;
+            if s.inner_diameter_m > 0.0 {
+                let ri = s.inner_diameter_m / 2.0 * k;
+                area.draw(&Rectangle::new(
+                    box_((xa, yc - ri), (xb, yc + ri)),
+                    RGBColor(225, 230, 236).filled(),
+                ))
+                .map_err(de)?;
+            }
+            area.draw(&Rectangle::new(
+                box_((xa, yc - r), (xb, yc + r)),
+                INK.stroke_width(1),
+            ))
+            .map_err(de)?;
+        }
+
+        // Disks.
+        for disk in &d.disks {
+            let r = disk.outer_diameter_m / 2.0 * k;
+            let half = (disk.width_m / 2.0 * axial_k).max(4.0);
+            let x = zpx(disk.z_m);
+            area.draw(&Rectangle::new(
+                box_((x - half, yc - r), (x + half, yc + r)),
+                disk_c.filled(),
+            ))
+            .map_err(de)?;
+            area.draw(&Rectangle::new(
+                box_((x - half, yc - r), (x + half, yc + r)),
+                INK.stroke_width(1),
+            ))
+            .map_err(de)?;
+            if !disk.label.is_empty() {
+                // Below the disk, and below the casing line when the disk is a rub location.
+                let below = d
+                    .rubs
+                    .iter()
+                    .filter(|rb| (rb.z_m - disk.z_m).abs() <= disk.width_m / 2.0 + 1e-12)
+                    .map(|rb| (rb.clearance_m * k).max(8.0) + 12.0)
+                    .fold(0.0, f64::max);
+                area.draw(&Text::new(
+                    disk.label.clone(),
+                    rel((x, yc + r + below + 8.0)),
+                    anchored(SMALL, HPos::Center, VPos::Top),
+                ))
+                .map_err(de)?;
+            }
+        }
+
+        // Casing clearance at rub locations.
+        let mut label_top: Vec<(f64, f64)> = Vec::new(); // (z px, y px of the highest obstacle)
+        for rub in &d.rubs {
+            let x = zpx(rub.z_m);
+            let disk = d
+                .disks
+                .iter()
+                .find(|dk| (dk.z_m - rub.z_m).abs() <= dk.width_m / 2.0 + 1e-12);
+            let (r, half) = match disk {
+                Some(dk) => (
+                    dk.outer_diameter_m / 2.0 * k,
+                    (dk.width_m / 2.0 * axial_k).max(4.0),
+                ),
+                None => (shaft_r(rub.z_m), 10.0),
+            };
+            let gap = (rub.clearance_m * k).max(8.0);
+            for sgn in [-1.0, 1.0] {
+                let y = yc + sgn * (r + gap);
+                let hatch_dir = sgn; // hatching on the stator side (away from the rotor)
+                let xa = x - half - 16.0;
+                let xb = x + half + 16.0;
+                stroke_pixels(&area, target, &rect, &[vec![(xa, y), (xb, y)]], INK, 2.5)?;
+                let mut hatch = Vec::new();
+                let mut hx = xa;
+                while hx < xb {
+                    hatch.push(vec![(hx, y), (hx + 6.0, y + hatch_dir * 8.0)]);
+                    hx += 8.0;
+                }
+                stroke_pixels(&area, target, &rect, &hatch, INK, 1.0)?;
+            }
+            let lab = if rub.label.is_empty() {
+                "casing".to_string()
+            } else {
+                rub.label.clone()
+            };
+            area.draw(&Text::new(
+                format!("{lab}, c = {}", fmt_len(rub.clearance_m)),
+                rel((x + half + 22.0, yc - r - gap - 4.0)),
+                anchored(SMALL, HPos::Left, VPos::Bottom),
+            ))
+            .map_err(de)?;
+            label_top.push((x, yc - r - gap - 10.0));
+        }
+
+        // Bearings: housing triangle under the shaft, spring to ground or to a pedestal.
+        for b in &d.bearings {
+            let x = zpx(b.z_m);
+            let r = shaft_r(b.z_m);
+            let top = yc + r;
+            let tri = vec![
+                rel((x, top)),
+                rel((x - 11.0, top + 16.0)),
+                rel((x + 11.0, top + 16.0)),
+            ];
+            area.draw(&Polygon::new(tri.clone(), WHITE.filled()))
+                .map_err(de)?;
+            let mut outline = tri;
+            if let Some(first) = outline.first().copied() {
+                outline.push(first);
+            }
+            area.draw(&PathElement::new(outline, INK.stroke_width(2)))
+                .map_err(de)?;
+            let s_top = top + 16.0;
+            let ground = |y: f64| -> Vec<Vec<(f64, f64)>> {
+                let mut v = vec![vec![(x - 22.0, y), (x + 22.0, y)]];
+                let mut hx = x - 22.0;
+                while hx < x + 22.0 {
+                    v.push(vec![(hx + 6.0, y), (hx, y + 8.0)]);
+                    hx += 7.0;
+                }
+                v
+            };
+            match &b.pedestal {
+                None => {
+                    let sp = spring((x, s_top), (x, y_ground), 16.0);
+                    stroke_pixels(&area, target, &rect, &[sp], INK, 1.8)?;
+                    stroke_pixels(&area, target, &rect, &ground(y_ground), INK, 1.6)?;
+                }
+                Some(p) => {
+                    let yb0 = s_top + (y_ground - s_top) * 0.42;
+                    let yb1 = yb0 + 26.0;
+                    let sp = spring((x, s_top), (x, yb0), 16.0);
+                    stroke_pixels(&area, target, &rect, &[sp], INK, 1.8)?;
+                    area.draw(&Rectangle::new(
+                        box_((x - 26.0, yb0), (x + 26.0, yb1)),
+                        LIGHT.filled(),
+                    ))
+                    .map_err(de)?;
+                    area.draw(&Rectangle::new(
+                        box_((x - 26.0, yb0), (x + 26.0, yb1)),
+                        INK.stroke_width(2),
+                    ))
+                    .map_err(de)?;
+                    if !p.label.is_empty() {
+                        area.draw(&Text::new(
+                            p.label.clone(),
+                            rel((x, (yb0 + yb1) / 2.0)),
+                            anchored(SMALL, HPos::Center, VPos::Center),
+                        ))
+                        .map_err(de)?;
+                    }
+                    let color = if p.loose { series(1) } else { INK };
+                    let sp2 = spring((x, yb1), (x, y_ground), 16.0);
+                    stroke_pixels(&area, target, &rect, &[sp2], color, 1.8)?;
+                    stroke_pixels(&area, target, &rect, &ground(y_ground), INK, 1.6)?;
+                    if p.loose {
+                        // Gap symbol: two short bars with a space, beside the support spring.
+                        let ym = (yb1 + y_ground) / 2.0;
+                        let gap = vec![
+                            vec![(x + 16.0, ym - 4.0), (x + 30.0, ym - 4.0)],
+                            vec![(x + 16.0, ym + 4.0), (x + 30.0, ym + 4.0)],
+                        ];
+                        stroke_pixels(&area, target, &rect, &gap, color, 2.0)?;
+                        area.draw(&Text::new(
+                            "loose".to_string(),
+                            rel((x + 36.0, ym)),
+                            anchored(SMALL, HPos::Left, VPos::Center).color(&color),
+                        ))
+                        .map_err(de)?;
+                    }
+                }
+            }
+            if !b.label.is_empty() {
+                area.draw(&Text::new(
+                    b.label.clone(),
+                    rel((x - 22.0, (s_top + y_ground) / 2.0 - 40.0)),
+                    anchored(SMALL, HPos::Right, VPos::Center),
+                ))
+                .map_err(de)?;
+            }
+        }
+
+        // Nodes: dots on the centre-line, numbers above the highest obstacle at that station.
+        for n in &d.nodes {
+            let x = zpx(n.z_m);
+            let mut top = yc - shaft_r(n.z_m);
+            for dk in &d.disks {
+                if (dk.z_m - n.z_m).abs() <= dk.width_m / 2.0 + 1e-12 {
+                    top = top.min(yc - dk.outer_diameter_m / 2.0 * k);
+                }
+            }
+            for (lx, ly) in &label_top {
+                if (lx - x).abs() < 30.0 {
+                    top = top.min(*ly - SMALL * 1.3);
+                }
+            }
+            let dot = vec![vec![(x, yc)]];
+            stroke_pixels(&area, target, &rect, &dot, INK, 7.0)?;
+            area.draw(&Text::new(
+                n.number.to_string(),
+                rel((x, top - 6.0)),
+                anchored(SMALL, HPos::Center, VPos::Bottom),
+            ))
+            .map_err(de)?;
+        }
+
+        // Scale note.
+        let note = format!("radial dimensions ×{:.0} relative to axial", k / axial_k);
+        area.draw(&Text::new(
+            note,
+            rel((rect.x0 + 6.0, rect.y0 + 6.0)),
+            anchored(SMALL, HPos::Left, VPos::Top).color(&GUIDE),
+        ))
+        .map_err(de)?;
+        root.present().map_err(de)?;
+        Ok(())
+    }
+}
