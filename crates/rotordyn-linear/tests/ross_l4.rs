@@ -14,8 +14,7 @@ use rotordyn_linear::*;
 use std::f64::consts::PI;
 
 fn modal_reference() -> Option<serde_json::Value> {
-    let p = reference("paper_rotor_modal_n4.json")?;
-    serde_json::from_str(&std::fs::read_to_string(p).ok()?).ok()
+    reference_json("paper_rotor_modal_n4.json")
 }
 
 fn check_case(sys: &rotordyn_fe::RotorSystem, refcase: &serde_json::Value, rpm: f64, key: &str) {
@@ -46,6 +45,11 @@ fn check_case(sys: &rotordyn_fe::RotorSystem, refcase: &serde_json::Value, rpm: 
             .unwrap_or_else(|| panic!("{key}: no mode for {wd} Hz {whirl}"));
         used[best.0] = true;
         let m = best.1;
+        println!(
+            "{key} {wd:.6} Hz: rel err wd {:.1e}, dzeta {:.1e}",
+            rel(m.wd_hz, wd),
+            (m.damping_ratio - zeta).abs()
+        );
         assert!(rel(m.wd_hz, wd) < 1e-8, "{key}: wd {} vs {wd}", m.wd_hz);
         assert!(rel(m.wn_hz, wn) < 1e-8, "{key}: wn {} vs {wn}", m.wn_hz);
         assert!(

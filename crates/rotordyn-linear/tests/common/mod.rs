@@ -190,12 +190,22 @@ pub fn reference(name: &str) -> Option<PathBuf> {
     }
 }
 
+/// Parses a reference JSON file (skips with a message when absent). ROSS writes
+/// `Infinity` for the log decrement of critically damped roots, which is not JSON:
+/// it is read as 1e308. A file that exists but does not parse is a test failure.
+pub fn reference_json(name: &str) -> Option<serde_json::Value> {
+    let path = reference(name)?;
+    let text = std::fs::read_to_string(&path).expect("reference file readable");
+    let text = text
+        .replace("-Infinity", "-1e308")
+        .replace("Infinity", "1e308");
+    Some(serde_json::from_str(&text).expect("reference JSON parses"))
+}
+
 /// The seed rotor's global matrices from ROSS (paper_rotor_matrices_n4.json):
 /// 5 shaft nodes × [x, y, α, β] = our [x, y, rx, ry]; damped bearings (c = 2e3).
 pub fn ross_paper_system() -> Option<RotorSystem> {
-    let path = reference("paper_rotor_matrices_n4.json")?;
-    let text = std::fs::read_to_string(path).ok()?;
-    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    let v = reference_json("paper_rotor_matrices_n4.json")?;
     let mut map = DofMap::new();
     for node in 1..=5 {
         push_node(

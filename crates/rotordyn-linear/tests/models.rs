@@ -1,0 +1,269 @@
+//! Linear analyses of assembled models (rotordyn-model + rotordyn-fe):
+//! VALIDATION.md L3 (Friswell et al. 2010, Ch. 5 examples), L4 (ROSS, preset
+//! `paper-ross` and variants) and the paper preset's critical speeds.
+
+mod common;
+use common::*;
+use rotordyn_linear::*;
+use rotordyn_model::{presets, Model};
+use std::f64::consts::PI;
+
+fn rpm(r: f64) -> f64 {
+    r * PI / 30.0
+}
+
+fn system(text: &str, name: &str) -> rotordyn_fe::RotorSystem {
+    let model = Model::from_toml_str(text, name).unwrap_or_else(|e| panic!("{name}: {e}"));
+    rotordyn_fe::assemble(&model).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// Friswell's two-disk rotor: 1.5 m steel shaft d = 50 mm, 6 Timoshenko elements,
+/// E = 211 GPa, G = 81.2 GPa, ρ = 7810; annular disks (bore 50, width 70 mm).
+fn friswell(bearings: &str, disks: &str) -> String {
+    format!(
+        r#"
+title = "Friswell Ch. 5"
+[operating]
+speed_rpm = 0.0
+[[materials]]
+name = "steel"
+E = 211e9
+G = 81.2e9
+rho = 7810.0
+[shaft]
+material = "steel"
+theory = "timoshenko"
+[[shaft.sections]]
+length = 1.5
+outer_diameter = 0.05
+elements = 6
+{disks}
+{bearings}
+"#
+    )
+}
+
+const TWO_DISKS: &str = r#"
+[[disks]]
+z = 0.5
+width = 0.07
+bore = 0.05
+outer_diameter = 0.28
+[[disks]]
+z = 1.0
+width = 0.07
+bore = 0.05
+outer_diameter = 0.35
+"#;
+
+/// First `n` damped natural frequencies (rad/s) at a speed.
+fn freqs(sys: &rotordyn_fe::RotorSystem, speed_rpm: f64, n: usize) -> Vec<f64> {
+    let r = modal(sys, rpm(speed_rpm), Linearization::Closed).unwrap();
+    r.modes.iter().take(n).map(|m| m.wd_hz * 2.0 * PI).collect()
+}
+
+fn assert_close(got: &[f64], want: &[f64], tol: f64, what: &str) {
+    assert_eq!(got.len(), want.len(), "{what}: {got:?}");
+    let mut worst: f64 = 0.0;
+    for (g, w) in got.iter().zip(want) {
+        worst = worst.max(rel(*g, *w));
+        assert!(rel(*g, *w) < tol, "{what}: {g} vs {w} (got {got:?})");
+    }
+    println!("{what}: worst relative error {worst:.2e}");
+}
+
+// The book's lists for 5.9.1 and 5.9.2 contain 650.41 rad/s at both speeds and
+// for both bearing sets: a mode independent of speed and of the lateral bearing
+// stiffness, i.e. not a lateral one. It is the torsional mode of the two disks on
+// the shaft (two-inertia estimate: Ip = 0.347 and 0.805 kg·m², GJ/0.5 m =
+// 9.96e4 N·m/rad → ω = √(k(1/I₁ + 1/I₂)) ≈ 641 rad/s, plus shaft inertia). Our
+// model is lateral only, so that entry is left out of the comparison below.
+
+/// L3 Ex 5.9.1: isotropic k = 1 MN/m, undamped; 0 and 4000 rpm (rel 1e-3); the
+/// torsional 650.41 rad/s is excluded (see above).
+#[test]
+fn l3_friswell_5_9_1() {
+    let b = "[[bearings]]\nz = 0.0\nk = 1e6\n[[bearings]]\nz = 1.5\nk = 1e6\n";
+    let sys = system(&friswell(b, TWO_DISKS), "ex591.toml");
+    let f0 = freqs(&sys, 0.0, 5);
+    assert_close(
+        &f0,
+        &[86.66, 86.66, 274.31, 274.31, 716.78],
+        1e-3,
+        "5.9.1 0 rpm",
+    );
+    let f4 = freqs(&sys, 4000.0, 5);
+    assert_close(
+        &f4,
+        &[85.39, 87.80, 251.78, 294.71, 600.18],
+        1e-3,
+        "5.9.1 4000 rpm",
+    );
+}
+
+/// L3 Ex 5.9.2: kxx = 1e6, kyy = 8e5 N/m (rel 1e-3); torsional 650.41 excluded.
+#[test]
+fn l3_friswell_5_9_2() {
+    let b = "[[bearings]]\nz = 0.0\nkxx = 1e6\nkyy = 8e5\n[[bearings]]\nz = 1.5\nkxx = 1e6\nkyy = 8e5\n";
+    let sys = system(&friswell(b, TWO_DISKS), "ex592.toml");
+    let f0 = freqs(&sys, 0.0, 5);
+    assert_close(
+        &f0,
+        &[82.65, 86.66, 254.52, 274.31, 679.49],
+        1e-3,
+        "5.9.2 0 rpm",
+    );
+    let f4 = freqs(&sys, 4000.0, 5);
+    assert_close(
+        &f4,
+        &[82.33, 86.86, 239.64, 287.25, 583.49],
+        1e-3,
+        "5.9.2 4000 rpm",
+    );
+}
+
+/// L3 Ex 5.9.5: as 5.9.1 with c = 3e3 N·s/m; 0 rpm |λ|/2π = 13.91, 48.18, 137.06 Hz
+/// and damped 13.89, 46.54, 103.22 Hz, each twice (rel 1e-2).
+#[test]
+fn l3_friswell_5_9_5() {
+    let b = "[[bearings]]\nz = 0.0\nk = 1e6\nc = 3e3\n[[bearings]]\nz = 1.5\nk = 1e6\nc = 3e3\n";
+    let sys = system(&friswell(b, TWO_DISKS), "ex595.toml");
+    let r = modal(&sys, 0.0, Linearization::Closed).unwrap();
+    let wn: Vec<f64> = r.modes.iter().take(6).map(|m| m.wn_hz).collect();
+    let wd: Vec<f64> = r.modes.iter().take(6).map(|m| m.wd_hz).collect();
+    assert_close(
+        &wn,
+        &[13.91, 13.91, 48.18, 48.18, 137.06, 137.06],
+        1e-2,
+        "5.9.5 |λ|",
+    );
+    assert_close(
+        &wd,
+        &[13.89, 13.89, 46.54, 46.54, 103.22, 103.22],
+        1e-2,
+        "5.9.5 ω_d",
+    );
+}
+
+/// L3 Ex 5.9.9: overhung, bearings at 0 and 1.0 m (k = 10 MN/m), disk 350 mm at
+/// 1.5 m; 0 rpm pairs 90.14, 630.73, 830.43 rad/s; 4000 rpm six values (rel 1e-3).
+#[test]
+fn l3_friswell_5_9_9() {
+    let b = "[[bearings]]\nz = 0.0\nk = 1e7\n[[bearings]]\nz = 1.0\nk = 1e7\n";
+    let d = "[[disks]]\nz = 1.5\nwidth = 0.07\nbore = 0.05\nouter_diameter = 0.35\n";
+    let sys = system(&friswell(b, d), "ex599.toml");
+    let f0 = freqs(&sys, 0.0, 6);
+    assert_close(
+        &f0,
+        &[90.14, 90.14, 630.73, 630.73, 830.43, 830.43],
+        1e-3,
+        "5.9.9 0 rpm",
+    );
+    let f4 = freqs(&sys, 4000.0, 6);
+    assert_close(
+        &f4,
+        &[76.19, 103.91, 565.99, 634.23, 647.75, 1174.2],
+        1e-3,
+        "5.9.9 4000 rpm",
+    );
+}
+
+/// L4 through the model pipeline: preset `paper-ross` (and variants by editing the
+/// preset text) against ROSS's modal results, rel 1e-4 on f_d and f_n (VALIDATION
+/// L4), ζ to 1e-4 absolute, whirl at 4500 rpm; modes matched by whirl and frequency.
+#[test]
+fn l4_paper_ross_preset() {
+    let Some(r) = reference_json("paper_rotor_modal_n4.json") else {
+        return;
+    };
+    let base = presets::toml("paper-ross").expect("preset paper-ross");
+    let variants: [(&str, String); 4] = [
+        ("n4_damped", base.to_string()),
+        (
+            "n4_damped_soliddisk",
+            base.replace("bore = 0.010", "bore = 0.0"),
+        ),
+        (
+            "n4_damped_rayleigh",
+            base.replace("theory = \"timoshenko\"", "theory = \"rayleigh\""),
+        ),
+        (
+            "n4_damped_ross_default_steel",
+            base.replace("nu = 0.3", "G = 81.2e9"),
+        ),
+    ];
+    let mut worst: f64 = 0.0;
+    for (case, text) in &variants {
+        let sys = system(text, case);
+        for (sys, case) in [
+            (sys.clone(), case.to_string()),
+            (undamped(&sys), case.replace("damped", "undamped")),
+        ] {
+            let Some(refcase) = r["cases"].get(&case) else {
+                continue;
+            };
+            for (key, speed) in [("0rpm", 0.0), ("4500rpm", 4500.0)] {
+                let res = modal(&sys, rpm(speed), Linearization::Closed).unwrap();
+                let mut used = vec![false; res.modes.len()];
+                for rm in refcase[key]["modes"].as_array().unwrap() {
+                    let wd = rm["wd_hz"].as_f64().unwrap();
+                    let want = match rm["whirl"].as_str().unwrap() {
+                        "Forward" => Some(Whirl::Forward),
+                        "Backward" => Some(Whirl::Backward),
+                        _ => None,
+                    };
+                    let (i, m) = res
+                        .modes
+                        .iter()
+                        .enumerate()
+                        .filter(|(i, m)| !used[*i] && want.is_none_or(|w| m.whirl == w))
+                        .min_by(|a, b| (a.1.wd_hz - wd).abs().total_cmp(&(b.1.wd_hz - wd).abs()))
+                        .unwrap();
+                    used[i] = true;
+                    let e = rel(m.wd_hz, wd).max(rel(m.wn_hz, rm["wn_hz"].as_f64().unwrap()));
+                    worst = worst.max(e);
+                    assert!(e < 1e-4, "{case} {key}: {} vs {wd} Hz", m.wd_hz);
+                    let z = rm["damping_ratio"].as_f64().unwrap();
+                    assert!(
+                        (m.damping_ratio - z).abs() < 1e-4,
+                        "{case} {key}: ζ {} vs {z}",
+                        m.damping_ratio
+                    );
+                }
+            }
+        }
+    }
+    println!("L4 paper-ross preset: worst relative frequency error {worst:.2e}");
+}
+
+/// Paper preset (pedestal on kf3 = 1e9): static-free modal checks and the 1X
+/// critical speeds around the 4500 rpm operating point (printed for the report).
+/// Checks: closed (kf3) and open (kf2) linearisations differ only through the
+/// pedestal, so the closed rotor is stiffer (lowest undamped critical higher:
+/// Rayleigh's principle, K_closed − K_open = (kf3 − kf2) e e ᵀ ≥ 0), and the system
+/// as given is stable.
+#[test]
+fn paper_preset_critical_speeds() {
+    let text = presets::toml("paper").expect("preset paper");
+    let model = Model::from_toml_str(text, "paper").unwrap();
+    let sys = rotordyn_fe::assemble(&model).unwrap();
+    let range = (rpm(100.0), rpm(12000.0));
+    let mut first_fwd = Vec::new();
+    for lin in [Linearization::Closed, Linearization::Open] {
+        let cs = critical_speeds(&sys, range, lin, 1).unwrap();
+        for (label, list) in [("damped", &cs.damped), ("undamped", &cs.undamped)] {
+            let s: Vec<String> = list
+                .iter()
+                .map(|c| format!("{:.1} rpm {:?}", c.speed_rpm, c.whirl))
+                .collect();
+            println!("paper {lin:?} {label}: {}", s.join(", "));
+        }
+        first_fwd.push(cs.undamped.first().map(|c| c.speed_rpm).unwrap());
+        let m = modal(&sys, model.omega_rad_s(), lin).unwrap();
+        assert!(m.max_real_part < 0.0, "{lin:?}: unstable");
+    }
+    assert!(
+        first_fwd[0] > first_fwd[1],
+        "closed stiffer than open: {first_fwd:?}"
+    );
+}
