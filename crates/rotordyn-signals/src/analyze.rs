@@ -1,1 +1,352 @@
-//! Bundled analysis of one observation point (in progress: see the next commit).
+//! Bundled analysis of one observation point: spectrum, order table, waveform and
+//! orbit measures, Poincaré section, motion classification.
+//!
+//! **Record.** When f_s/f_rev is an integer s (to 1e-9, a simulated run with s steps
+//! per revolution) the record is *coherent*: it is cut to the last whole multiple of
+//! L revolutions (L = lcm of the requested order denominators, 12 for the standard
+//! orders) aligned to revolution boundaries counted from sample 0, the spectrum uses
+//! the rectangular window (exact order amplitudes) and the section takes exact
+//! samples. Otherwise the whole record is used with the Hann window, and the section
+//! is interpolated at the once-per-revolution instants (from a tachometer if given).
+//! Spectrum phases refer to the first sample of the analysed record
+//! ([`AnalysisResult::record_start`]).
+//!
+//! **Lyapunov exponent.** A two-trajectory estimate from the caller is used when given.
+//! Otherwise, with [`LyapunovChoice::WhenAperiodic`] (default), Rosenstein's method runs
+//! on the section channel subsampled to about 32 samples per revolution (last 40 000
+//! samples at most) only when no period was found, and the classification is repeated
+//! with it.
+
+use crate::chaos::{rosenstein, LyapunovExponent, RosensteinOptions, RosensteinResult};
+use crate::classify::{classify, Classification, ClassifyInput, ClassifyOptions};
+use crate::error::{check_finite, check_positive, Result, SignalError};
+use crate::orbit::{orbit_shape, OrbitShape};
+use crate::poincare::{poincare_at_instants, uniform_instants, PoincareSection};
+use crate::spectrum::{
+    amplitude_spectrum, order_table, standard_orders, Order, OrderTable, Spectrum, Window,
+};
+use crate::waveform::{peak_measures, PeakMeasures, WaveformOptions};
+use serde::{Deserialize, Serialize};
+
+/// Which channel feeds the Poincaré section and the classification.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Channel {
+    /// Horizontal x.
+    X,
+    /// Vertical y (the paper's y6 at the loose pedestal).
+    #[default]
+    Y,
+}
+
+/// Window selection.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum WindowChoice {
+    /// Rectangular for coherent records, Hann otherwise.
+    #[default]
+    Auto,
+    /// Always this window.
+    Fixed(Window),
+}
+
+/// When to compute a Rosenstein exponent.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum LyapunovChoice {
+    /// Never (unless the caller gives an estimate).
+    Never,
+    /// When no period is found and the caller gave no estimate.
+    #[default]
+    WhenAperiodic,
+    /// Always (unless the caller gives an estimate).
+    Always,
+}
+
+/// Options of [`analyze`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AnalyzeOptions {
+    /// Orders of the order table (default 1X, 2X, 3X, ½X, ⅓X, ¼X).
+    pub orders: Vec<Order>,
+    /// Window choice.
+    pub window: WindowChoice,
+    /// Highest order kept in the output spectrum (default 10).
+    pub spectrum_max_order: Option<f64>,
+    /// Maximum output spectrum points, peak-preserving (default 4096; 0 = all).
+    pub spectrum_max_points: usize,
+    /// Waveform peak options.
+    pub waveform: WaveformOptions,
+    /// Orbit dwell band (default 0.01).
+    pub orbit_band: f64,
+    /// Section shaft phase, revolutions in [0, 1) (default 0).
+    pub poincare_phase: f64,
+    /// Section channel.
+    pub channel: Channel,
+    /// Classifier thresholds.
+    pub classify: ClassifyOptions,
+    /// Rosenstein policy.
+    pub lyapunov: LyapunovChoice,
+    /// Rosenstein options.
+    pub rosenstein: RosensteinOptions,
+}
+
+impl Default for AnalyzeOptions {
+    fn default() -> Self {
+        Self {
+            orders: standard_orders(),
+            window: WindowChoice::Auto,
+            spectrum_max_order: Some(10.0),
+            spectrum_max_points: 4096,
+            waveform: WaveformOptions::default(),
+            orbit_band: 0.01,
+            poincare_phase: 0.0,
+            channel: Channel::Y,
+            classify: ClassifyOptions::default(),
+            lyapunov: LyapunovChoice::WhenAperiodic,
+            rosenstein: RosensteinOptions::default(),
+        }
+    }
+}
+
+/// Optional extra inputs of [`analyze_input`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct AnalysisExtras<'a> {
+    /// Velocity of the section channel (same sampling), for a (y, ẏ) section.
+    pub velocity: Option<&'a [f64]>,
+    /// Once-per-revolution instants, s from sample 0 (e.g. tachometer edges).
+    pub rev_instants_s: Option<&'a [f64]>,
+    /// Two-trajectory Lyapunov estimate from the simulator.
+    pub lyapunov: Option<&'a LyapunovExponent>,
+}
+
+/// Spectrum, order table and peak measures of one channel.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ChannelAnalysis {
+    /// "x" or "y".
+    pub name: String,
+    /// Output (decimated) spectrum.
+    pub spectrum: Spectrum,
+    /// Order table.
+    pub orders: OrderTable,
+    /// Waveform peak measures.
+    pub peaks: PeakMeasures,
+}
+
+/// Everything [`analyze`] computes for one observation point.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AnalysisResult {
+    /// Sampling frequency, Hz.
+    pub fs_hz: f64,
+    /// Running speed, Hz.
+    pub rev_hz: f64,
+    /// Integer samples per revolution, when coherent.
+    pub samples_per_rev: Option<usize>,
+    /// True when the analysed record is coherent (see module doc).
+    pub coherent: bool,
+    /// First sample of the analysed record (index into the input).
+    pub record_start: usize,
+    /// One past the last analysed sample.
+    pub record_end: usize,
+    /// Revolutions in the analysed record.
+    pub revolutions: f64,
+    /// x channel.
+    pub x: ChannelAnalysis,
+    /// y channel.
+    pub y: ChannelAnalysis,
+    /// Orbit shape of (x, y).
+    pub orbit: OrbitShape,
+    /// Channel used for the section.
+    pub channel: Channel,
+    /// Poincaré section.
+    pub poincare: PoincareSection,
+    /// Rosenstein result, when computed.
+    pub rosenstein: Option<RosensteinResult>,
+    /// Motion classification.
+    pub classification: Classification,
+}
+
+fn gcd(a: u64, b: u64) -> u64 {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
+}
+
+fn span(v: &[f64]) -> f64 {
+    v.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        - v.iter().cloned().fold(f64::INFINITY, f64::min)
+}
+
+/// Analyses the orbit (x, y) sampled at `fs_hz` with running speed `rev_hz` (Hz).
+pub fn analyze(
+    x: &[f64],
+    y: &[f64],
+    fs_hz: f64,
+    rev_hz: f64,
+    options: &AnalyzeOptions,
+) -> Result<AnalysisResult> {
+    analyze_input(x, y, fs_hz, rev_hz, &AnalysisExtras::default(), options)
+}
+
+/// [`analyze`] with extra inputs (velocity, tachometer instants, Lyapunov estimate).
+pub fn analyze_input(
+    x: &[f64],
+    y: &[f64],
+    fs_hz: f64,
+    rev_hz: f64,
+    extras: &AnalysisExtras<'_>,
+    opts: &AnalyzeOptions,
+) -> Result<AnalysisResult> {
+    check_positive("fs_hz", fs_hz)?;
+    check_positive("rev_hz", rev_hz)?;
+    if x.len() != y.len() {
+        return Err(SignalError::LengthMismatch {
+            what: "analyze x vs y",
+            a: x.len(),
+            b: y.len(),
+        });
+    }
+    check_finite("x", x)?;
+    check_finite("y", y)?;
+    if let Some(v) = extras.velocity {
+        if v.len() != x.len() {
+            return Err(SignalError::LengthMismatch {
+                what: "analyze velocity vs x",
+                a: v.len(),
+                b: x.len(),
+            });
+        }
+        check_finite("velocity", v)?;
+    }
+    if !(0.0..1.0).contains(&opts.poincare_phase) {
+        return Err(SignalError::InvalidArgument {
+            name: "poincare_phase",
+            value: opts.poincare_phase,
+            allowed: "[0, 1) revolutions",
+        });
+    }
+    let n = x.len();
+    let total_revs = n as f64 * rev_hz / fs_hz;
+    if total_revs < 2.0 {
+        return Err(SignalError::TooFewRevolutions {
+            revolutions: total_revs,
+            needed: 2,
+        });
+    }
+    let ratio = fs_hz / rev_hz;
+    let spr = (ratio.round() >= 2.0 && (ratio - ratio.round()).abs() <= 1e-9 * ratio)
+        .then(|| ratio.round() as usize);
+    let l = opts.orders.iter().fold(1u64, |acc, o| {
+        let d = o.den.max(1) as u64;
+        acc / gcd(acc, d) * d
+    }) as usize;
+    let (start, end, coherent) = match spr {
+        Some(s) if n / s >= l && extras.rev_instants_s.is_none() => {
+            let revs_total = n / s;
+            let revs = revs_total / l * l;
+            ((revs_total - revs) * s, revs_total * s, true)
+        }
+        _ => (0, n, false),
+    };
+    let window = match opts.window {
+        WindowChoice::Fixed(w) => w,
+        WindowChoice::Auto if coherent => Window::Rectangular,
+        WindowChoice::Auto => Window::Hann,
+    };
+    let (xs, ys) = (&x[start..end], &y[start..end]);
+    let vs = extras.velocity.map(|v| &v[start..end]);
+    let channel_analysis = |name: &str, s: &[f64]| -> Result<(ChannelAnalysis, Spectrum)> {
+        let full = amplitude_spectrum(s, fs_hz, rev_hz, window)?;
+        Ok((
+            ChannelAnalysis {
+                name: name.to_string(),
+                spectrum: full.decimated(opts.spectrum_max_order, opts.spectrum_max_points),
+                orders: order_table(s, fs_hz, rev_hz, &opts.orders, window)?,
+                peaks: peak_measures(s, &opts.waveform)?,
+            },
+            full,
+        ))
+    };
+    let (xa, xfull) = channel_analysis("x", xs)?;
+    let (ya, yfull) = channel_analysis("y", ys)?;
+    let orbit = orbit_shape(xs, ys, opts.orbit_band)?;
+    let (sig, full) = match opts.channel {
+        Channel::X => (xs, &xfull),
+        Channel::Y => (ys, &yfull),
+    };
+    let poincare = match (spr, coherent) {
+        (Some(s), true) => {
+            let off = ((opts.poincare_phase * s as f64).round() as usize).min(s - 1);
+            PoincareSection {
+                x: sig.iter().skip(off).step_by(s).copied().collect(),
+                v: vs.map(|v| v.iter().skip(off).step_by(s).copied().collect()),
+            }
+        }
+        _ => {
+            let instants = match extras.rev_instants_s {
+                Some(t) => crate::poincare::phased_instants(t, opts.poincare_phase),
+                None => uniform_instants(sig.len(), fs_hz, rev_hz, 0.0, opts.poincare_phase)?,
+            };
+            let mut sec = poincare_at_instants(sig, fs_hz, &instants)?;
+            if let Some(v) = vs {
+                sec.v = Some(poincare_at_instants(v, fs_hz, &instants)?.x);
+            }
+            sec
+        }
+    };
+    // attractor size: span of the signal and of its velocity (given, or the
+    // first difference ×f_s when the section velocity comes from interpolation)
+    let v_span = match vs {
+        Some(v) => span(v),
+        None => {
+            let d: Vec<f64> = sig.windows(2).map(|w| (w[1] - w[0]) * fs_hz).collect();
+            span(&d)
+        }
+    };
+    let attractor_span = Some([span(sig), v_span]);
+    let mut input = ClassifyInput {
+        section: &poincare,
+        spectrum: Some(full),
+        lyapunov: extras.lyapunov,
+        rev_hz,
+        attractor_span,
+    };
+    let mut classification = classify(&input, &opts.classify);
+    let mut ros = None;
+    let want = match opts.lyapunov {
+        LyapunovChoice::Never => false,
+        LyapunovChoice::Always => true,
+        LyapunovChoice::WhenAperiodic => classification.numbers.period.is_none(),
+    };
+    let mut lyap_holder = None;
+    if want && extras.lyapunov.is_none() {
+        let step = ((ratio / 32.0).floor() as usize).max(1);
+        let sub: Vec<f64> = sig.iter().step_by(step).copied().collect();
+        let tail = &sub[sub.len().saturating_sub(40_000)..];
+        if let Ok(r) = rosenstein(tail, fs_hz / step as f64, &opts.rosenstein) {
+            lyap_holder = Some(r.exponent.clone());
+            ros = Some(r);
+        }
+    }
+    if lyap_holder.is_some() {
+        input.lyapunov = lyap_holder.as_ref();
+        classification = classify(&input, &opts.classify);
+    }
+    Ok(AnalysisResult {
+        fs_hz,
+        rev_hz,
+        samples_per_rev: spr,
+        coherent,
+        record_start: start,
+        record_end: end,
+        revolutions: (end - start) as f64 * rev_hz / fs_hz,
+        x: xa,
+        y: ya,
+        orbit,
+        channel: opts.channel,
+        poincare,
+        rosenstein: ros,
+        classification,
+    })
+}

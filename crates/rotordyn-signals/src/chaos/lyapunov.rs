@@ -16,6 +16,10 @@
 //! Δ ≤ 0.5 (less than e^{0.5} growth: no divergence), the slope over all k is
 //! reported (≈ 0 for regular motion). Units: 1/s (per unit of the time axis Δt).
 //!
+//! Distances are floored at `distance_floor`·(max x − min x) (default 1e-8) before
+//! the logarithm: for exactly periodic data the neighbours coincide to round-off and
+//! the growth of round-off is not a Lyapunov exponent; with the floor y(k) stays flat.
+//!
 //! Nearest neighbours are found exactly, by sorting the points on their first
 //! coordinate and scanning outwards until the coordinate gap exceeds the best
 //! distance. At most `max_reference` reference points (evenly strided) are used.
@@ -108,6 +112,8 @@ pub struct RosensteinOptions {
     pub max_reference: usize,
     /// Fixed fit range [k_a, k_b] in steps (None: automatic).
     pub fit_range: Option<(usize, usize)>,
+    /// Distance floor relative to the signal range (default 1e-8).
+    pub distance_floor: f64,
 }
 
 impl Default for RosensteinOptions {
@@ -119,6 +125,7 @@ impl Default for RosensteinOptions {
             max_steps: None,
             max_reference: 2000,
             fit_range: None,
+            distance_floor: 1e-8,
         }
     }
 }
@@ -234,6 +241,9 @@ pub fn rosenstein(x: &[f64], fs_hz: f64, opts: &RosensteinOptions) -> Result<Ros
     let stride = usable.div_ceil(opts.max_reference).max(1);
     let mut sum = vec![0.0; k_max + 1];
     let mut count = vec![0usize; k_max + 1];
+    let range = x.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        - x.iter().cloned().fold(f64::INFINITY, f64::min);
+    let floor2 = (opts.distance_floor * range).powi(2);
     let dist2 = |i: usize, j: usize| -> f64 {
         (0..opts.dim)
             .map(|d| (point(i, d) - point(j, d)).powi(2))
@@ -274,7 +284,7 @@ pub fn rosenstein(x: &[f64], fs_hz: f64, opts: &RosensteinOptions) -> Result<Ros
             continue;
         }
         for k in 0..=k_max {
-            let d = dist2(i + k, best_j + k);
+            let d = dist2(i + k, best_j + k).max(floor2);
             if d > 0.0 {
                 sum[k] += 0.5 * d.ln();
                 count[k] += 1;
