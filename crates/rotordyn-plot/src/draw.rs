@@ -226,10 +226,13 @@ pub(crate) enum Corner {
     LowerRight,
 }
 
-/// Estimated rendered width of `s` at font size `size` (DejaVu Sans advance ≈ 0.55 em;
-/// em = size/1.16), used only for spacing decisions.
+/// Rendered width of `s` at font size `size`: the advance width in the embedded font (exact
+/// for PNG; SVG viewers using another sans-serif differ by a few per cent).
 pub(crate) fn text_width(s: &str, size: f64) -> f64 {
-    s.chars().count() as f64 * size * 0.55 / 1.16 * 1.05
+    match crate::font::font_ref() {
+        Ok(f) => f64::from(crate::glyph::layout(f, size, s).1),
+        Err(_) => s.chars().count() as f64 * size * 0.55,
+    }
 }
 
 /// Draws a boxed legend in a corner of the chart's plotting rectangle.
@@ -382,15 +385,12 @@ pub(crate) fn order_guides<DB: DrawingBackend>(
         if !x.contains(f) {
             continue;
         }
-        let seg = vec![vec![(f, y.lo()), (f, y.hi())]];
-        polylines(
-            chart,
-            target,
-            &seg,
-            crate::palette::GUIDE,
-            1.2,
-            Dash::Dashed,
-        )?;
+        // The guide stops below the label band so the label is not crossed out.
+        let geo = Geo::of(chart);
+        let px_f = geo.px((f, y.lo()));
+        let run = dash_pieces(&[px_f, (px_f.0, geo.rect.y0 + SMALL * 1.5)], 12.0, 7.0);
+        let area = chart.plotting_area().strip_coord_spec();
+        stroke_pixels(&area, target, &geo.rect, &run, crate::palette::GUIDE, 1.2)?;
         let label = order_label(k);
         let px = f64::from(chart.backend_coord(&(f, y.hi())).0);
         let half = text_width(&label, SMALL) / 2.0 + 4.0;
@@ -405,6 +405,43 @@ pub(crate) fn order_guides<DB: DrawingBackend>(
         }
     }
     Ok(())
+}
+
+/// Text at data coordinates (anchor + pixel offset) on a translucent white box, so that it
+/// stays legible over curves.
+pub(crate) fn boxed_label_at<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    at: (f64, f64),
+    offset: (i32, i32),
+    s: &str,
+    size: f64,
+    h: HPos,
+    v: VPos,
+) -> Result<(), DrawError> {
+    let geo = Geo::of(chart);
+    let p = geo.px(at);
+    let (x, y) = (p.0 + f64::from(offset.0), p.1 + f64::from(offset.1));
+    let w = text_width(s, size);
+    let hh = size * 0.95;
+    let x0 = match h {
+        HPos::Left => x,
+        HPos::Center => x - w / 2.0,
+        HPos::Right => x - w,
+    };
+    let y0 = match v {
+        VPos::Top => y,
+        VPos::Center => y - hh / 2.0,
+        VPos::Bottom => y - hh,
+    };
+    let area = chart.plotting_area().strip_coord_spec();
+    let base = area.get_base_pixel();
+    let r = |a: f64, b: f64| (a.round() as i32 - base.0, b.round() as i32 - base.1);
+    area.draw(&Rectangle::new(
+        [r(x0 - 3.0, y0 - 1.0), r(x0 + w + 3.0, y0 + hh + 1.0)],
+        WHITE.mix(0.85).filled(),
+    ))
+    .map_err(de)?;
+    label_at(chart, at, offset, s, size, h, v)
 }
 
 /// Text placed at data coordinates with an anchor and a pixel offset.

@@ -21,6 +21,18 @@ static DEJAVU_SANS: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
 static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();
 
+static PARSED: OnceLock<Option<ab_glyph::FontRef<'static>>> = OnceLock::new();
+
+/// The embedded font parsed for direct rasterisation (see `glyph.rs`).
+pub(crate) fn font_ref() -> Result<&'static ab_glyph::FontRef<'static>, PlotError> {
+    PARSED
+        .get_or_init(|| ab_glyph::FontRef::try_from_slice(DEJAVU_SANS).ok())
+        .as_ref()
+        .ok_or_else(|| PlotError::Font {
+            detail: "DejaVuSans.ttf is not a valid TrueType font".to_string(),
+        })
+}
+
 /// Registers the embedded font with plotters (idempotent, thread safe).
 pub(crate) fn ensure_font() -> Result<(), PlotError> {
     REGISTERED

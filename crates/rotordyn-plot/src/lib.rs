@@ -28,6 +28,7 @@ mod draw;
 mod error;
 mod figures;
 mod font;
+mod glyph;
 mod ink;
 pub mod palette;
 mod save;

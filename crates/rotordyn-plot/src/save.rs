@@ -17,7 +17,8 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{PlotError, Result};
-use crate::font::ensure_font;
+use crate::font::{ensure_font, font_ref};
+use crate::glyph::GlyphRaster;
 use crate::ink::Target;
 
 /// Which files a figure function writes.
@@ -120,7 +121,9 @@ pub(crate) fn rgb_buffer<F: Figure>(fig: &F) -> Result<Vec<u8>> {
     let (w, h) = fig.size();
     let mut buf = vec![0u8; (w as usize) * (h as usize) * 3];
     {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        let font = font_ref()?;
+        let root = GlyphRaster::new(BitMapBackend::with_buffer(&mut buf, (w, h)), font)
+            .into_drawing_area();
         draw_on(fig, &root, Target::Raster, Path::new("<buffer>"))?;
         root.present().map_err(|e| PlotError::Render {
             path: PathBuf::from("<buffer>"),
@@ -173,7 +176,9 @@ pub(crate) fn render<F: Figure>(fig: &F, path_stem: &Path, format: Format) -> Re
         let target = with_suffix(path_stem, ".png");
         let tmp = temp_path(&target, "png");
         let drawn = (|| {
-            let root = BitMapBackend::new(&tmp, fig.size()).into_drawing_area();
+            let font = font_ref()?;
+            let root =
+                GlyphRaster::new(BitMapBackend::new(&tmp, fig.size()), font).into_drawing_area();
             draw_on(fig, &root, Target::Raster, &target)?;
             root.present().map_err(|e| PlotError::Render {
                 path: target.clone(),

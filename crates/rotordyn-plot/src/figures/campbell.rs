@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 use crate::axis::{Axis, AxisScale};
 use crate::data::{segments, Ctx};
 use crate::draw::{
-    label_at, legend, order_label, polylines, Corner, Dash, LegendEntry, LegendKind,
+    boxed_label_at, legend, order_label, polylines, Corner, Dash, LegendEntry, LegendKind,
 };
 use crate::error::Result;
 use crate::ink::Target;
@@ -166,7 +166,7 @@ impl Figure for Prepared<'_> {
             } else {
                 (HPos::Right, VPos::Bottom, (-4, -6))
             };
-            label_at(
+            boxed_label_at(
                 &mut ch,
                 (n_end, k * n_end / 60.0),
                 off,
@@ -226,7 +226,7 @@ impl Figure for Prepared<'_> {
             } else {
                 (VPos::Top, (8, 10))
             };
-            label_at(&mut ch, p, off, &text, SMALL, HPos::Left, v)?;
+            boxed_label_at(&mut ch, p, off, &text, SMALL, HPos::Left, v)?;
         }
         if !crits.is_empty() {
             entries.push(LegendEntry {

@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::axis::{Axis, AxisScale};
 use crate::data::Ctx;
-use crate::draw::{label_at, order_label, polylines, stroke_pixels, Dash, Geo};
+use crate::draw::{boxed_label_at, label_at, order_label, polylines, stroke_pixels, Dash, Geo};
 use crate::error::Result;
 use crate::figures::motion_map::edges;
 use crate::ink::{clip_polyline, Target};
@@ -408,7 +408,7 @@ impl Prepared<'_> {
             )?;
             let f_top = k * n1 / 60.0;
             if f_top <= self.f.hi() && f_top >= self.f.lo() {
-                label_at(
+                boxed_label_at(
                     &mut ch,
                     (f_top, n1),
                     (0, -4),
