@@ -50,6 +50,14 @@ impl Model {
     /// name) prefixes every error message.
     pub fn from_toml_str(text: &str, source_name: &str) -> Result<Model, ModelError> {
         let spans = SpanIndex::new(text);
+        if let Err(e) = toml::de::DeTable::parse(text) {
+            let mut err = parse_error(&e, source_name, &spans);
+            if let ModelError::Parse { message, path, .. } = &mut err {
+                *message = format!("TOML syntax error: {message}");
+                path.clear();
+            }
+            return Err(err);
+        }
         let model: Model =
             toml::from_str(text).map_err(|e| parse_error(&e, source_name, &spans))?;
         validate::validate(&model, &Checker::new(source_name, &spans))?;
@@ -96,13 +104,19 @@ pub(crate) fn parse_error(e: &toml::de::Error, source_name: &str, spans: &SpanIn
         ),
         None => (None, String::new()),
     };
-    let message = e
+    let mut message = e
         .message()
         .lines()
         .map(str::trim)
         .filter(|l| !l.is_empty())
         .collect::<Vec<_>>()
         .join("; ");
+    // serde's untagged-enum message names a Rust type: say what is allowed
+    if message.contains("untagged enum Coefficient") {
+        message = "expected a number (N/m or N*s/m), or with `speeds_rpm` a list of numbers".into();
+    } else if message.contains("untagged enum ShearCoefficient") {
+        message = "expected \"cowper\", \"hutchinson\" or a number 0 < kappa <= 1".into();
+    }
     ModelError::Parse {
         location: Location {
             source_name: source_name.to_string(),

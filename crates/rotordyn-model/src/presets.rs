@@ -4,14 +4,18 @@
 //!   (MODEL.md §1–§5; every unstated choice is named in the text);
 //! - `paper-ross`: the same rotor as built in ROSS for the shared reference
 //!   data (no pedestal, middle bearing to ground, no faults);
-//! - `jeffcott`: VALIDATION.md L1 (Jeffcott rotor) as a model file.
+//!
+//! There is no `jeffcott` preset (VALIDATION L1): a beam model approximates
+//! the Jeffcott oscillator only with a quasi-rigid, quasi-massless shaft,
+//! whose stiff, light end rotations push the stiffness-to-mass spread of the
+//! eigenproblem past what a dense eigensolver resolves (the L1 tolerance of
+//! 1e-9 would need a spread of ~1e18). L1 belongs in the analyses' own tests.
 
 use crate::schema::Model;
 
-const PRESETS: [(&str, &str); 3] = [
+const PRESETS: [(&str, &str); 2] = [
     ("paper", include_str!("presets/paper.toml")),
     ("paper-ross", include_str!("presets/paper-ross.toml")),
-    ("jeffcott", include_str!("presets/jeffcott.toml")),
 ];
 
 /// Names of the built-in presets.

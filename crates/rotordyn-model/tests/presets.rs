@@ -4,7 +4,7 @@ use rotordyn_model::{apply_overrides, presets, Model, ModelError, Support};
 
 #[test]
 fn every_preset_parses_and_round_trips() {
-    assert_eq!(presets::names(), vec!["paper", "paper-ross", "jeffcott"]);
+    assert_eq!(presets::names(), vec!["paper", "paper-ross"]);
     for name in presets::names() {
         let text = presets::toml(name).unwrap();
         let m = Model::from_toml_str(text, name).unwrap_or_else(|e| panic!("{name}: {e}"));
