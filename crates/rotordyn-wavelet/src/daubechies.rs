@@ -137,7 +137,7 @@ pub fn daubechies_computed(n: usize) -> Result<Vec<f64>> {
     Ok(h)
 }
 
-/// Orthonormality error max_k |Σ_n h[n] h[n+2k] − δ_k| of a scaling filter.
+/// Orthonormality error max_k |Σ_n h\[n\] h\[n+2k\] − δ_k| of a scaling filter.
 pub fn orthonormality_error(h: &[f64]) -> f64 {
     let l = h.len();
     (0..l.div_ceil(2))
@@ -148,7 +148,7 @@ pub fn orthonormality_error(h: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Scaled vanishing-moment error max_{p<N} |Σ_n (−1)ⁿ (n/(L−1))ᵖ h[n]| of a
+/// Scaled vanishing-moment error max_{p<N} |Σ_n (−1)ⁿ (n/(L−1))ᵖ h\[n\]| of a
 /// length-L = 2N scaling filter (zero for an exact dbN: H has an N-fold zero at ω = π).
 pub fn vanishing_moment_error(h: &[f64], n_moments: usize) -> f64 {
     let denom = (h.len().max(2) - 1) as f64;

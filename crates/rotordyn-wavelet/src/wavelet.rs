@@ -105,7 +105,7 @@ impl Wavelet {
     }
 
     /// As [`Wavelet::from_rec_lo`] with an explicit absolute tolerance on each of
-    /// the conditions |Σ h[n]h[n+2k] − δ_k| and |Σh − √2|.
+    /// the conditions |Σ h\[n\]h\[n+2k\] − δ_k| and |Σh − √2|.
     ///
     /// # Errors
     /// As [`Wavelet::from_rec_lo`].
