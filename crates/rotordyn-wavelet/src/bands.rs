@@ -118,6 +118,18 @@ impl BandEnergies {
         self.bands.iter().map(|b| b.ratio).collect()
     }
 
+    /// MATLAB `wenergy(wpdec(x, level, w))` equivalent: 100·ratio in natural
+    /// (Paley) order, whatever `order` is (sums to 100).
+    pub fn wenergy_percent(&self) -> Vec<f64> {
+        let mut out = vec![0.0; self.bands.len()];
+        for b in &self.bands {
+            if let Some(slot) = out.get_mut(b.natural_index) {
+                *slot = 100.0 * b.ratio;
+            }
+        }
+        out
+    }
+
     /// The energies in the stored order.
     pub fn energies(&self) -> Vec<f64> {
         self.bands.iter().map(|b| b.energy).collect()

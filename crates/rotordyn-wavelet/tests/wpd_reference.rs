@@ -77,6 +77,13 @@ fn ratios_all_cases() {
         let ef = common::max_abs_diff(&freq.ratios(), &common::floats(&c["ratios_freq"]));
         let en = common::max_abs_diff(&nat.ratios(), &common::floats(&c["ratios_natural"]));
         assert!(ef <= 1e-12 && en <= 1e-12, "{tag}: ratios {ef:e} / {en:e}");
+        // MATLAB wenergy = 100·ratio in natural order, from the frequency-ordered result.
+        let pct: Vec<f64> = common::floats(&c["ratios_natural"])
+            .iter()
+            .map(|r| 100.0 * r)
+            .collect();
+        let ew = common::max_abs_diff(&freq.wenergy_percent(), &pct);
+        assert!(ew <= 1e-10, "{tag}: wenergy {ew:e}");
         worst = worst.max(ef).max(en);
 
         let total = c["total_energy_coeffs"].as_f64().unwrap();
