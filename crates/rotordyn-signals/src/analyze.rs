@@ -226,6 +226,13 @@ pub fn analyze_input(
             allowed: "[0, 1) revolutions",
         });
     }
+    if fs_hz / rev_hz < 4.0 {
+        return Err(SignalError::InvalidArgument {
+            name: "fs_hz / rev_hz",
+            value: fs_hz / rev_hz,
+            allowed: "≥ 4 samples per revolution",
+        });
+    }
     let n = x.len();
     let total_revs = n as f64 * rev_hz / fs_hz;
     if total_revs < 2.0 {

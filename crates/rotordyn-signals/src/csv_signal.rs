@@ -307,7 +307,7 @@ pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTa
         Some(tv) => {
             let edges = tach_instants(tv, fs_hz, opts.tach_threshold)?;
             let revs = edges.len().saturating_sub(1);
-            if revs < min_revs {
+            if revs < min_revs.max(1) {
                 return Err(SignalError::TooFewRevolutions {
                     revolutions: revs as f64,
                     needed: min_revs,

@@ -161,12 +161,19 @@ pub fn uniform_instants(
 ) -> Result<Vec<f64>> {
     check_positive("fs_hz", fs_hz)?;
     check_positive("rev_hz", rev_hz)?;
+    if rev_hz > fs_hz {
+        return Err(SignalError::InvalidArgument {
+            name: "rev_hz",
+            value: rev_hz,
+            allowed: "≤ fs_hz (at least one sample per revolution)",
+        });
+    }
     let t_end = n_samples.saturating_sub(1) as f64 / fs_hz;
     let mut out = Vec::new();
     let mut k = 0.0;
     loop {
         let t = t0_s + (k + phase) / rev_hz;
-        if t > t_end + 1e-12 / fs_hz || out.len() > 100_000_000 {
+        if t > t_end + 1e-12 / fs_hz {
             break;
         }
         if t >= 0.0 {

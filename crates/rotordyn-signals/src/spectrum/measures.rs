@@ -31,7 +31,8 @@ fn total_power(spec: &Spectrum) -> f64 {
 
 /// Share of the (non-DC) power in lines at multiples of `fundamental_hz`, each line
 /// taking the bins within ±(`half_width_bins`) of m·f₀. Returns 0 for an all-zero
-/// spectrum or a non-positive fundamental. Needs an undecimated spectrum.
+/// spectrum or a non-positive fundamental, 1 when f₀ is below the bin spacing (every
+/// bin is then a multiple). Needs an undecimated spectrum.
 pub fn harmonic_power_fraction(
     spec: &Spectrum,
     fundamental_hz: f64,
@@ -40,6 +41,10 @@ pub fn harmonic_power_fraction(
     let total = total_power(spec);
     if total <= 0.0 || fundamental_hz.is_nan() || fundamental_hz <= 0.0 || spec.bin_hz <= 0.0 {
         return 0.0;
+    }
+    if fundamental_hz < spec.bin_hz {
+        // lines closer than one bin: every bin lies at a multiple
+        return 1.0;
     }
     let nb = spec.amplitude.len();
     let k0 = first_bin(spec);
