@@ -226,3 +226,71 @@ fn mac_tracking_through_a_crossing() {
         "the crossing happened: {first} → {last}"
     );
 }
+
+/// Unbalance response of the damped overhung disk vs the closed form. A forward
+/// circular orbit z = x + iy = Z e^{iΩt} under F_x + iF_y = UΩ² e^{iΩt} gives
+/// (k11 − mΩ² + icΩ) Z + k12 Φ = UΩ², k12 Z + (k22 − (Id − Ip)Ω²) Φ = 0, so
+/// Z = UΩ² / (k11 − mΩ² + icΩ − k12²/(k22 − (Id − Ip)Ω²)), X̂ = Z, Ŷ = −iZ.
+/// Asserted to 1e-10 relative (a 4×4 complex solve, well conditioned here).
+#[test]
+fn overhung_unbalance_closed_form() {
+    let mut p = OVERHUNG;
+    p.c = 50.0;
+    let mut sys = overhung(p);
+    let u = 1e-4;
+    sys.unbalance.push(rotordyn_fe::UnbalanceLoad {
+        node: 1,
+        dof_x: 0,
+        dof_y: 1,
+        magnitude_kg_m: u,
+        phase_rad: 0.0,
+    });
+    let speeds = [30.0, 90.0, 110.0, 111.0, 200.0, 400.0];
+    let res = unbalance_response(&sys, &speeds, &[1], Linearization::Closed).unwrap();
+    let n = &res.nodes[0];
+    for (k, &w) in speeds.iter().enumerate() {
+        let i = c64::new(0.0, 1.0);
+        let den = c64::new(p.k11 - p.m * w * w, p.c * w)
+            - p.k12 * p.k12 / (p.k22 - (p.id - p.ip) * w * w);
+        let z = c64::new(u * w * w, 0.0) / den;
+        let q = harmonic_response(&sys, w, Linearization::Closed).unwrap();
+        assert!(
+            (q[0] - z).norm() < 1e-10 * z.norm(),
+            "Ω={w}: X {} vs {z}",
+            q[0]
+        );
+        assert!((q[1] + i * z).norm() < 1e-10 * z.norm(), "Ω={w}: Y");
+        assert!(rel(n.amplitude_x_m[k], z.norm()) < 1e-10);
+        let lag = (-z.arg()).to_degrees().rem_euclid(360.0);
+        assert!((n.phase_lag_x_deg[k] - lag).abs() < 1e-8);
+        assert!((n.phase_lag_y_deg[k] - lag).abs() < 1e-8);
+        assert!(rel(n.minor_m[k], n.major_m[k]) < 1e-10);
+        assert_eq!(n.whirl[k], Whirl::Forward);
+    }
+}
+
+/// Non-synchronous forward-rotating force F_x + iF_y = F e^{iωt} at ω ≠ Ω:
+/// (k11 − mω² + icω) Z + k12 Φ = F, k12 Z + (k22 − Id ω² + Ip Ω ω) Φ = 0 (closed
+/// form, 1e-10); checks the Ω·G term of `forced_response` apart from ω.
+#[test]
+fn overhung_forced_response_closed_form() {
+    let mut p = OVERHUNG;
+    p.c = 20.0;
+    let sys = overhung(p);
+    let f = 3.0;
+    let i = c64::new(0.0, 1.0);
+    let force = [
+        c64::new(f, 0.0),
+        c64::new(0.0, -f),
+        c64::new(0.0, 0.0),
+        c64::new(0.0, 0.0),
+    ];
+    for (spin, freq) in [(300.0, 80.0), (300.0, 150.0), (0.0, 150.0), (600.0, 20.0)] {
+        let den = c64::new(p.k11 - p.m * freq * freq, p.c * freq)
+            - p.k12 * p.k12 / (p.k22 - p.id * freq * freq + p.ip * spin * freq);
+        let z = c64::new(f, 0.0) / den;
+        let q = forced_response(&sys, spin, freq, Linearization::Closed, &force).unwrap();
+        assert!((q[0] - z).norm() < 1e-10 * z.norm(), "Ω={spin} ω={freq}");
+        assert!((q[1] + i * z).norm() < 1e-10 * z.norm());
+    }
+}

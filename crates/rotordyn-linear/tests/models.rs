@@ -267,3 +267,73 @@ fn paper_preset_critical_speeds() {
         "closed stiffer than open: {first_fwd:?}"
     );
 }
+
+/// Static deflection of `paper-ross` with gravity on: the three bearings to ground
+/// carry the whole weight, Σ F_y = −m_total·g with m_total = 1.55189179300192 kg
+/// from the ROSS reference (`n4_damped.total_mass`), to 1e-10 relative; the rotor is
+/// symmetric, so the two end bearings carry equal loads (1e-9), and the disks sag
+/// (negative y) while nothing moves along x.
+#[test]
+fn static_paper_ross_gravity() {
+    let Some(r) = reference_json("paper_rotor_modal_n4.json") else {
+        return;
+    };
+    let m_total = r["cases"]["n4_damped"]["total_mass"].as_f64().unwrap();
+    let text = presets::toml("paper-ross")
+        .unwrap()
+        .replace("enabled = false", "enabled = true");
+    let model = Model::from_toml_str(&text, "paper-ross-g").unwrap();
+    let g = model.gravity.g;
+    let sys = rotordyn_fe::assemble(&model).unwrap();
+    let res = static_deflection(&sys, Linearization::Closed).unwrap();
+    assert_eq!(res.reactions.len(), 3);
+    let fy: f64 = res
+        .reactions
+        .iter()
+        .filter(|r| r.to_ground)
+        .map(|r| r.fy_n)
+        .sum();
+    let fx: f64 = res.reactions.iter().map(|r| r.fx_n.abs()).sum();
+    assert!(
+        rel(fy, -m_total * g) < 1e-10,
+        "Σ F_y = {fy} vs {}",
+        -m_total * g
+    );
+    assert!(rel(res.total_load_n[1], -m_total * g) < 1e-12);
+    assert!(fx < 1e-12);
+    assert!(rel(res.reactions[0].fy_n, res.reactions[2].fy_n) < 1e-9);
+    let y2 = sys.dofs.index_by_name("node2.y").unwrap();
+    assert!(res.deflection[y2] < 0.0);
+    println!(
+        "paper-ross static: reactions {:?} N, disk sag {:.3e} m",
+        res.reactions.iter().map(|r| r.fy_n).collect::<Vec<_>>(),
+        res.deflection[y2]
+    );
+}
+
+/// Paper preset with gravity on: bearings on the pedestal pass their load to the
+/// looseness support (linearised closed, kf3), so the supports to ground (end
+/// bearings + looseness support) carry rotor + pedestal weight, to 1e-10.
+#[test]
+fn static_paper_gravity_through_pedestal() {
+    let text = presets::toml("paper")
+        .unwrap()
+        .replace("enabled = false", "enabled = true");
+    let model = Model::from_toml_str(&text, "paper-g").unwrap();
+    let sys = rotordyn_fe::assemble(&model).unwrap();
+    let res = static_deflection(&sys, Linearization::Closed).unwrap();
+    let ground: f64 = res
+        .reactions
+        .iter()
+        .filter(|r| r.to_ground)
+        .map(|r| r.fy_n)
+        .sum();
+    assert!(
+        rel(ground, res.total_load_n[1]) < 1e-10,
+        "{ground} vs {}",
+        res.total_load_n[1]
+    );
+    assert!(res.reactions.iter().any(|r| r.name.contains("looseness")));
+    // Total weight = g · Σ of the mass matrix's y translational rigid-body mass.
+    println!("paper static reactions: {:?}", res.reactions);
+}
