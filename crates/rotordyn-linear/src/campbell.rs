@@ -8,7 +8,9 @@
 //! never overrides a clear shape match. Because forward and backward shapes are
 //! orthogonal, a forward and a backward mode that cross in frequency keep their
 //! tracks. Each track also records the MAC of every step, so a consumer can see
-//! where a match was weak (e.g. a mode turning overdamped).
+//! where a match was weak (e.g. a mode turning overdamped). The eigenproblems of
+//! the different speeds are independent and solved in parallel (rayon); the
+//! matching is sequential.
 
 use crate::error::LinearError;
 use crate::modal::{ModalSolver, ModeCore};
@@ -68,17 +70,44 @@ pub(crate) fn score(reference: &ModeCore, cand: &ModeCore, trans: &[usize]) -> (
     (m - 1e-3 * df, m)
 }
 
+/// Modes at every speed, solved in parallel (one [`ModalSolver`] per worker
+/// thread, rayon), each list cut to the candidates tracking needs.
+fn solve_all(
+    sys: &RotorSystem,
+    lin: Linearization,
+    speeds: &[f64],
+    keep: usize,
+) -> Result<Vec<Vec<ModeCore>>, LinearError> {
+    use rayon::prelude::*;
+    // Validate and factor once up front, so errors surface before the pool starts.
+    ModalSolver::new(sys, lin)?;
+    speeds
+        .par_iter()
+        .map_init(
+            || ModalSolver::new(sys, lin),
+            |solver, &w| match solver {
+                Ok(s) => s.cores(w).map(|(mut c, _, _)| {
+                    c.truncate(keep);
+                    c
+                }),
+                Err(e) => Err(e.clone()),
+            },
+        )
+        .collect()
+}
+
 /// Follows `n_modes` modes over `speeds` by MAC.
 pub(crate) fn track(
-    solver: &mut ModalSolver<'_>,
+    sys: &RotorSystem,
+    lin: Linearization,
     speeds: &[f64],
     n_modes: usize,
 ) -> Result<Tracked, LinearError> {
-    let trans = solver.translational().to_vec();
+    let trans = crate::whirl::translational(&sys.dofs);
+    let all = solve_all(sys, lin, speeds, n_candidates(n_modes))?;
     let mut modes: Vec<Vec<ModeCore>> = Vec::new();
     let mut macs: Vec<Vec<f64>> = Vec::new();
-    for (k, &w) in speeds.iter().enumerate() {
-        let (mut cores, _, _) = solver.cores(w)?;
+    for (k, mut cores) in all.into_iter().enumerate() {
         if k == 0 {
             cores.truncate(n_modes);
             for c in cores {
@@ -87,7 +116,6 @@ pub(crate) fn track(
             }
             continue;
         }
-        cores.truncate(n_candidates(n_modes));
         let nt = modes.len();
         let mut pairs: Vec<(f64, f64, usize, usize)> = Vec::with_capacity(nt * cores.len());
         for (t, hist) in modes.iter().enumerate() {
@@ -147,8 +175,7 @@ pub fn campbell(
     if speeds_rad_s.is_empty() {
         return Err(LinearError::param("speeds", "[]", "at least one speed"));
     }
-    let mut solver = ModalSolver::new(sys, lin)?;
-    let tr = track(&mut solver, speeds_rad_s, n_modes)?;
+    let tr = track(sys, lin, speeds_rad_s, n_modes)?;
     let tracks = tr
         .modes
         .iter()

@@ -166,8 +166,8 @@ fn crossings(
     let grid: Vec<f64> = (0..n)
         .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
         .collect();
+    let tracked = track(sys, lin, &grid, opt.n_modes)?;
     let mut solver = ModalSolver::new(sys, lin)?;
-    let tracked = track(&mut solver, &grid, opt.n_modes)?;
     let k = opt.harmonic;
     let n_cand = 2 * opt.n_modes + 4;
     let mut out = Vec::new();
