@@ -113,6 +113,8 @@ pub struct Integrator<'e> {
     pub(crate) extrema: Vec<Vec<(f64, f64)>>,
     pub(crate) length_scale: f64,
     trace: Vec<f64>,
+    /// M⁻¹ P (n × m, column-major): acceleration change per unit force jump.
+    minv_p: Vec<f64>,
 }
 
 impl<'e> Integrator<'e> {
@@ -223,6 +225,7 @@ impl<'e> Integrator<'e> {
                 .collect(),
             length_scale,
             trace: Vec::with_capacity(settings.newton.max_iterations + 2),
+            minv_p: vec![0.0; n * m],
         };
         me.set_start(start)?;
         Ok(me)
@@ -288,6 +291,13 @@ impl<'e> Integrator<'e> {
         }
         lu_solve(&lu, n, &piv, &mut rhs);
         self.x[2 * n..].copy_from_slice(&rhs);
+        let m = self.model.nl_dofs.len();
+        for b in 0..m {
+            let col = &mut self.minv_p[b * n..(b + 1) * n];
+            col.fill(0.0);
+            col[self.model.nl_dofs[b]] = 1.0;
+            lu_solve(&lu, n, &piv, col);
+        }
         let x = std::mem::take(&mut self.x);
         let mut sw = std::mem::take(&mut self.sw0);
         self.switching_at(&x, &mut sw);
@@ -403,8 +413,21 @@ impl<'e> Integrator<'e> {
                 }
                 self.u[a] = acc;
             }
-            let tol_r = self.newton.tol_residual * self.length_scale;
-            let tol_i = self.newton.tol_increment * self.length_scale;
+            // Tolerances relative to the step increment of the nonlinear DOFs
+            // (an error R in q₁ is an acceleration error R/(βh²): relative to
+            // the increment it stays scale-free as h shrinks), floored at
+            // 1e3·ε·|u| (rounding of u itself).
+            let mut inc: f64 = 0.0;
+            let mut mag: f64 = 0.0;
+            for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+                inc = inc
+                    .max((self.u[b] - self.x[d]).abs())
+                    .max((self.u_lin[b] - self.x[d]).abs());
+                mag = mag.max(self.u[b].abs()).max(self.x[d].abs());
+            }
+            let floor = 1e3 * f64::EPSILON * mag;
+            let tol_r = (self.newton.tol_residual * inc).max(floor);
+            let tol_i = (self.newton.tol_increment * inc).max(floor);
             let mut converged = false;
             let mut last_res = f64::INFINITY;
             let mut worst_idx = 0;
@@ -541,6 +564,62 @@ impl<'e> Integrator<'e> {
         best
     }
 
+    /// Taylor drift over a very short sub-step τ (< 1e-3 Δt, local error
+    /// O(τ³)): q₁ = q + q̇τ + ½q̈τ², q̇₁ = q̇ + q̈τ, q̈₁ = q̈; forces at the end.
+    fn drift_substep(&mut self, tau: f64) {
+        let n = self.model.n;
+        for i in 0..n {
+            let (q, v, a) = (self.x[i], self.x[n + i], self.x[2 * n + i]);
+            self.xb[i] = q + v * tau + 0.5 * a * tau * tau;
+            self.xb[n + i] = v + a * tau;
+            self.xb[2 * n + i] = a;
+        }
+        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+            self.u[b] = self.xb[d];
+            self.vu[b] = self.xb[n + d];
+        }
+        self.eval_forces(self.t + tau, false);
+        self.trace.clear();
+    }
+
+    /// Earliest switching crossing fraction on the explicit Taylor trajectory
+    /// `q + q̇τ + ½q̈τ²`, `q̇ + q̈τ`, τ = θ·len (used when Newton fails).
+    fn predicted_crossing(&mut self, len: f64) -> Option<f64> {
+        let n = self.model.n;
+        let omega = self.model.omega;
+        let mut best: Option<f64> = None;
+        for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
+            let off = self.sw_off[ei];
+            let ns = self.sw_off[ei + 1] - off;
+            let k = map.len();
+            let x0 = &self.x;
+            let nl = &self.model.nl_dofs;
+            let (eq, ev, sl) = (&mut self.eq, &mut self.ev, &mut self.sw_local);
+            let mut g = |th: f64, j: usize| {
+                let tau = th * len;
+                for (a, &ia) in map.iter().enumerate() {
+                    let d = nl[ia];
+                    eq[a] = x0[d] + x0[n + d] * tau + 0.5 * x0[2 * n + d] * tau * tau;
+                    ev[a] = x0[n + d] + x0[2 * n + d] * tau;
+                }
+                e.switching(omega, &eq[..k], &ev[..k], &mut sl[..ns]);
+                sl[j]
+            };
+            for j in 0..ns {
+                let s0 = self.sw0[off + j];
+                let s1 = g(1.0, j);
+                if s0 * s1 >= 0.0 || s0.is_nan() || s1.is_nan() {
+                    continue;
+                }
+                let theta = illinois(|th| g(th, j), s0, s1);
+                if best.is_none_or(|b| theta < b) {
+                    best = Some(theta);
+                }
+            }
+        }
+        best
+    }
+
     /// Bookkeeping for an accepted sub-step of length `len` (x → xb).
     fn accept(&mut self, len: f64) {
         let n = self.model.n;
@@ -618,6 +697,8 @@ impl<'e> Integrator<'e> {
         let tiny = 1e-10 * self.h;
         let ev_tol = self.event_tol * self.h;
         let mut events_here = 0;
+        let mut at_event = false;
+        let mut start_reinit = false;
         let mut depth = 0usize;
         let mut first = true;
         let mut try_len = t_end - self.t;
@@ -631,13 +712,38 @@ impl<'e> Integrator<'e> {
             }
             let use_base = first && (try_len - self.h).abs() <= tiny;
             first = false;
-            if !use_base && !self.scratch.refactor(&self.model, try_len) {
+            if !use_base && try_len >= 1e-3 * self.h && !self.scratch.refactor(&self.model, try_len)
+            {
                 return Err(TransientError::Singular {
                     what: format!("effective matrix K_eff at dt = {try_len:e} s"),
                 });
             }
-            match self.solve_substep(use_base) {
+            // Sub-steps much shorter than Δt lose the acceleration to
+            // cancellation in (q₁ − q̃)/(βh²): drift them with Taylor instead.
+            let drift = !use_base && try_len < 1e-3 * self.h;
+            let result = if drift {
+                self.drift_substep(try_len);
+                Ok(0)
+            } else {
+                self.solve_substep(use_base)
+            };
+            match result {
                 Err(fail) => {
+                    // A force jump inside the step can leave the implicit
+                    // equation without a root: predict the crossing on the
+                    // old-side Taylor trajectory and end the step just before it.
+                    if self.event_location && events_here < self.max_events {
+                        if let Some(theta) = self.predicted_crossing(try_len) {
+                            let split = theta * try_len;
+                            if split > ev_tol {
+                                events_here += 1;
+                                self.stats.events += 1;
+                                try_len = split - 0.5 * ev_tol;
+                                at_event = true;
+                                continue;
+                            }
+                        }
+                    }
                     depth += 1;
                     self.stats.cuts += 1;
                     if depth > self.max_cuts {
@@ -676,10 +782,19 @@ impl<'e> Integrator<'e> {
                         if self.event_location && events_here < self.max_events {
                             if let Some(theta) = self.earliest_crossing(try_len) {
                                 let split = theta * try_len;
-                                if split > ev_tol && try_len - split > ev_tol {
+                                if split > ev_tol {
+                                    // end the sub-step just before the surface, so its
+                                    // end force is the old side's limit
                                     events_here += 1;
                                     self.stats.events += 1;
-                                    try_len = split;
+                                    try_len = split - 0.5 * ev_tol;
+                                    at_event = true;
+                                    continue;
+                                } else if !start_reinit {
+                                    // the crossing is at the start: switch the start
+                                    // force to the new side and redo the sub-step
+                                    self.reinit_after_event(10.0 * ev_tol);
+                                    start_reinit = true;
                                     continue;
                                 }
                             }
@@ -690,6 +805,12 @@ impl<'e> Integrator<'e> {
                     }
                     let done = try_len;
                     self.accept(done);
+                    start_reinit = false;
+                    if at_event {
+                        self.reinit_after_event(10.0 * ev_tol);
+                        at_event = false;
+                        start_reinit = true;
+                    }
                     try_len = if depth > 0 {
                         self.h / (1u64 << depth.min(62)) as f64
                     } else {
@@ -702,6 +823,33 @@ impl<'e> Integrator<'e> {
         self.t = t_end;
         self.stats.steps += 1;
         Ok(())
+    }
+
+    /// At a located switching point the force may jump (secant looseness,
+    /// slip reversal): replace the start force by its one-sided limit on the
+    /// side the motion is heading to, evaluated at the state advanced by `dt`
+    /// along the trajectory (q + q̇ dt + ½q̈ dt², q̇ + q̈ dt), and update the
+    /// acceleration consistently, a ← a + M⁻¹P (f⁺ − f⁻). For a continuous
+    /// law the change is O(dt) ≈ 1e-5 Δt (rounding-level in practice).
+    fn reinit_after_event(&mut self, dt: f64) {
+        let n = self.model.n;
+        let m = self.model.nl_dofs.len();
+        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+            let (q, v, a) = (self.x[d], self.x[n + d], self.x[2 * n + d]);
+            self.u[b] = q + v * dt + 0.5 * a * dt * dt;
+            self.vu[b] = v + a * dt;
+        }
+        self.eval_forces(self.t, false);
+        for b in 0..m {
+            let df = self.fb[b] - self.f0[b];
+            if df != 0.0 {
+                let (_, acc) = self.x.split_at_mut(2 * n);
+                for (ai, &mp) in acc.iter_mut().zip(&self.minv_p[b * n..(b + 1) * n]) {
+                    *ai += mp * df;
+                }
+                self.f0[b] = self.fb[b];
+            }
+        }
     }
 
     /// Current time (s).

@@ -76,10 +76,12 @@ pub struct Probe {
 /// Newton iteration controls.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct NewtonSettings {
-    /// Converged when ‖residual‖∞ ≤ `tol_residual`·L (L: the largest element
-    /// length scale, or 1 m without elements) …
+    /// Converged when ‖residual‖∞ ≤ `tol_residual`·U, with U the step
+    /// increment of the nonlinear DOFs max(|u − u₀|, |u_lin − u₀|) (so the
+    /// relative acceleration error is ≈ `tol_residual` at any Δt), floored at
+    /// 1e3·ε·|u| (rounding) …
     pub tol_residual: f64,
-    /// … and ‖increment‖∞ ≤ `tol_increment`·L.
+    /// … and the next Newton increment ‖Δu‖∞ ≤ `tol_increment`·U.
     pub tol_increment: f64,
     /// Iterations before the step is cut.
     pub max_iterations: usize,
