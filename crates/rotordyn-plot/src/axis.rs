@@ -46,7 +46,30 @@ impl Axis {
     /// Axis over `[lo, hi]` exactly. Degenerate or invalid ranges are widened:
     /// `lo == hi` becomes `lo ± max(|lo|·0.1, 1)` (linear) or `lo/√10 … lo·√10` (log).
     pub(crate) fn new(lo: f64, hi: f64, scale: AxisScale) -> Self {
-        let (mut lo, mut hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+        // Limits are kept within ±10³⁰⁰ (log: 10⁻³⁰⁰…10³⁰⁰) so spans, logarithms and tick
+        // counts stay finite; NaN limits become 0 (linear) or 1 (log).
+        let (lim_lo, lim_hi, nan) = match scale {
+            AxisScale::Linear => (-1e300, 1e300, 0.0),
+            AxisScale::Log => (1e-300, 1e300, 1.0),
+        };
+        let fix = |v: f64| {
+            if v.is_nan() {
+                nan
+            } else {
+                v.clamp(lim_lo, lim_hi)
+            }
+        };
+        let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+        // A non-positive lower limit on a log axis means "three decades below the top".
+        let lo = if scale == AxisScale::Log && (lo <= 0.0 || lo.is_nan()) && hi > 0.0 {
+            hi * 1e-3
+        } else {
+            lo
+        };
+        let (mut lo, mut hi) = (fix(lo), fix(hi));
+        if lo > hi {
+            std::mem::swap(&mut lo, &mut hi);
+        }
         match scale {
             AxisScale::Linear => {
                 let wide_enough = hi - lo > 1e-300 * lo.abs().max(hi.abs()).max(1.0);
@@ -57,10 +80,6 @@ impl Axis {
                 }
             }
             AxisScale::Log => {
-                let positive = lo > 0.0;
-                if !positive {
-                    lo = if hi > 0.0 { hi * 1e-3 } else { 1.0 };
-                }
                 let wide_enough = hi > lo * (1.0 + 1e-12);
                 if !wide_enough {
                     let c = lo.max(hi);
@@ -355,13 +374,21 @@ fn linear_ticks(lo: f64, hi: f64, max_n: usize) -> (Vec<f64>, f64) {
 
 /// Multiples of `step` inside `[lo, hi]` (snapped to the grid so 0 prints as 0).
 fn ticks_with_step(lo: f64, hi: f64, step: f64) -> Vec<f64> {
-    let usable = step > 0.0 && (hi - lo) / step < 1e5;
+    let usable = step > 0.0 && step.is_finite();
     if !usable {
         return Vec::new();
     }
     let tol = step * 1e-9;
-    let first = ((lo - tol) / step).ceil() as i64;
-    let last = ((hi + tol) / step).floor() as i64;
+    let first = ((lo - tol) / step).ceil();
+    let last = ((hi + tol) / step).floor();
+    // Multiples must be exactly representable counts (|k| < 2⁵³) and few (< 10⁵): anything
+    // else (an axis of 10³⁰⁰ with a step of 1, or rounding at extreme magnitudes) has no
+    // usable ticks.
+    let sane = first.is_finite() && last.is_finite() && first.abs() < 9e15 && last.abs() < 9e15;
+    if !sane || last - first > 1e5 {
+        return Vec::new();
+    }
+    let (first, last) = (first as i64, last as i64);
     (first..=last)
         .map(|k| {
             let v = k as f64 * step;

@@ -71,7 +71,10 @@ impl Geo {
 }
 
 fn rel(q: (f64, f64), base: (i32, i32)) -> (i32, i32) {
-    (q.0.round() as i32 - base.0, q.1.round() as i32 - base.1)
+    (
+        q.0.round().clamp(-1e6, 1e6) as i32 - base.0,
+        q.1.round().clamp(-1e6, 1e6) as i32 - base.1,
+    )
 }
 
 /// Draws pixel-space runs (already clipped) as strokes of `width` px.
@@ -86,17 +89,21 @@ pub(crate) fn stroke_pixels<DB: DrawingBackend>(
     match target {
         Target::Svg => {
             let base = area.get_base_pixel();
-            let style = color.stroke_width(width.round().max(1.0) as u32);
-            for run in runs {
+            let style = color.stroke_width(width.round().clamp(1.0, 100.0) as u32);
+            for run in runs.iter().flat_map(|r| clip_polyline(r, rect)) {
                 let pts: Vec<(i32, i32)> = run.iter().map(|q| rel(*q, base)).collect();
                 area.draw(&PathElement::new(pts, style)).map_err(de)?;
             }
         }
         Target::Raster => {
             let mut m = Mask::new(rect);
-            for run in runs {
-                if run.len() == 1 {
-                    m.disc(run[0], width / 2.0);
+            // Clip here too: callers may pass unclipped pixel geometry, and the mask's
+            // per-segment loops must stay inside the rectangle.
+            let clipped: Vec<Vec<(f64, f64)>> =
+                runs.iter().flat_map(|r| clip_polyline(r, rect)).collect();
+            for run in &clipped {
+                if let [p] = run.as_slice() {
+                    m.disc(*p, width / 2.0);
                 }
                 for w in run.windows(2) {
                     m.segment(w[0], w[1], width / 2.0);
@@ -143,6 +150,14 @@ pub(crate) fn dash_pieces(pix: &[(f64, f64)], on: f64, off: f64) -> Vec<Vec<(f64
         let (a, b) = (w[0], w[1]);
         let (dx, dy) = (b.0 - a.0, b.1 - a.1);
         let len = dx.hypot(dy);
+        if !(len.is_finite() && len < 1e5) {
+            // Degenerate geometry (never produced by clipped plot coordinates): keep solid.
+            if cur.is_empty() {
+                cur.push(a);
+            }
+            cur.push(b);
+            continue;
+        }
         let mut pos = 0.0;
         if drawing && cur.is_empty() {
             cur.push(a);
@@ -187,9 +202,13 @@ pub(crate) fn dots<DB: DrawingBackend>(
         Target::Svg => {
             let base = area.get_base_pixel();
             let rr = r.round().max(1.0) as u32;
-            for q in pix {
-                area.draw(&Circle::new(rel(q, base), rr, color.filled()))
-                    .map_err(de)?;
+            // Circles at the same rounded pixel are identical in SVG: emit each once
+            // (lossless, and keeps 10⁵-point bifurcation diagrams small).
+            let mut at: Vec<(i32, i32)> = pix.map(|q| rel(q, base)).collect();
+            at.sort_unstable();
+            at.dedup();
+            for p in at {
+                area.draw(&Circle::new(p, rr, color.filled())).map_err(de)?;
             }
         }
         Target::Raster => {
@@ -435,7 +454,12 @@ pub(crate) fn boxed_label_at<DB: DrawingBackend>(
     };
     let area = chart.plotting_area().strip_coord_spec();
     let base = area.get_base_pixel();
-    let r = |a: f64, b: f64| (a.round() as i32 - base.0, b.round() as i32 - base.1);
+    let r = |a: f64, b: f64| {
+        (
+            a.round().clamp(-1e6, 1e6) as i32 - base.0,
+            b.round().clamp(-1e6, 1e6) as i32 - base.1,
+        )
+    };
     area.draw(&Rectangle::new(
         [r(x0 - 3.0, y0 - 1.0), r(x0 + w + 3.0, y0 + hh + 1.0)],
         WHITE.mix(0.85).filled(),

@@ -33,6 +33,9 @@ pub(crate) struct Rect {
 
 /// Clips segment `a–b` to `r`; `None` when it lies outside (Liang–Barsky).
 pub(crate) fn clip(a: (f64, f64), b: (f64, f64), r: &Rect) -> Option<((f64, f64), (f64, f64))> {
+    if !(a.0.is_finite() && a.1.is_finite() && b.0.is_finite() && b.1.is_finite()) {
+        return None;
+    }
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let mut t0: f64 = 0.0;
     let mut t1: f64 = 1.0;
@@ -68,8 +71,8 @@ pub(crate) fn clip(a: (f64, f64), b: (f64, f64), r: &Rect) -> Option<((f64, f64)
 pub(crate) fn clip_polyline(pts: &[(f64, f64)], r: &Rect) -> Vec<Vec<(f64, f64)>> {
     let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
     let mut cur: Vec<(f64, f64)> = Vec::new();
-    if pts.len() == 1 {
-        let p = pts[0];
+    if let [p] = pts {
+        let p = *p;
         if p.0 >= r.x0 && p.0 <= r.x1 && p.1 >= r.y0 && p.1 <= r.y1 {
             out.push(vec![p]);
         }

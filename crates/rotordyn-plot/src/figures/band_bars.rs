@@ -188,13 +188,27 @@ impl Figure for Prepared<'_> {
                 let xa = (b + 1) as f64 - group_w / 2.0 + g as f64 * bar_w;
                 let p = geo.px((xa, floor));
                 let q = geo.px((xa + bar_w, r.min(self.y.hi())));
-                let r0 = (p.0.round() as i32 - base.0, q.1.round() as i32 - base.1);
-                let r1 = (q.0.round() as i32 - base.0 - 1, p.1.round() as i32 - base.1);
+                let r0 = (
+                    p.0.round().clamp(-1e6, 1e6) as i32 - base.0,
+                    q.1.round().clamp(-1e6, 1e6) as i32 - base.1,
+                );
+                let r1 = (
+                    q.0.round().clamp(-1e6, 1e6) as i32 - base.0 - 1,
+                    p.1.round().clamp(-1e6, 1e6) as i32 - base.1,
+                );
                 area.draw(&Rectangle::new([r0, r1], c.filled()))
                     .map_err(de)?;
             }
             if let Some(m) = grp.marker_band {
-                let r = grp.ratios.get(m).copied().unwrap_or(floor).max(floor);
+                // Marker above the tallest bar of the band's group (never inside a
+                // neighbouring bar), at this speed's bar position; stacked when several
+                // speeds mark the same band.
+                let top = d
+                    .groups
+                    .iter()
+                    .filter_map(|g2| g2.ratios.get(m).copied())
+                    .fold(floor, f64::max)
+                    .min(self.y.hi());
                 let xc = (m + 1) as f64 - group_w / 2.0 + (g as f64 + 0.5) * bar_w;
                 let stack = markers_per_band.get(m).copied().unwrap_or(0) as i32;
                 if let Some(s) = markers_per_band.get_mut(m) {
@@ -202,7 +216,7 @@ impl Figure for Prepared<'_> {
                 }
                 let lift = -6 - stack * (SMALL as i32 + 18);
                 ch.draw_series(std::iter::once(
-                    EmptyElement::at((xc, r))
+                    EmptyElement::at((xc, top))
                         + Polygon::new(
                             vec![(-7, lift - 12), (7, lift - 12), (0, lift)],
                             c.filled(),
@@ -212,7 +226,7 @@ impl Figure for Prepared<'_> {
                 if !d.marker_label.is_empty() {
                     label_at(
                         &mut ch,
-                        (xc, r),
+                        (xc, top),
                         (0, lift - 14),
                         &d.marker_label,
                         SMALL,

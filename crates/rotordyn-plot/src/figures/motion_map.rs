@@ -180,8 +180,14 @@ impl Figure for Prepared<'_> {
             let p = geo.px((*xa, *ya));
             let q = geo.px((*xb, *yb));
             // Round both corners so neighbouring cells share edges exactly (no seams).
-            let r0 = (p.0.round() as i32 - base.0, q.1.round() as i32 - base.1);
-            let r1 = (q.0.round() as i32 - base.0, p.1.round() as i32 - base.1);
+            let r0 = (
+                p.0.round().clamp(-1e6, 1e6) as i32 - base.0,
+                q.1.round().clamp(-1e6, 1e6) as i32 - base.1,
+            );
+            let r1 = (
+                q.0.round().clamp(-1e6, 1e6) as i32 - base.0,
+                p.1.round().clamp(-1e6, 1e6) as i32 - base.1,
+            );
             area.draw(&Rectangle::new([r0, r1], c.color().filled()))
                 .map_err(de)?;
         }

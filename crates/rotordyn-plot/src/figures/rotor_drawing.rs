@@ -261,9 +261,17 @@ impl Figure for Prepared<'_> {
         let yc = rect.y0 + 0.36 * h;
         let y_ground = rect.y0 + 0.93 * h;
         let k = 0.26 * h / self.r_max; // px per m, radial
+                                       // Pixel sizes are clamped so extreme inputs cannot produce unbounded geometry.
+        let rad = |r_m: f64| (r_m * k).clamp(1.5, 0.45 * h);
+        let visible = |x: f64| x.is_finite() && x >= rect.x0 - 40.0 && x <= rect.x1 + 40.0;
         let zpx = |z: f64| geo.px((z, 0.0)).0;
         let axial_k = (zpx(self.x.hi()) - zpx(self.x.lo())) / (self.x.hi() - self.x.lo());
-        let rel = |p: (f64, f64)| (p.0.round() as i32 - base.0, p.1.round() as i32 - base.1);
+        let rel = |p: (f64, f64)| {
+            (
+                p.0.round().clamp(-1e6, 1e6) as i32 - base.0,
+                p.1.round().clamp(-1e6, 1e6) as i32 - base.1,
+            )
+        };
         let box_ = |a: (f64, f64), b: (f64, f64)| [rel(a), rel(b)];
         let steel = RGBColor(176, 190, 205);
         let disk_c = RGBColor(120, 140, 165);
@@ -277,11 +285,11 @@ impl Figure for Prepared<'_> {
             d.shaft
                 .iter()
                 .filter(|s| z >= s.z_start_m && z <= s.z_end_m)
-                .map(|s| (s.outer_diameter_m / 2.0 * k).max(1.5))
+                .map(|s| rad(s.outer_diameter_m / 2.0))
                 .fold(1.5, f64::max)
         };
         for s in &d.shaft {
-            let r = (s.outer_diameter_m / 2.0 * k).max(1.5);
+            let r = rad(s.outer_diameter_m / 2.0);
             let (xa, xb) = (zpx(s.z_start_m), zpx(s.z_end_m));
             area.draw(&Rectangle::new(
                 box_((xa, yc - r), (xb, yc + r)),
@@ -289,7 +297,7 @@ impl Figure for Prepared<'_> {
             ))
             .map_err(de)?;
             if s.inner_diameter_m > 0.0 {
-                let ri = s.inner_diameter_m / 2.0 * k;
+                let ri = rad(s.inner_diameter_m / 2.0).min(r);
                 area.draw(&Rectangle::new(
                     box_((xa, yc - ri), (xb, yc + ri)),
                     RGBColor(225, 230, 236).filled(),
@@ -305,9 +313,12 @@ impl Figure for Prepared<'_> {
 
         // Disks.
         for disk in &d.disks {
-            let r = disk.outer_diameter_m / 2.0 * k;
-            let half = (disk.width_m / 2.0 * axial_k).max(4.0);
+            let r = rad(disk.outer_diameter_m / 2.0);
+            let half = (disk.width_m / 2.0 * axial_k).clamp(4.0, rect.x1 - rect.x0);
             let x = zpx(disk.z_m);
+            if !visible(x) {
+                continue;
+            }
             area.draw(&Rectangle::new(
                 box_((x - half, yc - r), (x + half, yc + r)),
                 disk_c.filled(),
@@ -324,7 +335,7 @@ impl Figure for Prepared<'_> {
                     .rubs
                     .iter()
                     .filter(|rb| (rb.z_m - disk.z_m).abs() <= disk.width_m / 2.0 + 1e-12)
-                    .map(|rb| (rb.clearance_m * k).max(8.0) + 12.0)
+                    .map(|rb| (rb.clearance_m * k).clamp(8.0, 0.2 * h) + 12.0)
                     .fold(0.0, f64::max);
                 area.draw(&Text::new(
                     disk.label.clone(),
@@ -339,30 +350,34 @@ impl Figure for Prepared<'_> {
         let mut label_top: Vec<(f64, f64)> = Vec::new(); // (z px, y px of the highest obstacle)
         for rub in &d.rubs {
             let x = zpx(rub.z_m);
+            if !visible(x) {
+                continue;
+            }
             let disk = d
                 .disks
                 .iter()
                 .find(|dk| (dk.z_m - rub.z_m).abs() <= dk.width_m / 2.0 + 1e-12);
             let (r, half) = match disk {
                 Some(dk) => (
-                    dk.outer_diameter_m / 2.0 * k,
-                    (dk.width_m / 2.0 * axial_k).max(4.0),
+                    rad(dk.outer_diameter_m / 2.0),
+                    (dk.width_m / 2.0 * axial_k).clamp(4.0, rect.x1 - rect.x0),
                 ),
                 None => (shaft_r(rub.z_m), 10.0),
             };
-            let gap = (rub.clearance_m * k).max(8.0);
+            let gap = (rub.clearance_m * k).clamp(8.0, 0.2 * h);
             for sgn in [-1.0, 1.0] {
                 let y = yc + sgn * (r + gap);
                 let hatch_dir = sgn; // hatching on the stator side (away from the rotor)
                 let xa = x - half - 16.0;
                 let xb = x + half + 16.0;
                 stroke_pixels(&area, target, &rect, &[vec![(xa, y), (xb, y)]], INK, 2.5)?;
-                let mut hatch = Vec::new();
-                let mut hx = xa;
-                while hx < xb {
-                    hatch.push(vec![(hx, y), (hx + 6.0, y + hatch_dir * 8.0)]);
-                    hx += 8.0;
-                }
+                let n_hatch = ((xb - xa) / 8.0).clamp(0.0, 400.0) as usize;
+                let hatch: Vec<Vec<(f64, f64)>> = (0..n_hatch)
+                    .map(|j| {
+                        let hx = xa + 8.0 * j as f64;
+                        vec![(hx, y), (hx + 6.0, y + hatch_dir * 8.0)]
+                    })
+                    .collect();
                 stroke_pixels(&area, target, &rect, &hatch, INK, 1.0)?;
             }
             let lab = if rub.label.is_empty() {
@@ -382,6 +397,9 @@ impl Figure for Prepared<'_> {
         // Bearings: housing triangle under the shaft, spring to ground or to a pedestal.
         for b in &d.bearings {
             let x = zpx(b.z_m);
+            if !visible(x) {
+                continue;
+            }
             let r = shaft_r(b.z_m);
             let top = yc + r;
             let tri = vec![
@@ -400,10 +418,9 @@ impl Figure for Prepared<'_> {
             let s_top = top + 16.0;
             let ground = |y: f64| -> Vec<Vec<(f64, f64)>> {
                 let mut v = vec![vec![(x - 22.0, y), (x + 22.0, y)]];
-                let mut hx = x - 22.0;
-                while hx < x + 22.0 {
+                for j in 0..7 {
+                    let hx = x - 22.0 + 7.0 * f64::from(j);
                     v.push(vec![(hx + 6.0, y), (hx, y + 8.0)]);
-                    hx += 7.0;
                 }
                 v
             };
@@ -470,10 +487,13 @@ impl Figure for Prepared<'_> {
         // Nodes: dots on the centre-line, numbers above the highest obstacle at that station.
         for n in &d.nodes {
             let x = zpx(n.z_m);
+            if !visible(x) {
+                continue;
+            }
             let mut top = yc - shaft_r(n.z_m);
             for dk in &d.disks {
                 if (dk.z_m - n.z_m).abs() <= dk.width_m / 2.0 + 1e-12 {
-                    top = top.min(yc - dk.outer_diameter_m / 2.0 * k);
+                    top = top.min(yc - rad(dk.outer_diameter_m / 2.0));
                 }
             }
             for (lx, ly) in &label_top {

@@ -223,16 +223,18 @@ impl Prepared<'_> {
             let mut poly: Vec<(i32, i32)> = Vec::with_capacity(pix.len() + 2);
             if let (Some(first), Some(last)) = (pix.first(), pix.last()) {
                 poly.push((
-                    first.0.round() as i32 - base.0,
-                    y_base.round() as i32 - base.1,
+                    first.0.round().clamp(-1e6, 1e6) as i32 - base.0,
+                    y_base.round().clamp(-1e6, 1e6) as i32 - base.1,
                 ));
-                poly.extend(
-                    pix.iter()
-                        .map(|q| (q.0.round() as i32 - base.0, q.1.round() as i32 - base.1)),
-                );
+                poly.extend(pix.iter().map(|q| {
+                    (
+                        q.0.round().clamp(-1e6, 1e6) as i32 - base.0,
+                        q.1.round().clamp(-1e6, 1e6) as i32 - base.1,
+                    )
+                }));
                 poly.push((
-                    last.0.round() as i32 - base.0,
-                    y_base.round() as i32 - base.1,
+                    last.0.round().clamp(-1e6, 1e6) as i32 - base.0,
+                    y_base.round().clamp(-1e6, 1e6) as i32 - base.1,
                 ));
             }
             area.draw(&Polygon::new(poly, WHITE.filled())).map_err(de)?;
@@ -271,8 +273,8 @@ impl Prepared<'_> {
         area.draw(&Text::new(
             format!("{} µm amplitude{coord}", trim(v)),
             (
-                (x0 + 12.0) as i32 - base.0,
-                (y0 + h_px / 2.0) as i32 - base.1,
+                (x0 + 12.0).clamp(-1e6, 1e6) as i32 - base.0,
+                (y0 + h_px / 2.0).clamp(-1e6, 1e6) as i32 - base.1,
             ),
             anchored(SMALL, HPos::Left, VPos::Center),
         ))
@@ -366,12 +368,12 @@ impl Prepared<'_> {
             let (Some(ya), Some(yb)) = (n_edges.get(row), n_edges.get(row + 1)) else {
                 continue;
             };
-            let y_top = geo.px((0.0, *yb)).1.round() as i32 - base.1;
-            let y_bot = geo.px((0.0, *ya)).1.round() as i32 - base.1;
+            let y_top = geo.px((0.0, *yb)).1.round().clamp(-1e6, 1e6) as i32 - base.1;
+            let y_bot = geo.px((0.0, *ya)).1.round().clamp(-1e6, 1e6) as i32 - base.1;
             // Merge runs of equal quantised colour (64 levels) into one rectangle.
             let quant = |a: f64| {
                 if a.is_finite() {
-                    (level(a) * 63.0).round() as i32
+                    (level(a) * 63.0).round().clamp(-1e6, 1e6) as i32
                 } else {
                     -1
                 }
@@ -384,8 +386,18 @@ impl Prepared<'_> {
                     c1 += 1;
                 }
                 if q >= 0 {
-                    let xa = geo.px((self.f.lo() + c0 as f64 * df, 0.0)).0.round() as i32 - base.0;
-                    let xb = geo.px((self.f.lo() + c1 as f64 * df, 0.0)).0.round() as i32 - base.0;
+                    let xa = geo
+                        .px((self.f.lo() + c0 as f64 * df, 0.0))
+                        .0
+                        .round()
+                        .clamp(-1e6, 1e6) as i32
+                        - base.0;
+                    let xb = geo
+                        .px((self.f.lo() + c1 as f64 * df, 0.0))
+                        .0
+                        .round()
+                        .clamp(-1e6, 1e6) as i32
+                        - base.0;
                     let color = viridis(f64::from(q) / 63.0);
                     area.draw(&Rectangle::new([(xa, y_top), (xb, y_bot)], color.filled()))
                         .map_err(de)?;
@@ -450,8 +462,14 @@ impl Prepared<'_> {
             carea
                 .draw(&Rectangle::new(
                     [
-                        (gb.rect.x0 as i32 - cbase.0, y1.round() as i32 - cbase.1),
-                        (gb.rect.x1 as i32 - cbase.0 + 1, y0.round() as i32 - cbase.1),
+                        (
+                            gb.rect.x0 as i32 - cbase.0,
+                            y1.round().clamp(-1e6, 1e6) as i32 - cbase.1,
+                        ),
+                        (
+                            gb.rect.x1 as i32 - cbase.0 + 1,
+                            y0.round().clamp(-1e6, 1e6) as i32 - cbase.1,
+                        ),
                     ],
                     viridis((t0 + t1) / 2.0).filled(),
                 ))
