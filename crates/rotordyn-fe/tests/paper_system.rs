@@ -266,3 +266,23 @@ fn overrides_reach_assembly() {
         .unwrap();
     assert_eq!(rub.node, 7); // z = 0.48 m on the 8-element mesh
 }
+
+/// A tabulated bearing on a two-direction pedestal couples shaft and
+/// pedestal DOFs in k_at: K(Ω)[x5, px] = −kxx(Ω), K(Ω)[px, px] ⊇ +kxx(Ω).
+#[test]
+fn tabulated_bearing_to_pedestal() {
+    let text = presets::toml("paper-ross").unwrap().replace(
+        "name = \"right bearing\"\nz = 0.64\nk = 2e5\nc = 2e3",
+        "name = \"right bearing\"\nz = 0.64\nspeeds_rpm = [0.0, 6000.0]\nkxx = [1e5, 3e5]\nkyy = 2e5\npedestal = \"p\"",
+    ) + "\n[[pedestals]]\nname = \"p\"\ndirections = [\"x\", \"y\"]\nmass = 2.0\n[pedestals.support]\nlaw = \"linear\"\nk = 1e7\n";
+    let m = Model::from_toml_str(&text, "tabped.toml").unwrap();
+    let s = assemble(&m).unwrap();
+    let (x5, px, py) = (idx(&s, "node5.x"), idx(&s, "node6.x"), idx(&s, "node6.y"));
+    assert_eq!((px, py), (20, 21));
+    assert_eq!(s.k[(px, px)], 1e7);
+    let w = 3000.0 * std::f64::consts::PI / 30.0;
+    let k = s.k_at(w);
+    assert!((k[(x5, px)] + 2e5).abs() < 1e-6);
+    assert!((k[(px, px)] - 1e7 - 2e5).abs() < 1e-6);
+    assert!((k[(py, py)] - 1e7 - 2e5).abs() < 1e-6);
+}

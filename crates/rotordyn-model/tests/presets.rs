@@ -104,3 +104,38 @@ fn overrides_reject_bad_paths_and_values() {
         "{msg}"
     );
 }
+
+/// The annotated example of `docs/model-file.md` is a valid model equal to
+/// the `paper` preset up to the title.
+#[test]
+fn documented_example_parses() {
+    let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../docs/model-file.md");
+    let Ok(doc) = std::fs::read_to_string(&p) else {
+        println!("SKIP: {} absent", p.display());
+        return;
+    };
+    let start = doc.find("## Annotated example").expect("example section");
+    let block = &doc[start..];
+    let body = block
+        .split("```toml\n")
+        .nth(1)
+        .unwrap()
+        .split("```")
+        .next()
+        .unwrap();
+    let mut m = Model::from_toml_str(body, "model-file.md").unwrap();
+    let mut paper = presets::get("paper").unwrap();
+    // differences by design: title, comments, the example relies on the
+    // shaft's material and on the integrator's default gamma/beta, and lists
+    // the middle bearing last
+    paper.title = m.title.clone();
+    paper.integrator.gamma = None;
+    paper.integrator.beta = None;
+    for d in &mut paper.disks {
+        d.material = None;
+    }
+    for b in [&mut m.bearings, &mut paper.bearings] {
+        b.sort_by(|x, y| x.z.partial_cmp(&y.z).unwrap());
+    }
+    assert_eq!(m, paper);
+}
