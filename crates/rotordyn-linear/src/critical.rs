@@ -19,6 +19,10 @@ use rotordyn_fe::{Linearization, RotorSystem};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
+/// Largest relative residual |ω_d − kΩ|/(kΩ) accepted at a root; brackets whose
+/// refinement ends with a larger one straddle a jump of the track, not a crossing.
+pub const MAX_RESIDUAL: f64 = 1e-6;
+
 /// Options of [`critical_speeds_with`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CriticalOptions {
@@ -204,6 +208,20 @@ fn crossings(
                 },
             };
             let kw = k * root;
+            let residual_rel = ((mode.lambda.im - kw) / kw).abs();
+            // A sign change caused by a track jumping between modes (weak MAC, e.g. a
+            // mode turning overdamped) is a discontinuity, not a crossing: Brent then
+            // stops at the jump with a large residual. Such brackets are dropped.
+            if residual_rel.is_nan() || residual_rel > MAX_RESIDUAL {
+                continue;
+            }
+            // The same crossing reached from two tracks is reported once.
+            if out.iter().any(|c: &CriticalSpeed| {
+                (c.speed_rad_s - root).abs() <= 1e-8 * root.abs()
+                    && (c.forward_share - mode.share).abs() <= 1e-6
+            }) {
+                continue;
+            }
             out.push(CriticalSpeed {
                 speed_rad_s: root,
                 speed_rpm: root * 30.0 / PI,
@@ -212,11 +230,7 @@ fn crossings(
                 forward_share: mode.share,
                 damping_ratio: mode.zeta(),
                 track: t,
-                residual_rel: if kw != 0.0 {
-                    ((mode.lambda.im - kw) / kw).abs()
-                } else {
-                    f64::NAN
-                },
+                residual_rel,
             });
         }
     }

@@ -24,6 +24,43 @@
 //! - [`unbalance_response`], [`harmonic_response`], [`forced_response`]: steady
 //!   harmonic response (complex solve per speed);
 //! - [`static_deflection`]: K u = gravity and support reactions.
+//!
+//! ```
+//! use rotordyn_linear::{critical_speeds, modal, Linearization, Whirl};
+//! use std::f64::consts::PI;
+//! let model = rotordyn_model::presets::get("paper-ross").unwrap();
+//! let sys = rotordyn_fe::assemble(&model).unwrap();
+//! let omega = 4500.0 * PI / 30.0; // rad/s
+//! let res = modal(&sys, omega, Linearization::Closed).unwrap();
+//! // ROSS (shared reference): 75.0267 Hz backward, 75.0360 Hz forward.
+//! assert!((res.modes[0].wd_hz - 75.0267).abs() < 1e-3);
+//! assert_eq!(res.modes[0].whirl, Whirl::Backward);
+//! assert_eq!(res.modes[1].whirl, Whirl::Forward);
+//! let cs = critical_speeds(&sys, (100.0, 1000.0), Linearization::Closed, 1).unwrap();
+//! assert!(!cs.undamped.is_empty());
+//! ```
+//!
+//! # Conventions
+//!
+//! - Frequencies in results are in Hz, speeds in rad/s with an rpm copy.
+//! - Whirl: forward = the orbit turns with the spin (x → y); decided by the forward
+//!   share Σ|X+iY|² / (Σ|X+iY|² + Σ|X−iY|²) of the shaft translations.
+//! - Phase lag: response behind the force of a phase-0 unbalance, degrees in
+//!   [0, 360): x(t) = A_x cos(Ωt − lag_x), y(t) = A_y sin(Ωt − lag_y).
+//! - Repeated roots (isotropic rotor at rest) are split into their
+//!   maximal-forward and maximal-backward members, flagged `degenerate`.
+//!
+//! # Errors
+//!
+//! One enum, [`LinearError`]: a massless DOF (no state-space form), a singular
+//! static stiffness (free-free rotor), an undamped resonance hit exactly,
+//! malformed systems, out-of-range parameters. No function panics on user data.
+//!
+//! # Performance
+//!
+//! One modal solve of a 133-DOF system (paper rotor, 32 elements: a 266 × 266
+//! real eigenproblem with eigenvectors) takes ≈ 50 ms; a 100-speed Campbell
+//! diagram solves the speeds in parallel (rayon). See `benches/campbell.rs`.
 
 mod campbell;
 mod complex;
@@ -41,6 +78,7 @@ pub use campbell::{campbell, CampbellResult, CampbellTrack};
 pub use complex::ComplexValue;
 pub use critical::{
     critical_speeds, critical_speeds_with, CriticalOptions, CriticalSpeed, CriticalSpeedsResult,
+    MAX_RESIDUAL,
 };
 pub use error::LinearError;
 pub use faer::c64;

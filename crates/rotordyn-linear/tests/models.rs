@@ -337,3 +337,34 @@ fn static_paper_gravity_through_pedestal() {
     // Total weight = g · Σ of the mass matrix's y translational rigid-body mass.
     println!("paper static reactions: {:?}", res.reactions);
 }
+
+/// Paper preset (closed): the rotor is mirror-symmetric about the middle bearing
+/// (pedestal included, it sits at the plane of symmetry) and both unbalances are in
+/// phase, so disks 1 and 2 respond identically (1e-9 relative: rounding of a
+/// 21-DOF complex solve) and the antisymmetric modes are not excited. The response
+/// peak over 1000–9000 rpm is printed for the report.
+#[test]
+fn paper_unbalance_symmetry_and_peak() {
+    let model = Model::from_toml_str(presets::toml("paper").unwrap(), "paper").unwrap();
+    let sys = rotordyn_fe::assemble(&model).unwrap();
+    let speeds: Vec<f64> = (0..=160).map(|i| rpm(1000.0 + 50.0 * i as f64)).collect();
+    let res = unbalance_response(&sys, &speeds, &[2, 4], Linearization::Closed).unwrap();
+    let (d1, d2) = (&res.nodes[0], &res.nodes[1]);
+    for k in 0..speeds.len() {
+        assert!(rel(d1.amplitude_x_m[k], d2.amplitude_x_m[k]) < 1e-9);
+        assert!(rel(d1.amplitude_y_m[k], d2.amplitude_y_m[k]) < 1e-9);
+    }
+    let (kmax, amax) = d2
+        .amplitude_x_m
+        .iter()
+        .enumerate()
+        .fold((0, 0.0), |a, (k, &v)| if v > a.1 { (k, v) } else { a });
+    println!(
+        "paper unbalance response at disk 2: peak {:.3e} m at {:.0} rpm; at 4500 rpm {:.3e} m, lag {:.1} deg",
+        amax,
+        res.speeds_rpm[kmax],
+        d2.amplitude_x_m[70],
+        d2.phase_lag_x_deg[70]
+    );
+    assert!((res.speeds_rpm[70] - 4500.0).abs() < 1e-9);
+}
