@@ -9,7 +9,9 @@
 //! samples. Otherwise the whole record is used with the Hann window, and the section
 //! is interpolated at the once-per-revolution instants (from a tachometer if given).
 //! Spectrum phases refer to the first sample of the analysed record
-//! ([`AnalysisResult::record_start`]).
+//! ([`AnalysisResult::record_start`]). The classifier's spectral numbers always use a
+//! Hann spectrum of the section channel (a rectangular window leaks every
+//! non-synchronous line and would make a discrete spectrum look continuous).
 //!
 //! **Lyapunov exponent.** A two-trajectory estimate from the caller is used when given.
 //! Otherwise, with [`LyapunovChoice::WhenAperiodic`] (default), Rosenstein's method runs
@@ -312,9 +314,18 @@ pub fn analyze_input(
         }
     };
     let attractor_span = Some([span(sig), v_span]);
+    // the classifier judges lines vs broadband: always on a Hann spectrum (the
+    // rectangular window of a coherent record leaks any non-synchronous line)
+    let hann;
+    let class_spec = if full.window == Window::Hann {
+        full
+    } else {
+        hann = amplitude_spectrum(sig, fs_hz, rev_hz, Window::Hann)?;
+        &hann
+    };
     let mut input = ClassifyInput {
         section: &poincare,
-        spectrum: Some(full),
+        spectrum: Some(class_spec),
         lyapunov: extras.lyapunov,
         rev_hz,
         attractor_span,

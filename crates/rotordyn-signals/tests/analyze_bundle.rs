@@ -191,3 +191,29 @@ fn clipped_vs_elliptical_orbit() {
     assert!(c.y.orders.get(Order::new(3, 1)).unwrap().amplitude > 1e-2);
     assert!(c.y.orders.get(Order::new(2, 1)).unwrap().amplitude < 1e-12);
 }
+
+/// Quasi-periodic two-tone orbit (second tone at the golden mean of 1X) through the
+/// full analysis, Rosenstein included: quasi-periodic, and the Rosenstein exponent is
+/// not positive (regular motion: λ = 0; bound 0.01 per revolution, the classifier's).
+#[test]
+fn quasi_periodic_through_analyze() {
+    let spr = 64;
+    let rev = 50.0;
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let n = 1200 * spr;
+    let th = |i: usize| TAU * i as f64 / spr as f64;
+    let y: Vec<f64> = (0..n)
+        .map(|i| th(i).cos() + 0.5 * (g * th(i) + 0.3).cos())
+        .collect();
+    let x: Vec<f64> = (0..n)
+        .map(|i| th(i).sin() + 0.5 * (g * th(i)).sin())
+        .collect();
+    let a = analyze(&x, &y, rev * spr as f64, rev, &AnalyzeOptions::default()).unwrap();
+    let c = &a.classification;
+    eprintln!(
+        "{} — {} — {:?}",
+        c.verdict, c.reason, c.numbers.lyapunov_per_rev
+    );
+    assert_eq!(c.verdict, Motion::QuasiPeriodic, "{}", c.reason);
+    assert!(c.numbers.lyapunov_per_rev.unwrap() <= 0.01);
+}

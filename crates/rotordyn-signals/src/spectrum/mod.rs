@@ -43,9 +43,8 @@ pub struct Spectrum {
     /// Amplitude of each bin in the units of the signal (peak, not RMS).
     pub amplitude: Vec<f64>,
     /// Phase of each bin, rad, of a cosine referenced to the first sample:
-    /// x ≈ A cos(2π f t + φ). With the Hann and flat-top windows, which are even about
-    /// the record centre, the phase read on a bin is still that of the cosine at t = 0
-    /// because the periodic window's DFT is real and positive at the tone.
+    /// x ≈ A cos(2π f t + φ). Exact on a bin for every window here (see module doc);
+    /// meaningless where the amplitude is at round-off level.
     pub phase_rad: Vec<f64>,
     /// Window used.
     pub window: Window,
