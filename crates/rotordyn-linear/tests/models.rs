@@ -247,7 +247,7 @@ fn paper_preset_critical_speeds() {
     let text = presets::toml("paper").expect("preset paper");
     let model = Model::from_toml_str(text, "paper").unwrap();
     let sys = rotordyn_fe::assemble(&model).unwrap();
-    let range = (rpm(100.0), rpm(12000.0));
+    let range = (rpm(100.0), rpm(30000.0));
     let mut first_fwd = Vec::new();
     for lin in [Linearization::Closed, Linearization::Open] {
         let cs = critical_speeds(&sys, range, lin, 1).unwrap();
