@@ -377,7 +377,7 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
                         Form::Secant => LoosenessForm::Secant,
                     },
                     gap_m: *gap,
-                    kf1: kf1.unwrap_or(kf3 - kf2),
+                    kf1: kf1.unwrap_or((kf3 - kf2).max(0.0)),
                     kf2: *kf2,
                     kf3: *kf3,
                 }));

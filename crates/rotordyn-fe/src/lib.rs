@@ -21,6 +21,7 @@
 //! assert_eq!(k[(20, 20)], 2e5 + 1e9); // bearing + closed looseness tangent kf3
 //! ```
 
+#![warn(missing_docs)]
 pub mod assemble;
 pub mod dofs;
 pub mod element;

@@ -90,9 +90,15 @@ pub struct LoosenessSpec {
 #[serde(tag = "law", rename_all = "lowercase")]
 pub enum NormalLaw {
     /// F_n = k_r·δr (N/m).
-    Linear { k_r: f64 },
+    Linear {
+        /// Contact stiffness k_r (N/m), > 0.
+        k_r: f64,
+    },
     /// F_n = (δr/a)^{3/2}, structure constant a (m).
-    Hertz { a_m: f64 },
+    Hertz {
+        /// Structure constant a (m), > 0 (paper Eq. 4/5).
+        a_m: f64,
+    },
 }
 
 /// Friction law of a rub element.
@@ -104,7 +110,10 @@ pub enum FrictionLaw {
     Eq8,
     /// Friction opposes the relative slip velocity v_s = Ω·R + (x ẏ − y ẋ)/r;
     /// regularised as f·F_n·tanh(v_s / v_reg) when `v_reg_m_s` > 0.
-    Slip { v_reg_m_s: f64 },
+    Slip {
+        /// Regularisation velocity (m/s), ≥ 0; 0 = exact Coulomb sign.
+        v_reg_m_s: f64,
+    },
 }
 
 /// Rotor–stator rub contact at one shaft node.

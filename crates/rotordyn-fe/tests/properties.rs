@@ -56,3 +56,68 @@ proptest! {
         prop_assert!(qk >= -1e-9 * kmax, "qKq = {}", qk);
     }
 }
+
+/// No panic on user input: the `paper` text with one line deleted, or one
+/// number replaced by an arbitrary value (negative, zero, huge, NaN, inf),
+/// either parses, validates and assembles, or returns a one-line error.
+fn mutated(line: usize, value: Option<f64>) -> String {
+    let text = rotordyn_model::presets::toml("paper").unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let i = line % lines.len();
+    let mut out = Vec::new();
+    for (j, l) in lines.iter().enumerate() {
+        if j != i {
+            out.push(l.to_string());
+        } else if let Some(v) = value {
+            match l.split_once('=') {
+                Some((k, _)) => {
+                    let v = if v.is_nan() {
+                        "nan".to_string()
+                    } else if v.is_infinite() {
+                        if v > 0.0 {
+                            "inf".into()
+                        } else {
+                            "-inf".into()
+                        }
+                    } else {
+                        format!("{v:e}")
+                    };
+                    out.push(format!("{k}= {v}"));
+                }
+                None => out.push(l.to_string()),
+            }
+        }
+    }
+    out.join("\n")
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    #[test]
+    fn never_panics_on_mutated_input(
+        line in 0usize..400,
+        value in prop_oneof![
+            Just(None),
+            Just(Some(f64::NAN)),
+            Just(Some(f64::INFINITY)),
+            Just(Some(-1.0)),
+            Just(Some(0.0)),
+            Just(Some(1e300)),
+            (-1e6f64..1e6).prop_map(Some),
+        ],
+    ) {
+        let text = mutated(line, value);
+        match Model::from_toml_str(&text, "mut.toml") {
+            Ok(m) => {
+                if let Err(e) = assemble(&m) {
+                    prop_assert!(!e.to_string().contains('\n'));
+                }
+            }
+            Err(e) => {
+                let msg = e.to_string();
+                prop_assert!(msg.starts_with("mut.toml"), "{}", msg);
+                prop_assert!(!msg.contains('\n'), "{}", msg);
+            }
+        }
+    }
+}

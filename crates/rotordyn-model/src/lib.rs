@@ -26,6 +26,7 @@
 //! Every error is one line: `file:line:col: path = value: rule (unit)`, e.g.
 //! `paper.toml:14:5: bearings[1].k = -5: must be finite and >= 0 (N/m)`.
 
+#![warn(missing_docs)]
 pub mod derived;
 pub mod error;
 pub mod overrides;

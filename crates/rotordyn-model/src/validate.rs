@@ -17,6 +17,10 @@ pub(crate) struct Checker<'a> {
 
 type R = Result<(), ModelError>;
 
+/// Largest number of shaft elements in a model: assembly builds dense
+/// matrices (4 DOF per node), so 1000 elements ≈ 4000 DOF ≈ 128 MB per matrix.
+pub const MAX_ELEMENTS: usize = 1000;
+
 impl<'a> Checker<'a> {
     pub(crate) fn new(source: &'a str, spans: &'a SpanIndex) -> Self {
         Checker { source, spans }
@@ -238,6 +242,20 @@ fn shaft(model: &Model, ck: &Checker<'_>) -> R {
             ));
         }
     }
+    let total: usize = s
+        .sections
+        .iter()
+        .map(|x| x.elements)
+        .fold(0, usize::saturating_add);
+    if total > MAX_ELEMENTS {
+        return Err(ck.invalid(
+            "shaft.sections",
+            format!("{total} elements in total"),
+            format!(
+                "must be <= {MAX_ELEMENTS} elements in total (dense matrices of 4 DOF per node)"
+            ),
+        ));
+    }
     if s.sections.is_empty() {
         return Err(ck.structure(
             "shaft.sections",
@@ -257,11 +275,11 @@ fn shaft(model: &Model, ck: &Checker<'_>) -> R {
                 format!("must be < outer_diameter = {} (m)", sec.outer_diameter),
             ));
         }
-        if !(1..=100_000).contains(&sec.elements) {
+        if !(1..=MAX_ELEMENTS).contains(&sec.elements) {
             return Err(ck.invalid(
                 &format!("{p}.elements"),
                 sec.elements,
-                "must be an integer with 1 <= elements <= 100000",
+                format!("must be an integer with 1 <= elements <= {MAX_ELEMENTS}"),
             ));
         }
         if let Some(m) = &sec.material {
