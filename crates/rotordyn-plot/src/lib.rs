@@ -5,6 +5,46 @@
 //! plotting. Each call writes `path_stem.svg` and/or `path_stem.png` (see [`Format`],
 //! [`output_paths`]) atomically: a temporary file in the same directory renamed over the target.
 //!
+//! ## Usage
+//!
+//! ```
+//! use rotordyn_plot::{xy_lines, output_paths, AxisScale, Format, Series, XyLinesData};
+//!
+//! let dir = std::env::temp_dir().join(format!("rotordyn-plot-doc-{}", std::process::id()));
+//! std::fs::create_dir_all(&dir).unwrap();
+//! let x: Vec<f64> = (0..50).map(|i| i as f64 * 0.01).collect();
+//! let y: Vec<f64> = x.iter().map(|t| (40.0 * t).sin()).collect();
+//! let data = XyLinesData {
+//!     title: "Free decay".into(),
+//!     x_label: "t (s)".into(),
+//!     y_label: "y4 (µm)".into(),
+//!     series: vec![Series::new("y4", x, y)],
+//!     ..Default::default()
+//! };
+//! let stem = dir.join("decay");
+//! xy_lines(&data, &stem, Format::Both)?;
+//! for p in output_paths(&stem, Format::Both) {
+//!     assert!(std::fs::metadata(&p).unwrap().len() > 0);
+//! }
+//! # std::fs::remove_dir_all(&dir).unwrap();
+//! # Ok::<(), rotordyn_plot::PlotError>(())
+//! ```
+//!
+//! ## Figures
+//!
+//! | function | content | size (px) |
+//! |---|---|---|
+//! | [`four_panel`] | paper Figs. 6–8: waveform, orbit (equal aspect), spectrum with order marks, Poincaré | 1200×900 |
+//! | [`campbell`] | modes vs speed, forward solid / backward dashed, kX lines, critical speeds | 1200×850 |
+//! | [`bode`] | amplitude (lin/log) and phase vs speed | 1200×900 |
+//! | [`waterfall`] | spectra stacked by speed (paper Fig. 10), order lines, scale bar | 1200×900 |
+//! | [`waterfall_map`] | colour map of log amplitude over (frequency, speed), colour bar | 1200×900 |
+//! | [`bifurcation`] | parameter vs Poincaré coordinate, optional categories | 1200×800 |
+//! | [`motion_map`] | parameter grid coloured by [`MotionClass`] | 1200×850 |
+//! | [`band_bars`] | wavelet-packet band energy ratios (paper Fig. 11), 2X marker | 1400×800 |
+//! | [`rotor_drawing`] | schematic: stepped shaft, disks, bearings, pedestal, casing, nodes | 1400×700 |
+//! | [`xy_lines`] | generic curves, lin/log axes | 1200×800 |
+//!
 //! ## Units
 //! Inputs carry their units in field names (`t_s`, `displacement_um`, `speed_rpm`, `freq_hz`):
 //! the plots are at the edge of the program, where µm, rpm and Hz are what readers expect.
@@ -21,6 +61,8 @@
 //!
 //! ## Determinism
 //! The same data gives byte-identical SVG and PNG files.
+
+#![warn(missing_docs)]
 
 mod axis;
 mod data;
