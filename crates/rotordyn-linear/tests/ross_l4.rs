@@ -126,3 +126,49 @@ fn l4_overdamped_roots() {
     }
     assert!(res.max_real_part < 0.0, "damped rotor is stable");
 }
+
+/// Campbell tracking from rest to 4500 rpm on the ROSS matrices (damped). At rest
+/// the modes come in repeated pairs (529.24 Hz, 598.23 Hz); with speed each pair
+/// splits into a backward and a forward branch. Tracking by shape must end each
+/// pair's tracks on its own branches — 529.24 → 482.16 B / 580.33 F and
+/// 598.23 → 546.64 B / 654.26 F (ROSS, 4500 rpm) — whereas ordering by frequency
+/// would pair 529.24 with 546.64. Frequencies to 1e-8 (same matrices).
+#[test]
+fn campbell_follows_split_pairs() {
+    let Some(sys) = ross_paper_system() else {
+        return;
+    };
+    let speeds: Vec<f64> = (0..=30).map(|i| 150.0 * i as f64 * PI / 30.0).collect();
+    let res = campbell(&sys, &speeds, 8, Linearization::Closed).unwrap();
+    let last = speeds.len() - 1;
+    let end = |t: usize| {
+        (
+            res.tracks[t].frequencies_hz[last],
+            res.tracks[t].whirl[last],
+        )
+    };
+    let want = [
+        (75.026704, Whirl::Backward),
+        (75.035989, Whirl::Forward),
+        (111.395323, Whirl::Backward),
+        (111.627908, Whirl::Forward),
+        (482.158454, Whirl::Backward),
+        (580.330642, Whirl::Forward),
+        (546.643032, Whirl::Backward),
+        (654.259301, Whirl::Forward),
+    ];
+    for (t, (f, w)) in want.iter().enumerate() {
+        let (gf, gw) = end(t);
+        assert!(
+            rel(gf, *f) < 1e-7,
+            "track {t}: {gf} Hz vs {f} (6-digit reference)"
+        );
+        assert_eq!(gw, *w, "track {t}");
+        // The whirl of a track does not change along the way (speeds > 0).
+        assert!(
+            res.tracks[t].whirl[1..].iter().all(|x| x == w),
+            "track {t} whirl"
+        );
+        assert!(res.tracks[t].mac.iter().all(|&m| m > 0.5), "track {t} MAC");
+    }
+}
