@@ -16,7 +16,8 @@
 //! - K of the 0-1 test on the displacement section ([`crate::chaos::zero_one`]).
 //! - λ per revolution, λ/f_rev, from the given exponent.
 //! - harmonic power fraction at f_rev/n (n the period, or the best n ≤ 8), line power
-//!   fraction of the 32 strongest lines and spectral flatness
+//!   fraction of the 32 strongest lines and spectral flatness over orders
+//!   (0, `flatness_max_order`]
 //!   ([`crate::spectrum::harmonic_power_fraction`] etc.).
 //! - section dimension D = ln 4 / ln(r_{N/4} / r_N), r_M the median nearest-neighbour
 //!   distance among M section points (normalised by span; a 1-D section is lifted to
@@ -28,8 +29,10 @@
 //!    undetermined;
 //! 2. a period n is found → period-n;
 //! 3. fewer than `min_points_chaos` points → undetermined (0-1 test unreliable);
-//! 4. K ≥ `k_chaos`: chaos if no λ is given or λ/f_rev > `lyapunov_min_per_rev`;
-//!    otherwise undetermined (the two tests conflict);
+//! 4. K ≥ `k_chaos`: undetermined if the spectrum is noise-like (flatness over
+//!    orders ≤ `flatness_max_order` at least `noise_flatness`: measurement noise also
+//!    gives K ≈ 1 and a large Rosenstein exponent); else chaos if no λ is given or
+//!    λ/f_rev > `lyapunov_min_per_rev`; otherwise undetermined (the tests conflict);
 //! 5. K ≤ `k_regular`: quasi-periodic if 0.5 < D < `dimension_max` (closed curve), the
 //!    spectrum (when given) is discrete (line fraction ≥ `line_fraction_min`) and λ (when
 //!    given) is not positive; otherwise undetermined (a finite set with no period ≤
@@ -38,7 +41,9 @@
 
 use crate::chaos::{zero_one_test, LyapunovExponent, ZeroOneOptions};
 use crate::poincare::PoincareSection;
-use crate::spectrum::{harmonic_power_fraction, line_power_fraction, spectral_flatness, Spectrum};
+use crate::spectrum::{
+    harmonic_power_fraction, line_power_fraction, spectral_flatness_band, Spectrum,
+};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -90,6 +95,11 @@ pub struct ClassifyOptions {
     pub line_fraction_min: f64,
     /// Largest section dimension accepted as a closed curve (default 1.5).
     pub dimension_max: f64,
+    /// Highest order of the band over which spectral flatness is taken (default 10).
+    pub flatness_max_order: f64,
+    /// Flatness at or above which the spectrum is noise-like (default 0.3; white
+    /// noise gives 0.56): a would-be chaos verdict becomes undetermined.
+    pub noise_flatness: f64,
     /// 0-1 test options.
     pub zero_one: ZeroOneOptions,
 }
@@ -107,6 +117,8 @@ impl Default for ClassifyOptions {
             lyapunov_min_per_rev: 0.01,
             line_fraction_min: 0.99,
             dimension_max: 1.5,
+            flatness_max_order: 10.0,
+            noise_flatness: 0.3,
             zero_one: ZeroOneOptions::default(),
         }
     }
@@ -136,7 +148,7 @@ pub struct ClassificationNumbers {
     pub harmonic_power_fraction: Option<(u32, f64)>,
     /// Share of power in the 32 strongest spectral lines.
     pub line_power_fraction: Option<f64>,
-    /// Spectral flatness.
+    /// Spectral flatness over orders (0, `flatness_max_order`].
     pub spectral_flatness: Option<f64>,
     /// Nearest-neighbour dimension of the section.
     pub section_dimension: Option<f64>,
@@ -274,7 +286,11 @@ pub fn classify(input: &ClassifyInput<'_>, opts: &ClassifyOptions) -> Classifica
     };
     if let Some(spec) = input.spectrum {
         numbers.line_power_fraction = Some(line_power_fraction(spec, 32));
-        numbers.spectral_flatness = Some(spectral_flatness(spec));
+        let band = opts.flatness_max_order * input.rev_hz;
+        numbers.spectral_flatness = Some(spectral_flatness_band(
+            spec,
+            if band > 0.0 { band } else { f64::INFINITY },
+        ));
     }
     let needed = opts.min_points.max(2 * opts.max_period);
     if n_points < needed {
@@ -363,6 +379,18 @@ pub fn classify(input: &ClassifyInput<'_>, opts: &ClassifyOptions) -> Classifica
         .map(|l| format!("λ = {l:.3} per revolution"))
         .unwrap_or_else(|| "no Lyapunov estimate given".into());
     if k >= opts.k_chaos {
+        if let Some(fl) = numbers
+            .spectral_flatness
+            .filter(|&f| f >= opts.noise_flatness)
+        {
+            return undetermined(
+                numbers,
+                format!(
+                    "0-1 test K = {k:.3} and {lam_txt}, but the spectrum is noise-like (flatness {fl:.3} ≥ {}): the tests cannot tell noise from chaos",
+                    opts.noise_flatness
+                ),
+            );
+        }
         if lam.is_some_and(|l| l <= opts.lyapunov_min_per_rev) {
             return undetermined(
                 numbers,

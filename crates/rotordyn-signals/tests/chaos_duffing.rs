@@ -105,7 +105,10 @@ fn ueda_duffing_is_chaos_with_positive_exponent() {
     )
     .unwrap();
     let c = &a.classification;
-    eprintln!("{} — {}", c.verdict, c.reason);
+    eprintln!(
+        "{} — {} — flatness {:?} lines {:?}",
+        c.verdict, c.reason, c.numbers.spectral_flatness, c.numbers.line_power_fraction
+    );
     assert_eq!(c.verdict, Motion::Chaos, "{}", c.reason);
     assert!(c.numbers.zero_one_k.unwrap() > 0.8);
     assert!(c.numbers.lyapunov_per_rev.unwrap() > 0.0);

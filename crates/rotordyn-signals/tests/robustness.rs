@@ -160,3 +160,122 @@ proptest! {
         }
     }
 }
+
+/// White noise (seeded) is not chaos: K ≈ 1 and Rosenstein's λ > 0 as for chaos, but
+/// the spectral flatness is that of white noise, e^{−γ} = 0.5615 (periodogram bins are
+/// exponentially distributed: E ln P = ln E P − γ); ±10 % covers the estimate over the
+/// ≈ 3000 bins up to 10X and the Hann window's correlation of neighbouring bins.
+#[test]
+fn white_noise_numbers() {
+    let mut rng = rotordyn_signals::rng::SplitMix64::new(42);
+    let spr = 50;
+    let n = 600 * spr;
+    let y: Vec<f64> = (0..n).map(|_| rng.next_normal()).collect();
+    let x: Vec<f64> = (0..n).map(|_| rng.next_normal()).collect();
+    let a = analyze(&x, &y, 50.0 * spr as f64, 50.0, &AnalyzeOptions::default()).unwrap();
+    let c = &a.classification;
+    eprintln!(
+        "noise: {} — {} — flatness {:?}",
+        c.verdict, c.reason, c.numbers.spectral_flatness
+    );
+    let f = c.numbers.spectral_flatness.unwrap();
+    assert!((f - 0.5615).abs() < 0.1 * 0.5615, "flatness {f}");
+    assert!(c.numbers.zero_one_k.unwrap() > 0.8); // the 0-1 test alone calls noise chaotic
+    assert_eq!(c.verdict, Motion::Undetermined, "{}", c.reason);
+    assert!(c.reason.contains("noise-like"));
+}
+
+/// Cubic Lagrange section interpolation converges at its order: the sup error of
+/// the value falls ×16 (h⁴) and of the derivative ×8 (h³) per halving of the step,
+/// measured on cos(2πt) at 997 irrational-phase instants; accepted 16 ± 2 and 8 ± 1.
+#[test]
+fn interpolation_convergence_rate() {
+    let err = |spr: usize| {
+        let fs = spr as f64;
+        let x: Vec<f64> = (0..spr * 40).map(|i| (TAU * i as f64 / fs).cos()).collect();
+        let t: Vec<f64> = (1..998)
+            .map(|k| k as f64 * 0.038_196_601_125 + 0.1)
+            .collect();
+        let s = poincare_at_instants(&x, fs, &t).unwrap();
+        let v = s.v.unwrap();
+        let ev = t
+            .iter()
+            .zip(&s.x)
+            .map(|(t, a)| (a - (TAU * t).cos()).abs())
+            .fold(0.0, f64::max);
+        let ed = t
+            .iter()
+            .zip(&v)
+            .map(|(t, a)| (a + TAU * (TAU * t).sin()).abs())
+            .fold(0.0, f64::max);
+        (ev, ed)
+    };
+    let (v1, d1) = err(16);
+    let (v2, d2) = err(32);
+    eprintln!("value ratio {}, derivative ratio {}", v1 / v2, d1 / d2);
+    assert!((v1 / v2 - 16.0).abs() < 2.0);
+    assert!((d1 / d2 - 8.0).abs() < 1.0);
+}
+
+/// Two-trajectory wrapper: separations growing by e^{λT} each interval give λ exactly
+/// (to round-off, 1e-12).
+#[test]
+fn renormalisation_record_gives_exact_exponent() {
+    let (lam, t, d0): (f64, f64, f64) = (0.37, 0.05, 1e-8);
+    let seps = vec![d0 * (lam * t).exp(); 200];
+    let e = rotordyn_signals::chaos::lyapunov_from_renormalisations(d0, &seps, t).unwrap();
+    assert!((e.per_second - lam).abs() < 1e-12);
+    assert!((e.averaging_time_s - 10.0).abs() < 1e-12);
+    assert!(rotordyn_signals::chaos::lyapunov_from_renormalisations(d0, &[], t).is_err());
+    assert!(rotordyn_signals::chaos::lyapunov_from_renormalisations(d0, &[0.0], t).is_err());
+}
+
+/// Measured period-2 signal with Gaussian noise σ = 1e-3 (seeded), f_s/f_rev not an
+/// integer: with the tolerance tied to the noise, rel_tol = 8σ/span (two section points
+/// differ by N(0, 2σ²); > 8σ = 5.7 std has probability 1e-8 per pair), period-2 is
+/// found; at the default 1e-6 it is not (the noise is far above it).
+#[test]
+fn noisy_measured_period_two() {
+    let mut rng = rotordyn_signals::rng::SplitMix64::new(3);
+    let (fs, rev, sigma) = (1000.0, 11.3, 1e-3);
+    let n = 40_000;
+    let th = |i: usize| TAU * rev * i as f64 / fs;
+    let y: Vec<f64> = (0..n)
+        .map(|i| th(i).cos() + 0.3 * (th(i) / 2.0).cos() + sigma * rng.next_normal())
+        .collect();
+    let x: Vec<f64> = (0..n)
+        .map(|i| th(i).sin() + sigma * rng.next_normal())
+        .collect();
+    let span =
+        y.iter().cloned().fold(f64::MIN, f64::max) - y.iter().cloned().fold(f64::MAX, f64::min);
+    let tight = analyze(
+        &x,
+        &y,
+        fs,
+        rev,
+        &AnalyzeOptions {
+            lyapunov: rotordyn_signals::analyze::LyapunovChoice::Never,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_ne!(tight.classification.verdict, Motion::Period(2));
+    // the velocity coordinate (cubic derivative) carries noise ≈ σ·f_s·1.2, so
+    // classify on the displacement section alone
+    let mut sec = tight.poincare.clone();
+    sec.v = None;
+    let c = classify(
+        &ClassifyInput {
+            section: &sec,
+            spectrum: None,
+            lyapunov: None,
+            rev_hz: rev,
+            attractor_span: Some([span, 0.0]),
+        },
+        &ClassifyOptions {
+            rel_tol: 8.0 * sigma / span,
+            ..Default::default()
+        },
+    );
+    assert_eq!(c.verdict, Motion::Period(2), "{}", c.reason);
+}

@@ -74,8 +74,22 @@ pub fn harmonic_power_fraction(
 
 /// Spectral flatness (Wiener entropy) of the non-DC power spectrum; see module doc.
 pub fn spectral_flatness(spec: &Spectrum) -> f64 {
+    spectral_flatness_band(spec, f64::INFINITY)
+}
+
+/// Spectral flatness over the bins from the first non-DC bin up to `max_hz`. For an
+/// oversampled signal the empty band above its content (round-off) would dominate the
+/// geometric mean; restricting the band (e.g. to 10X) measures the content itself.
+pub fn spectral_flatness_band(spec: &Spectrum, max_hz: f64) -> f64 {
     let k0 = first_bin(spec);
-    let p: Vec<f64> = spec.amplitude.iter().skip(k0).map(|a| a * a).collect();
+    let p: Vec<f64> = spec
+        .amplitude
+        .iter()
+        .zip(&spec.freq_hz)
+        .skip(k0)
+        .take_while(|(_, f)| **f <= max_hz)
+        .map(|(a, _)| a * a)
+        .collect();
     if p.is_empty() {
         return 0.0;
     }

@@ -23,7 +23,9 @@ mod measures;
 mod orders;
 mod window;
 
-pub use measures::{harmonic_power_fraction, line_power_fraction, spectral_flatness};
+pub use measures::{
+    harmonic_power_fraction, line_power_fraction, spectral_flatness, spectral_flatness_band,
+};
 pub use orders::{order_table, standard_orders, Order, OrderLine, OrderTable};
 pub use window::Window;
 
