@@ -73,7 +73,18 @@ pub(crate) fn validate(sys: &RotorSystem) -> Result<usize, LinearError> {
         check("unbalance", u.dof_x)?;
         check("unbalance", u.dof_y)?;
     }
+    for u in &sys.unbalance {
+        finite("unbalance", [u.magnitude_kg_m, u.phase_rad])?;
+    }
     for tb in &sys.tabulated {
+        finite(
+            "tabulated bearing table",
+            tb.speeds_rad_s
+                .iter()
+                .copied()
+                .chain(tb.k.iter().flatten().copied())
+                .chain(tb.c.iter().flatten().copied()),
+        )?;
         check("tabulated bearing", tb.dof_x)?;
         check("tabulated bearing", tb.dof_y)?;
         if let Some((a, b)) = tb.outer {
@@ -83,7 +94,10 @@ pub(crate) fn validate(sys: &RotorSystem) -> Result<usize, LinearError> {
     }
     for f in &sys.faults {
         match f {
-            FaultSpec::Looseness(l) => check("looseness support", l.dof)?,
+            FaultSpec::Looseness(l) => {
+                check("looseness support", l.dof)?;
+                finite("looseness support", [l.kf2, l.kf3])?;
+            }
             FaultSpec::Rub(r) => {
                 check("rub contact", r.dof_x)?;
                 check("rub contact", r.dof_y)?;
@@ -91,6 +105,7 @@ pub(crate) fn validate(sys: &RotorSystem) -> Result<usize, LinearError> {
         }
     }
     for b in &sys.bearings {
+        finite(&format!("bearing '{}' stiffness", b.name), b.k)?;
         for idx in [b.inner.0, b.inner.1, b.outer.0, b.outer.1]
             .into_iter()
             .flatten()
@@ -99,6 +114,18 @@ pub(crate) fn validate(sys: &RotorSystem) -> Result<usize, LinearError> {
         }
     }
     Ok(n)
+}
+
+/// Fails with [`LinearError::NonFinite`] at the first NaN or infinite value.
+fn finite(what: &str, vals: impl IntoIterator<Item = f64>) -> Result<(), LinearError> {
+    match vals.into_iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(LinearError::NonFinite {
+            what: what.to_string(),
+            row: i,
+            col: 0,
+        }),
+    }
 }
 
 /// Checks that a speed is finite.

@@ -100,4 +100,10 @@ fn malformed_input() {
         modal(&sys, 0.0, Linearization::Closed),
         Err(LinearError::NonFinite { .. })
     ));
+    let mut sys = jeffcott(0.05);
+    sys.unbalance[0].magnitude_kg_m = f64::NAN;
+    assert!(matches!(
+        harmonic_response(&sys, 100.0, Linearization::Closed),
+        Err(LinearError::NonFinite { .. })
+    ));
 }
