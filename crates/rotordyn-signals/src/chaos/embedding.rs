@@ -8,7 +8,10 @@
 //!   (a quarter period for a sinusoid);
 //! - **first minimum of the mutual information** I(τ) = Σ p_ab ln(p_ab / (p_a p_b))
 //!   between x_i and x_{i+τ}, from a 2-D histogram with `bins` equal-width bins
-//!   over [min x, max x].
+//!   over [min x, max x]. Caveat: for a nearly periodic signal the histogram estimate
+//!   has spurious early minima (a sine of period 40 samples shows one at τ = 5, not
+//!   T/4 = 10); the mutual-information rule is meant for irregular (chaotic) series,
+//!   the autocorrelation rule is the robust default.
 
 use serde::{Deserialize, Serialize};
 
@@ -124,5 +127,19 @@ mod tests {
             .map(|i| (std::f64::consts::TAU * i as f64 / 40.0).cos())
             .collect();
         assert_eq!(delay_by_autocorrelation(&x, 100), Some(10));
+    }
+
+    /// The histogram estimator against closed forms: at lag 0 the MI is the entropy
+    /// of the binned distribution, ln 16 for a series spread evenly over 16 bins (exact
+    /// up to round-off); for independent samples (seeded uniform) it is the estimator's
+    /// bias ≈ (B − 1)²/(2N) = 0.011 for B = 16, N = 1e4 (accepted < 0.03).
+    #[test]
+    fn mutual_information_closed_forms() {
+        let x: Vec<f64> = (0..16_000).map(|i| (i % 16) as f64 + 0.5).collect();
+        assert!((mutual_information(&x, 0, 16) - 16f64.ln()).abs() < 1e-12);
+        let mut rng = crate::rng::SplitMix64::new(11);
+        let u: Vec<f64> = (0..10_000).map(|_| rng.next_f64()).collect();
+        let mi = mutual_information(&u, 1, 16);
+        assert!(mi > 0.0 && mi < 0.03, "{mi}");
     }
 }

@@ -68,9 +68,15 @@ impl Spectrum {
     /// consecutive bins and keeps in each group the bin of largest amplitude (so no
     /// spectral line disappears). `max_points = 0` keeps all bins.
     pub fn decimated(&self, max_order: Option<f64>, max_points: usize) -> Spectrum {
+        let len = self
+            .order
+            .len()
+            .min(self.freq_hz.len())
+            .min(self.amplitude.len())
+            .min(self.phase_rad.len());
         let keep = match max_order {
-            Some(m) => self.order.iter().take_while(|&&o| o <= m).count(),
-            None => self.order.len(),
+            Some(m) => self.order[..len].iter().take_while(|&&o| o <= m).count(),
+            None => len,
         };
         let mut out = Spectrum {
             freq_hz: Vec::new(),
@@ -100,7 +106,7 @@ impl Spectrum {
             out.phase_rad.push(self.phase_rad[best]);
             start = end;
         }
-        out.decimated = group > 1 || keep < self.order.len();
+        out.decimated = group > 1 || keep < len;
         out
     }
 }

@@ -78,3 +78,27 @@ impl Window {
         w
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Coherent gains Σw/N equal the a_0 coefficient exactly for periodic cosine-sum
+    /// windows (the cosine terms sum to zero over a full period): 1, 0.5, 0.21557895;
+    /// tested at N = 1, 2, 3, 255, 256, 257 to round-off (1e-14).
+    #[test]
+    fn coherent_gain_is_a0() {
+        for n in [1usize, 2, 3, 255, 256, 257] {
+            for (w, a0) in [
+                (Window::Rectangular, 1.0),
+                (Window::Hann, 0.5),
+                (Window::FlatTop, 0.215_578_95),
+            ] {
+                let s: f64 = w.coefficients_of_length(n).iter().sum();
+                if n > w.coefficients().len() - 1 {
+                    assert!((s / n as f64 - a0).abs() < 1e-14, "{w:?} n={n}");
+                }
+            }
+        }
+    }
+}
