@@ -238,11 +238,14 @@ pub(crate) enum LegendKind {
 }
 
 /// Where a legend goes inside the plotting rectangle.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Corner {
     UpperRight,
     UpperLeft,
     LowerRight,
+    LowerLeft,
+    /// The corner whose box covers the fewest points of the `avoid` geometry.
+    Auto,
 }
 
 /// Rendered width of `s` at font size `size`: the advance width in the embedded font (exact
@@ -261,6 +264,7 @@ pub(crate) fn legend<DB: DrawingBackend>(
     entries: &[LegendEntry],
     corner: Corner,
     width: f64,
+    avoid: &[Vec<(f64, f64)>],
 ) -> Result<(), DrawError> {
     let entries: Vec<&LegendEntry> = entries.iter().filter(|e| !e.label.is_empty()).collect();
     if entries.is_empty() {
@@ -277,11 +281,41 @@ pub(crate) fn legend<DB: DrawingBackend>(
         .fold(0.0, f64::max) as i32;
     let bw = pad * 3 + key + text_w;
     let bh = pad * 2 + row * entries.len() as i32;
-    let (x0, y0) = match corner {
-        Corner::UpperRight => (w as i32 - bw - 10, 10),
+    let place = |c: Corner| match c {
         Corner::UpperLeft => (10, 10),
         Corner::LowerRight => (w as i32 - bw - 10, h as i32 - bh - 10),
+        Corner::LowerLeft => (10, h as i32 - bh - 10),
+        Corner::UpperRight | Corner::Auto => (w as i32 - bw - 10, 10),
     };
+    let corner = if corner == Corner::Auto {
+        let geo = Geo::of(chart);
+        let base = area.get_base_pixel();
+        let samples = sample_pixels(&geo, avoid, base);
+        let hits = |c: Corner| {
+            let (x0, y0) = place(c);
+            samples
+                .iter()
+                .filter(|(x, y)| {
+                    *x >= f64::from(x0 - 4)
+                        && *x <= f64::from(x0 + bw + 4)
+                        && *y >= f64::from(y0 - 4)
+                        && *y <= f64::from(y0 + bh + 4)
+                })
+                .count()
+        };
+        [
+            Corner::UpperRight,
+            Corner::UpperLeft,
+            Corner::LowerRight,
+            Corner::LowerLeft,
+        ]
+        .into_iter()
+        .min_by_key(|c| hits(*c))
+        .unwrap_or(Corner::UpperRight)
+    } else {
+        corner
+    };
+    let (x0, y0) = place(corner);
     area.draw(&Rectangle::new(
         [(x0, y0), (x0 + bw, y0 + bh)],
         WHITE.mix(0.88).filled(),
@@ -335,6 +369,32 @@ pub(crate) fn legend<DB: DrawingBackend>(
         .map_err(de)?;
     }
     Ok(())
+}
+
+/// Pixel samples (relative to `base`) along data-space polylines, every ≈ 4 px, at most
+/// 4000 per segment.
+fn sample_pixels(geo: &Geo, lines: &[Vec<(f64, f64)>], base: (i32, i32)) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    for line in lines {
+        let pix: Vec<(f64, f64)> = line
+            .iter()
+            .map(|p| geo.px(*p))
+            .map(|q| (q.0 - f64::from(base.0), q.1 - f64::from(base.1)))
+            .collect();
+        if let [p] = pix.as_slice() {
+            out.push(*p);
+        }
+        for w in pix.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let len = (b.0 - a.0).hypot(b.1 - a.1);
+            let n = (len / 4.0).clamp(1.0, 4000.0) as usize;
+            for k in 0..=n {
+                let t = k as f64 / n as f64;
+                out.push((a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1)));
+            }
+        }
+    }
+    out
 }
 
 /// A legend drawn as a column of colour swatches and labels in its own area (outside the

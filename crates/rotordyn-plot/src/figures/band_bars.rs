@@ -241,7 +241,22 @@ impl Figure for Prepared<'_> {
                 kind: LegendKind::Box,
             });
         }
-        legend(&ch, target, &entries, Corner::UpperRight, 2.5)?;
+        // Avoid the bars (as vertical lines at their centres) and the marker band above them.
+        let mut avoid = Vec::new();
+        for (g, grp) in d.groups.iter().enumerate() {
+            for (b, r) in grp.ratios.iter().enumerate() {
+                if self.y.accepts(*r) {
+                    let xc = (b + 1) as f64 - group_w / 2.0 + (g as f64 + 0.5) * bar_w;
+                    let top = if grp.marker_band == Some(b) {
+                        self.y.hi()
+                    } else {
+                        *r
+                    };
+                    avoid.push(vec![(xc, floor), (xc, top)]);
+                }
+            }
+        }
+        legend(&ch, target, &entries, Corner::Auto, 2.5, &avoid)?;
         root.present().map_err(de)?;
         Ok(())
     }

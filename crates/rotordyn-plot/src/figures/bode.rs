@@ -177,7 +177,12 @@ impl Figure for Prepared<'_> {
                 kind: LegendKind::Line(Dash::Solid),
             });
         }
-        legend(&ch, target, &entries, Corner::UpperRight, 2.5)?;
+        let avoid: Vec<Vec<(f64, f64)>> = d
+            .curves
+            .iter()
+            .flat_map(|c| segments(&c.speed_rpm, &c.amplitude_um, &self.x, &self.amp))
+            .collect();
+        legend(&ch, target, &entries, Corner::Auto, 2.5, &avoid)?;
         if let Some(bottom) = panels {
             let mut ch = chart(&bottom, frame, self.x, self.phase)?;
             mesh(&mut ch, "shaft speed (rpm)", "phase (deg)")?;

@@ -235,7 +235,21 @@ impl Figure for Prepared<'_> {
                 kind: LegendKind::Dot,
             });
         }
-        legend(&ch, target, &entries, Corner::UpperLeft, 2.5)?;
+        let mut avoid: Vec<Vec<(f64, f64)>> = d
+            .modes
+            .iter()
+            .flat_map(|m| segments(&d.speed_rpm, &m.freq_hz, &self.x, &self.y))
+            .collect();
+        for &k in d
+            .excitation_orders
+            .iter()
+            .filter(|k| k.is_finite() && **k > 0.0)
+        {
+            let n_end = (self.y.hi() * 60.0 / k).min(self.x.hi());
+            avoid.push(vec![(0.0, 0.0), (n_end, k * n_end / 60.0)]);
+        }
+        avoid.extend(crits.iter().map(|c| vec![(c.speed_rpm, c.freq_hz)]));
+        legend(&ch, target, &entries, Corner::Auto, 2.5, &avoid)?;
         root.present().map_err(de)?;
         Ok(())
     }

@@ -60,8 +60,10 @@ impl Series {
 /// Where the legend of an [`XyLinesData`] figure goes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum LegendPosition {
-    /// Upper right corner inside the plot.
+    /// The inside corner that hides the fewest data points.
     #[default]
+    Auto,
+    /// Upper right corner inside the plot.
     UpperRight,
     /// Upper left corner inside the plot.
     UpperLeft,
@@ -142,8 +144,10 @@ impl Figure for Prepared<'_> {
         let mut ch = chart(&body, frame, self.x, self.y)?;
         mesh(&mut ch, &d.x_label, &d.y_label)?;
         let mut entries = Vec::new();
+        let mut avoid = Vec::new();
         for (i, s) in d.series.iter().enumerate() {
             let c = series(i);
+            avoid.extend(segments(&s.x, &s.y, &self.x, &self.y));
             let line = match s.kind {
                 LineKind::Solid | LineKind::LinePoints => Some(Dash::Solid),
                 LineKind::Dashed => Some(Dash::Dashed),
@@ -171,8 +175,9 @@ impl Figure for Prepared<'_> {
             LegendPosition::UpperRight => Corner::UpperRight,
             LegendPosition::UpperLeft => Corner::UpperLeft,
             LegendPosition::LowerRight => Corner::LowerRight,
+            LegendPosition::Auto => Corner::Auto,
         };
-        legend(&ch, target, &entries, corner, 2.5)?;
+        legend(&ch, target, &entries, corner, 2.5, &avoid)?;
         root.present().map_err(de)?;
         Ok(())
     }
