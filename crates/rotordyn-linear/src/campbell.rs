@@ -24,8 +24,10 @@ use std::f64::consts::PI;
 pub struct CampbellTrack {
     /// Track number: rank of the mode at the first speed (0 = lowest).
     pub id: usize,
-    /// Damped natural frequency per speed (Hz).
+    /// Damped natural frequency Im λ/2π per speed (Hz).
     pub frequencies_hz: Vec<f64>,
+    /// Undamped-like natural frequency |λ|/2π per speed (Hz).
+    pub wn_hz: Vec<f64>,
     /// Damping ratio per speed (–).
     pub damping_ratios: Vec<f64>,
     /// Logarithmic decrement per speed (–).
@@ -184,6 +186,7 @@ pub fn campbell(
         .map(|(id, (hist, mac))| CampbellTrack {
             id,
             frequencies_hz: hist.iter().map(|m| m.wd_hz()).collect(),
+            wn_hz: hist.iter().map(|m| m.lambda.norm() / (2.0 * PI)).collect(),
             damping_ratios: hist.iter().map(|m| m.zeta()).collect(),
             log_decs: hist
                 .iter()
