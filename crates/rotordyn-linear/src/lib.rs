@@ -58,9 +58,12 @@
 //!
 //! # Performance
 //!
-//! One modal solve of a 133-DOF system (paper rotor, 32 elements: a 266 × 266
-//! real eigenproblem with eigenvectors) takes ≈ 50 ms; a 100-speed Campbell
-//! diagram solves the speeds in parallel (rayon). See `benches/campbell.rs`.
+//! Measured with `benches/campbell.rs` (release, 2 shared cores, load ≈ 4): one
+//! modal solve of the paper rotor with 32 elements (133 DOFs, a 266 × 266 real
+//! eigenproblem with eigenvectors) 34 ms; a 100-speed Campbell diagram
+//! (0–10000 rpm, 8 tracks) 3.2 s. The speeds are solved in parallel (rayon), the
+//! MAC matching is sequential. Critical speeds cost one such grid (81 speeds by
+//! default) per system (damped and undamped) plus ~10 solves per crossing.
 
 mod campbell;
 mod complex;
