@@ -16,12 +16,27 @@ pub(crate) fn matvec(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
 }
 
 /// `y += A x` for a column-major `rows × cols` matrix `a` (cols = x.len()).
+/// Four columns per pass, so `y` is loaded and stored once per four columns.
 #[inline]
 pub(crate) fn matvec_acc(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
     let y = &mut y[..rows];
-    for (col, &xj) in a.chunks_exact(rows).zip(x.iter()) {
+    let cols = x.len().min(a.len() / rows.max(1));
+    let blocks = cols / 4;
+    for b in 0..blocks {
+        let j = 4 * b;
+        let (x0, x1, x2, x3) = (x[j], x[j + 1], x[j + 2], x[j + 3]);
+        let c0 = &a[j * rows..(j + 1) * rows];
+        let c1 = &a[(j + 1) * rows..(j + 2) * rows];
+        let c2 = &a[(j + 2) * rows..(j + 3) * rows];
+        let c3 = &a[(j + 3) * rows..(j + 4) * rows];
+        for i in 0..rows {
+            y[i] += c0[i] * x0 + c1[i] * x1 + c2[i] * x2 + c3[i] * x3;
+        }
+    }
+    for j in 4 * blocks..cols {
+        let xj = x[j];
         if xj != 0.0 {
-            for (yi, &aij) in y.iter_mut().zip(col.iter()) {
+            for (yi, &aij) in y.iter_mut().zip(&a[j * rows..(j + 1) * rows]) {
                 *yi += aij * xj;
             }
         }

@@ -452,6 +452,21 @@ impl<'e> Integrator<'e> {
                 }
                 self.trace.push(rn);
                 last_res = rn;
+                // Converged residual: estimate the next increment with the
+                // previous factorisation (the tangent barely changes) before
+                // paying for a new one.
+                if it > 0 && rn <= tol_r {
+                    for a in 0..m {
+                        self.du[a] = -self.res[a];
+                    }
+                    lu_solve(&self.jac, m, &self.piv, &mut self.du);
+                    let dn = self.du.iter().fold(0.0_f64, |acc, &x| acc.max(x.abs()));
+                    if dn <= tol_i {
+                        converged = true;
+                        iters = it as u32;
+                        break;
+                    }
+                }
                 // J = I − (1+α) S (Fq + a1c Fv)
                 for b in 0..m {
                     for a in 0..m {

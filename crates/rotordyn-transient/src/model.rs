@@ -16,11 +16,10 @@ use crate::error::TransientError;
 use faer::Mat;
 use rotordyn_fe::RotorSystem;
 
-/// Linear stiffness and damping at Ω. The one place that reads `K(Ω)`,
-/// `C(Ω)` from the system.
-// TODO(assembly): switch to `sys.k_at(omega)` / `sys.c_at(omega)` once they land.
-fn linear_k_c(sys: &RotorSystem, _omega: f64) -> (&Mat<f64>, &Mat<f64>) {
-    (&sys.k, &sys.c)
+/// Linear stiffness and damping at Ω (speed-dependent bearings included).
+/// The one place that reads `K(Ω)`, `C(Ω)` from the system.
+fn linear_k_c(sys: &RotorSystem, omega: f64) -> (Mat<f64>, Mat<f64>) {
+    (sys.k_at(omega), sys.c_at(omega))
 }
 
 pub(crate) fn to_col_major(a: &Mat<f64>) -> Vec<f64> {
@@ -86,8 +85,8 @@ impl LinearModel {
         }
         let (k, c) = linear_k_c(sys, omega);
         let mass = to_col_major(&sys.m);
-        let stiff = to_col_major(k);
-        let cmat = to_col_major(c);
+        let stiff = to_col_major(&k);
+        let cmat = to_col_major(&c);
         let g = to_col_major(&sys.g);
         let damp_gyro: Vec<f64> = cmat.iter().zip(&g).map(|(c, g)| c + omega * g).collect();
         let mut damp_nz = Vec::new();

@@ -107,7 +107,7 @@ impl RubElement {
 
     fn kin(&self, omega: f64, q: &[f64], v: &[f64]) -> Kin {
         let (x, y) = (q[0], q[1]);
-        let r = x.hypot(y);
+        let r = (x * x + y * y).sqrt();
         let pen = r - self.clearance;
         let (n, t, w_over_r) = if r > 0.0 {
             let n = [x / r, y / r];
@@ -223,7 +223,7 @@ impl NonlinearElement for RubElement {
     }
 
     fn state_code(&self, q: &[f64], _v: &[f64]) -> usize {
-        usize::from(q[0].hypot(q[1]) > self.clearance)
+        usize::from(q[0] * q[0] + q[1] * q[1] > self.clearance * self.clearance)
     }
 
     fn state_labels(&self) -> &'static [&'static str] {

@@ -1,0 +1,86 @@
+//! Newmark step throughput on the paper model (`presets::get("paper")`,
+//! 4500 rpm, linear rub k_r = 5e6 N/m, continuous looseness) with 4, 16 and
+//! 32 shaft elements (21, 69, 133 DOFs).
+//!
+//! Each measured iteration runs 20 revolutions at 256 steps/rev (5120 grid
+//! steps) from the steady contact state reached after a 40-revolution
+//! warm-up, without recording probes; throughput = steps / time. Variants:
+//! `events` (default settings: event location, energy balance) and `plain`
+//! (no event location, no energy balance: the pure step loop).
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use rotordyn_model::{presets, Model};
+use rotordyn_transient::{simulate, Start, TransientSettings};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn paper(elements: usize) -> (rotordyn_fe::RotorSystem, f64) {
+    let text = presets::toml("paper")
+        .expect("paper preset")
+        .replace("elements = 4", &format!("elements = {elements}"));
+    let model = Model::from_toml_str(&text, "paper").expect("paper preset parses");
+    let sys = rotordyn_fe::assemble(&model).expect("paper model assembles");
+    (sys, 4500.0 * std::f64::consts::PI / 30.0)
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("newmark");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3));
+    for elements in [4, 16, 32] {
+        let (sys, omega) = paper(elements);
+        let n = sys.dofs.len();
+        let warm = TransientSettings {
+            steps_per_period: 256,
+            periods: 41,
+            discard_periods: 40,
+            record_elements: false,
+            event_location: false,
+            ..Default::default()
+        };
+        let r = simulate(&sys, omega, &warm, &Start::Rest).expect("warm-up");
+        let start = Start::State {
+            t0_s: r.final_state.t_s,
+            q: r.final_state.q.clone(),
+            v: r.final_state.v.clone(),
+        };
+        let contact: f64 = r
+            .summary
+            .state_time
+            .iter()
+            .filter(|s| s.element.starts_with("rub"))
+            .map(|s| s.time_s[1].1)
+            .sum();
+        eprintln!(
+            "paper {elements} el ({n} DOF): contact time fraction in warm-up {:.3}",
+            contact / r.summary.duration_s
+        );
+        for (label, events) in [("events", true), ("plain", false)] {
+            let settings = TransientSettings {
+                steps_per_period: 256,
+                periods: 21,
+                discard_periods: 20,
+                record_elements: false,
+                event_location: events,
+                energy_check: events,
+                ..Default::default()
+            };
+            g.throughput(Throughput::Elements(21 * 256));
+            g.bench_function(format!("{label}/{n}dof"), |b| {
+                b.iter(|| {
+                    black_box(
+                        simulate(&sys, omega, &settings, &start)
+                            .expect("run")
+                            .summary
+                            .steps,
+                    )
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,40 @@
+//! Smoke run of the paper preset (MODEL.md §1–§5) through the full contract:
+//! `presets::get("paper")` → `rotordyn_fe::assemble` → `simulate`.
+//! Checks only what is known independently: the run stays finite and
+//! bounded, and the discrete energy balance closes: average acceleration
+//! makes it exact up to the Newton tolerance (rel < 1e-9 without event
+//! location); event location adds the O(event_tolerance = 1e-6 Δt)
+//! one-sided re-initialisations and Taylor drifts at every located crossing
+//! (≈ 140 per revolution here: the pedestal chatters), rel < 1e-5.
+
+use rotordyn_transient::{simulate, Start, TransientSettings};
+
+#[test]
+fn paper_preset_runs_and_balances_energy() {
+    let model = rotordyn_model::presets::get("paper").expect("paper preset");
+    let sys = rotordyn_fe::assemble(&model).expect("assembles");
+    let omega = model.operating.speed_rpm * std::f64::consts::PI / 30.0;
+    for (events, tol) in [(false, 1e-9), (true, 1e-5)] {
+        let settings = TransientSettings {
+            steps_per_period: 256,
+            periods: 20,
+            discard_periods: 10,
+            event_location: events,
+            ..Default::default()
+        };
+        let r = simulate(&sys, omega, &settings, &Start::Rest).unwrap();
+        assert!(r.diverged.is_none(), "{:?}", r.diverged);
+        let e = r.summary.energy.clone().unwrap();
+        println!(
+            "paper: {} DOF, events {events}: summary {:?}",
+            sys.dofs.len(),
+            r.summary
+        );
+        assert!(e.relative_residual < tol, "{e:?}");
+        assert!(r
+            .final_state
+            .q
+            .iter()
+            .all(|x| x.is_finite() && x.abs() < 1e-2));
+    }
+}
