@@ -555,6 +555,19 @@ mod tests {
         assert_eq!(b.label(3.0), "3");
     }
 
+    // Infinite and NaN limits never reach the tick arithmetic.
+    #[test]
+    fn limits_are_bounded() {
+        let a = Axis::new(f64::NEG_INFINITY, f64::INFINITY, AxisScale::Linear);
+        assert!(a.lo().is_finite() && a.hi().is_finite() && a.hi() > a.lo());
+        let b = Axis::new(-5.0, f64::INFINITY, AxisScale::Log);
+        assert!(b.lo() > 0.0 && b.hi().is_finite());
+        let c = Axis::new(f64::NAN, f64::NAN, AxisScale::Linear);
+        assert!(c.hi() > c.lo());
+        assert!(a.major_ticks(7).len() <= 7);
+        assert!(b.major_ticks(7).len() <= 7);
+    }
+
     #[test]
     fn degenerate_ranges_are_widened() {
         let a = Axis::new(5.0, 5.0, AxisScale::Linear);

@@ -91,7 +91,9 @@ pub(crate) fn stroke_pixels<DB: DrawingBackend>(
             let base = area.get_base_pixel();
             let style = color.stroke_width(width.round().clamp(1.0, 100.0) as u32);
             for run in runs.iter().flat_map(|r| clip_polyline(r, rect)) {
-                let pts: Vec<(i32, i32)> = run.iter().map(|q| rel(*q, base)).collect();
+                let mut pts: Vec<(i32, i32)> = run.iter().map(|q| rel(*q, base)).collect();
+                // Consecutive points on the same pixel add nothing to an SVG polyline.
+                pts.dedup();
                 area.draw(&PathElement::new(pts, style)).map_err(de)?;
             }
         }

@@ -411,3 +411,30 @@ impl Figure for Prepared<'_> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Equal aspect: the same data units per pixel on both axes, and the data range inside.
+    #[test]
+    fn equal_aspect_has_equal_units_per_pixel() {
+        let x = Axis::new(-30.0, 30.0, AxisScale::Linear);
+        let y = Axis::new(-10.0, 50.0, AxisScale::Linear);
+        let (ax, ay) = equal_aspect(&x, &y, 465.0, 297.0, 0.05);
+        let ux = (ax.hi() - ax.lo()) / 465.0;
+        let uy = (ay.hi() - ay.lo()) / 297.0;
+        assert!((ux / uy - 1.0).abs() < 1e-12, "{ux} vs {uy}");
+        assert!(ax.lo() <= -30.0 && ax.hi() >= 30.0 && ay.lo() <= -10.0 && ay.hi() >= 50.0);
+    }
+
+    // A Poincaré cluster of spread 1e-9 around 35 µm is shown on an axis of at least 2 % of
+    // 35 µm; a coordinate that is ≈ 0 everywhere gets the 0.02 absolute floor.
+    #[test]
+    fn poincare_axes_have_a_minimum_span() {
+        let a = min_span(Axis::new(35.0, 35.0 + 1e-9, AxisScale::Linear), 0.02, 0.02);
+        assert!(a.hi() - a.lo() >= 0.7 - 1e-12);
+        let b = min_span(Axis::new(-1e-13, 1e-13, AxisScale::Linear), 0.02, 0.02);
+        assert!((b.hi() - b.lo() - 0.02).abs() < 1e-12);
+    }
+}
