@@ -1,1 +1,251 @@
-fn main() {}
+//! `rotordyn`: nonlinear rotor-bearing dynamics and fault diagnosis.
+
+use clap::{Parser, Subcommand};
+use rotordyn_cli::commands;
+use rotordyn_cli::error::CliResult;
+use std::path::PathBuf;
+
+#[derive(Parser)]
+#[command(name = "rotordyn", version, about = "Nonlinear rotor-bearing dynamics and fault diagnosis", long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List the built-in models, or print one as an editable TOML model file.
+    Preset {
+        /// Preset name (e.g. `paper`); omit to list them.
+        name: Option<String>,
+    },
+    /// Export M, K, C, G (.npy and JSON) with the DOF table.
+    Matrices {
+        /// Model file or preset name.
+        model: String,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// Speed (rpm) at which speed-dependent bearings are evaluated.
+        #[arg(long)]
+        speed: Option<f64>,
+    },
+    /// Damped natural frequencies, damping, whirl and mode shapes at one speed.
+    Modal {
+        /// Model file or preset name.
+        model: String,
+        /// Spin speed (rpm); default: the model's operating speed.
+        #[arg(long)]
+        speed: Option<f64>,
+        /// Print the result as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Campbell diagram: modes tracked across speed by shape (MAC).
+    Campbell {
+        /// Model file or preset name.
+        model: String,
+        /// Speeds in rpm: a:b:step, a:b:N:lin or a list.
+        #[arg(long, default_value = "0:10000:100")]
+        speeds: String,
+        /// Number of modes to track.
+        #[arg(long, default_value_t = 8)]
+        modes: usize,
+        /// Output folder (CSV + SVG/PNG).
+        #[arg(long, default_value = "campbell")]
+        out: PathBuf,
+        /// Print the result as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Forward and backward critical speeds (1X crossings), damped and undamped.
+    Critical {
+        /// Model file or preset name.
+        model: String,
+        /// Upper end of the speed range searched (rpm).
+        #[arg(long, default_value_t = 20000.0)]
+        max_rpm: f64,
+        /// Print the result as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Steady unbalance response (amplitude, phase lag, orbit axes) over speed.
+    Unbalance {
+        /// Model file or preset name.
+        model: String,
+        /// Speeds in rpm: a:b:step, a:b:N:lin or a list.
+        #[arg(long, default_value = "0:8000:10")]
+        speeds: String,
+        /// Node numbers (comma-separated); default: all.
+        #[arg(long, value_delimiter = ',')]
+        nodes: Vec<usize>,
+        /// Output folder (CSV + Bode plot).
+        #[arg(long, default_value = "unbalance")]
+        out: PathBuf,
+        /// Print the result as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Gravity deflection and bearing reactions.
+    Static {
+        /// Model file or preset name.
+        model: String,
+        /// Print the result as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Nonlinear transient run (faults active): probes, Poincaré section, summary, figure.
+    Run {
+        /// Model file or preset name.
+        model: String,
+        /// Spin speed (rpm); default: the model's operating speed.
+        #[arg(long)]
+        speed: Option<f64>,
+        /// Revolutions simulated in total (default: the model's `integrator.revs`).
+        #[arg(long)]
+        revs: Option<usize>,
+        /// Revolutions discarded as transient (default: the model's `integrator.discard_revs`).
+        #[arg(long)]
+        discard: Option<usize>,
+        /// Time steps per revolution (default: the model's `integrator.steps_per_rev`).
+        #[arg(long)]
+        steps_per_rev: Option<usize>,
+        /// Output folder.
+        #[arg(long, default_value = "run")]
+        out: PathBuf,
+        /// Also write the probes as CSV.
+        #[arg(long)]
+        csv: bool,
+        /// Print the summary as JSON.
+        #[arg(long)]
+        json: bool,
+        /// Draw the 4-panel figure at this node (e.g. node4, node6) and classify there.
+        #[arg(long)]
+        figure: Option<String>,
+        /// Re-run at Δt/2 and check the motion verdict.
+        #[arg(long)]
+        verify_dt: bool,
+    },
+    /// Wavelet-packet band energies of a signal (paper §3.4: db44, 4 levels, 1024 Hz).
+    Bands {
+        /// CSV file with a header, or a `rotordyn run` output folder.
+        signal: PathBuf,
+        /// Sampling rate of the signal (Hz); needed for CSV files without a time column.
+        #[arg(long)]
+        fs: Option<f64>,
+        /// Analysis rate after resampling (Hz); 0 keeps the input rate.
+        #[arg(long, default_value_t = 1024.0)]
+        resample: f64,
+        /// Wavelet: db1..db45 (MATLAB/PyWavelets convention) or haar.
+        #[arg(long, default_value = "db44")]
+        wavelet: String,
+        /// Decomposition level (2^level bands).
+        #[arg(long, default_value_t = 4)]
+        level: usize,
+        /// Extension mode: symmetric (MATLAB sym), periodization, zero.
+        #[arg(long, default_value = "symmetric")]
+        mode: String,
+        /// Band order: freq (frequency order, paper Table 1) or natural (MATLAB wenergy).
+        #[arg(long, default_value = "freq")]
+        order: String,
+        /// Column (CSV; default: the first numeric column that is not time) or probe (run folder).
+        #[arg(long)]
+        column: Option<String>,
+        /// Running speed (rpm): flags the band holding 2X.
+        #[arg(long)]
+        rpm: Option<f64>,
+        /// Folder for bands.csv and the bar chart.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print the result as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn run(cli: Cli) -> CliResult<()> {
+    match cli.command {
+        Command::Preset { name } => commands::preset::run(name.as_deref()),
+        Command::Matrices { model, out, speed } => commands::matrices::run(&model, &out, speed),
+        Command::Modal { model, speed, json } => commands::linear::modal(&model, speed, json),
+        Command::Campbell {
+            model,
+            speeds,
+            modes,
+            out,
+            json,
+        } => commands::linear::campbell(&model, &speeds, modes, &out, json),
+        Command::Critical {
+            model,
+            max_rpm,
+            json,
+        } => commands::linear::critical(&model, max_rpm, json),
+        Command::Unbalance {
+            model,
+            speeds,
+            nodes,
+            out,
+            json,
+        } => commands::linear::unbalance(&model, &speeds, &nodes, &out, json),
+        Command::Static { model, json } => commands::linear::statics(&model, json),
+        Command::Run {
+            model,
+            speed,
+            revs,
+            discard,
+            steps_per_rev,
+            out,
+            csv,
+            json,
+            figure,
+            verify_dt,
+        } => {
+            let o = commands::run::RunOptions {
+                speed_rpm: speed,
+                revs,
+                discard,
+                steps_per_rev,
+                csv,
+                json,
+                figure,
+                verify_dt,
+            };
+            commands::run::run(&model, &out, &o)
+        }
+        Command::Bands {
+            signal,
+            fs,
+            resample,
+            wavelet,
+            level,
+            mode,
+            order,
+            column,
+            rpm,
+            out,
+            json,
+        } => {
+            let o = commands::bands::BandsOptions {
+                fs_hz: fs,
+                resample_hz: resample,
+                wavelet,
+                level,
+                mode,
+                order,
+                column,
+                rpm,
+                out,
+                json,
+            };
+            commands::bands::run(&signal, &o)
+        }
+    }
+}
+
+fn main() {
+    let cli = Cli::parse();
+    if let Err(e) = run(cli) {
+        eprintln!("error: {e}");
+        std::process::exit(e.exit_code());
+    }
+}

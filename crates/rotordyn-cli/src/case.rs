@@ -1,0 +1,328 @@
+//! One nonlinear case, end to end: model → assembly → transient run →
+//! Poincaré section, spectrum, order table, motion classification, and the
+//! Δt/2 check of the verdict. Shared by `run`, `sweep` and `paper`.
+
+use crate::commands::common::rpm_to_rad_s;
+use crate::error::{CliError, CliResult};
+use rotordyn_fe::RotorSystem;
+use rotordyn_model::Model;
+use rotordyn_signals::classify::{
+    classify, compare_verdicts, Classification, ClassifyInput, ClassifyOptions, VerdictComparison,
+};
+use rotordyn_signals::poincare::PoincareSection;
+use rotordyn_signals::spectrum::{
+    amplitude_spectrum, order_table, standard_orders, OrderTable, Spectrum, Window,
+};
+use rotordyn_transient::{
+    NewtonSettings, Probe, ProbeQuantity, Scheme, Start, TimeResponse, TransientSettings,
+};
+use serde::{Deserialize, Serialize};
+
+/// Where a case is observed: the Poincaré/spectrum DOF and the orbit pair.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Observe {
+    /// DOF whose waveform, spectrum and Poincaré section are analysed (e.g. `node4.y`).
+    pub dof: String,
+    /// Horizontal DOF of the orbit (x-axis), e.g. `node4.x`, or `node3.x` for node 6.
+    pub orbit_x: String,
+}
+
+impl Observe {
+    /// The paper's observation at a node: node 6 (pedestal, y only) is
+    /// observed as (x3, y6), a shaft node N as (xN, yN).
+    pub fn node(sys: &RotorSystem, node: usize) -> CliResult<Observe> {
+        let y = format!("node{node}.y");
+        if sys.dofs.index_by_name(&y).is_none() {
+            return Err(CliError::input(format!(
+                "observation node {node} has no y DOF (nodes: {:?})",
+                sys.dofs.nodes()
+            )));
+        }
+        let own_x = format!("node{node}.x");
+        let orbit_x = if sys.dofs.index_by_name(&own_x).is_some() {
+            own_x
+        } else {
+            // A pedestal: pair it with the x of the bearing's shaft node above it.
+            let bearing_node = sys
+                .bearings
+                .iter()
+                .find(|b| {
+                    b.outer
+                        .1
+                        .is_some_and(|i| sys.dofs.get(i).map(|d| d.node) == Some(node))
+                })
+                .map(|b| b.node)
+                .ok_or_else(|| {
+                    CliError::input(format!(
+                        "node {node}: no x DOF and no bearing above it to pair for the orbit"
+                    ))
+                })?;
+            format!("node{bearing_node}.x")
+        };
+        Ok(Observe { dof: y, orbit_x })
+    }
+
+    /// Parses `node4`, `node4.y`, `4` or `node6`.
+    pub fn parse(sys: &RotorSystem, text: &str) -> CliResult<Observe> {
+        let t = text.trim().to_ascii_lowercase();
+        let base = t.strip_prefix("node").unwrap_or(&t);
+        if let Ok(n) = base.parse::<usize>() {
+            return Observe::node(sys, n);
+        }
+        let idx = sys.dofs.index_by_name(&t).ok_or_else(|| {
+            CliError::input(format!(
+                "--observe `{text}`: no such DOF (e.g. node4.y, node6.y, or a node like node4)"
+            ))
+        })?;
+        let dof = sys
+            .dofs
+            .get(idx)
+            .ok_or_else(|| CliError::input(format!("--observe `{text}`: no such DOF")))?;
+        let mut o = Observe::node(sys, dof.node)?;
+        o.dof = dof.to_string();
+        Ok(o)
+    }
+}
+
+/// Transient settings from the model's `[integrator]`, with the probes needed
+/// by the observation added.
+pub fn settings_from_model(model: &Model) -> TransientSettings {
+    let i = &model.integrator;
+    let scheme = match i.scheme {
+        rotordyn_model::Scheme::Newmark => Scheme::Newmark {
+            gamma: i.gamma(),
+            beta: i.beta(),
+        },
+        rotordyn_model::Scheme::Hht => Scheme::Hht { alpha: i.alpha },
+    };
+    TransientSettings {
+        scheme,
+        steps_per_period: i.steps_per_rev,
+        periods: i.revs,
+        discard_periods: i.discard_revs,
+        newton: NewtonSettings {
+            tol_residual: i.tol_residual,
+            tol_increment: i.tol_increment,
+            max_iterations: i.max_iterations,
+        },
+        event_location: i.event_location,
+        ..TransientSettings::default()
+    }
+}
+
+/// Adds displacement and velocity probes for the named DOFs (no duplicates).
+pub fn add_probes(
+    settings: &mut TransientSettings,
+    sys: &RotorSystem,
+    names: &[&str],
+) -> CliResult<()> {
+    for name in names {
+        let dof = sys.dofs.index_by_name(name).ok_or_else(|| {
+            CliError::input(format!(
+                "probe `{name}`: no such DOF (nodes: {:?})",
+                sys.dofs.nodes()
+            ))
+        })?;
+        for quantity in [ProbeQuantity::Displacement, ProbeQuantity::Velocity] {
+            let p = Probe { dof, quantity };
+            if !settings.probes.contains(&p) {
+                settings.probes.push(p);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Initial state for a run: rest, or the linear steady state (faults ignored).
+pub fn start_state(model: &Model, sys: &RotorSystem, omega: f64) -> CliResult<Start> {
+    match model.integrator.start {
+        rotordyn_model::Start::Rest => Ok(Start::Rest),
+        rotordyn_model::Start::LinearSteady => {
+            let lin = rotordyn_fe::linearization_of(model);
+            let q = rotordyn_linear::harmonic_response(sys, omega, lin)
+                .map_err(|e| CliError::runtime(format!("linear steady state: {e}")))?;
+            Ok(Start::State {
+                t0_s: 0.0,
+                q: q.iter().map(|z| z.re).collect(),
+                // d/dt Re(q e^{iΩt}) at t = 0 = Re(iΩ q) = −Ω Im q.
+                v: q.iter().map(|z| -omega * z.im).collect(),
+            })
+        }
+    }
+}
+
+/// Everything computed for one case.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct CaseOutcome {
+    /// Spin speed (rpm).
+    pub speed_rpm: f64,
+    /// Observation.
+    pub observe: Observe,
+    /// The transient response (probes, Poincaré section, summary).
+    pub response: TimeResponse,
+    /// Observed displacement series (m) after the discard.
+    pub y: Vec<f64>,
+    /// Orbit horizontal series (m).
+    pub x: Vec<f64>,
+    /// Observed velocity series (m/s).
+    pub vy: Vec<f64>,
+    /// Poincaré section of the observed DOF (displacement, velocity).
+    pub section: PoincareSection,
+    /// One-sided amplitude spectrum of the observed DOF (rectangular window:
+    /// the record is an integer number of revolutions).
+    pub spectrum: Option<Spectrum>,
+    /// Order amplitudes (1X, 2X, 3X, ½X, ⅓X, ¼X).
+    pub orders: Option<OrderTable>,
+    /// Motion classification at Δt.
+    pub classification: Option<Classification>,
+    /// Classification at Δt/2 (when verified).
+    pub half_dt: Option<Classification>,
+    /// Agreement of the two verdicts.
+    pub dt_check: Option<VerdictComparison>,
+}
+
+fn series<'a>(r: &'a TimeResponse, name: &str) -> CliResult<&'a [f64]> {
+    r.probes
+        .iter()
+        .find(|p| p.name == name)
+        .map(|p| p.values.as_slice())
+        .ok_or_else(|| CliError::runtime(format!("probe `{name}` missing from the response")))
+}
+
+/// The signals of a response at the observation, and what they show.
+#[derive(Clone, Debug)]
+pub struct Analysis {
+    /// Observed displacement (m).
+    pub y: Vec<f64>,
+    /// Orbit horizontal displacement (m).
+    pub x: Vec<f64>,
+    /// Observed velocity (m/s).
+    pub vy: Vec<f64>,
+    /// Once-per-revolution section (displacement, velocity).
+    pub section: PoincareSection,
+    /// Amplitude spectrum (None when diverged or too short).
+    pub spectrum: Option<Spectrum>,
+    /// Order amplitudes.
+    pub orders: Option<OrderTable>,
+    /// Motion classification.
+    pub classification: Option<Classification>,
+}
+
+/// Analyses a finished response at the observation.
+pub fn analyse(
+    r: &TimeResponse,
+    observe: &Observe,
+    settings: &TransientSettings,
+    speed_rpm: f64,
+) -> CliResult<Analysis> {
+    let y = series(r, &observe.dof)?.to_vec();
+    let x = series(r, &observe.orbit_x)?.to_vec();
+    let vy = series(r, &format!("{}.vel", observe.dof))?.to_vec();
+    let spr = settings.steps_per_period / settings.decimation.max(1);
+    let take = |v: &[f64]| -> Vec<f64> { v.iter().step_by(spr.max(1)).copied().collect() };
+    let section = PoincareSection {
+        x: take(&y),
+        v: Some(take(&vy)),
+    };
+    if r.diverged.is_some() || y.len() < 2 * spr {
+        return Ok(Analysis {
+            y,
+            x,
+            vy,
+            section,
+            spectrum: None,
+            orders: None,
+            classification: None,
+        });
+    }
+    let rev_hz = speed_rpm / 60.0;
+    let fs = rev_hz * spr as f64;
+    // Use whole revolutions only, for a coherent rectangular-window record.
+    let whole = (y.len() / spr) * spr;
+    let rec = &y[..whole];
+    let spectrum = amplitude_spectrum(rec, fs, rev_hz, Window::Rectangular).ok();
+    let orders = order_table(rec, fs, rev_hz, &standard_orders(), Window::Rectangular).ok();
+    // Tolerances are relative to the attractor's size (the whole recorded
+    // waveform), not to the spread of the section itself.
+    let span = |v: &[f64]| {
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        hi - lo
+    };
+    let classification = Some(classify(
+        &ClassifyInput {
+            section: &section,
+            spectrum: spectrum.as_ref(),
+            lyapunov: None,
+            rev_hz,
+            attractor_span: Some([span(&y), span(&vy)]),
+        },
+        &ClassifyOptions::default(),
+    ));
+    Ok(Analysis {
+        y,
+        x,
+        vy,
+        section,
+        spectrum,
+        orders,
+        classification,
+    })
+}
+
+/// Runs one case on an assembled system.
+pub fn run_case(
+    model: &Model,
+    sys: &RotorSystem,
+    speed_rpm: f64,
+    settings: &TransientSettings,
+    observe: &Observe,
+    start: Option<Start>,
+    verify_dt: bool,
+) -> CliResult<CaseOutcome> {
+    let omega = rpm_to_rad_s(speed_rpm);
+    if omega.is_nan() || omega <= 0.0 {
+        return Err(CliError::input(format!(
+            "speed {speed_rpm} rpm: must be > 0 for a transient run"
+        )));
+    }
+    let mut settings = settings.clone();
+    add_probes(&mut settings, sys, &[&observe.dof, &observe.orbit_x])?;
+    let start = match start {
+        Some(s) => s,
+        None => start_state(model, sys, omega)?,
+    };
+    let response = rotordyn_transient::simulate(sys, omega, &settings, &start)
+        .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm: {e}")))?;
+    let a = analyse(&response, observe, &settings, speed_rpm)?;
+    let (half_dt, dt_check) = match (&a.classification, verify_dt) {
+        (Some(c), true) => {
+            let mut half = settings.clone();
+            half.steps_per_period *= 2;
+            half.decimation = settings.decimation.max(1) * 2;
+            let r2 = rotordyn_transient::simulate(sys, omega, &half, &start)
+                .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm at Δt/2: {e}")))?;
+            let c2 = analyse(&r2, observe, &half, speed_rpm)?.classification;
+            let cmp = c2.as_ref().map(|c2| compare_verdicts(c, c2));
+            (c2, cmp)
+        }
+        _ => (None, None),
+    };
+    Ok(CaseOutcome {
+        speed_rpm,
+        observe: observe.clone(),
+        response,
+        y: a.y,
+        x: a.x,
+        vy: a.vy,
+        section: a.section,
+        spectrum: a.spectrum,
+        orders: a.orders,
+        classification: a.classification,
+        half_dt,
+        dt_check,
+    })
+}

@@ -1,0 +1,78 @@
+//! Shared pieces of the commands: loading a model (file or preset),
+//! assembling it, and small output helpers.
+
+use crate::error::{CliError, CliResult};
+use rotordyn_fe::RotorSystem;
+use rotordyn_model::{presets, Model};
+use std::path::Path;
+
+/// A model as loaded from the command line.
+#[derive(Clone, Debug)]
+pub struct LoadedModel {
+    /// The validated model.
+    pub model: Model,
+    /// Display name: the file path or `preset:NAME`.
+    pub name: String,
+    /// The model's TOML text as given (file contents or preset text).
+    pub text: String,
+}
+
+/// Loads `arg` as a model file, or, when no such file exists, as a preset name.
+pub fn load_model(arg: &str) -> CliResult<LoadedModel> {
+    let path = Path::new(arg);
+    if path.exists() {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| CliError::input(format!("{arg}: cannot read model file: {e}")))?;
+        let model = Model::from_toml_str(&text, arg).map_err(|e| CliError::input(e.to_string()))?;
+        return Ok(LoadedModel {
+            model,
+            name: arg.to_string(),
+            text,
+        });
+    }
+    match presets::toml(arg) {
+        Some(text) => {
+            let model = Model::from_toml_str(text, &format!("preset:{arg}"))
+                .map_err(|e| CliError::input(e.to_string()))?;
+            Ok(LoadedModel {
+                model,
+                name: format!("preset:{arg}"),
+                text: text.to_string(),
+            })
+        }
+        None => Err(CliError::input(format!(
+            "{arg}: no such model file, and not a preset (presets: {})",
+            presets::names().join(", ")
+        ))),
+    }
+}
+
+/// Assembles the FE system of a model.
+pub fn assemble(model: &Model, name: &str) -> CliResult<RotorSystem> {
+    rotordyn_fe::assemble(model).map_err(|e| CliError::input(format!("{name}: {e}")))
+}
+
+/// rpm → rad/s.
+pub fn rpm_to_rad_s(rpm: f64) -> f64 {
+    rpm * std::f64::consts::PI / 30.0
+}
+
+/// Prints `value` as pretty JSON on stdout.
+pub fn print_json<T: serde::Serialize>(value: &T) -> CliResult<()> {
+    let text = serde_json::to_string_pretty(value)
+        .map_err(|e| CliError::runtime(format!("cannot encode JSON: {e}")))?;
+    println!("{text}");
+    Ok(())
+}
+
+/// Label of a linearisation choice, printed with every linear result.
+pub fn linearization_label(lin: rotordyn_fe::Linearization) -> &'static str {
+    match lin {
+        rotordyn_fe::Linearization::Closed => {
+            "closed (looseness supports at kf3: pedestal on its foundation)"
+        }
+        rotordyn_fe::Linearization::Open => {
+            "open (looseness supports at kf2: pedestal lifted in the gap)"
+        }
+    }
+}

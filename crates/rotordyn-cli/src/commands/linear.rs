@@ -1,0 +1,316 @@
+//! Linear-analysis commands: `modal`, `campbell`, `critical`, `unbalance`,
+//! `static`. Each prints a human-readable table, or with `--json` the
+//! library's result (documented serde types of `rotordyn-linear`).
+
+use super::common::{assemble, linearization_label, load_model, print_json, rpm_to_rad_s};
+use crate::error::{CliError, CliResult};
+use crate::range::parse_range;
+use rotordyn_io::{ColumnData, Table};
+use rotordyn_linear as lin;
+use rotordyn_linear::Whirl;
+use std::path::Path;
+
+fn lerr(name: &str) -> impl Fn(lin::LinearError) -> CliError + '_ {
+    move |e| CliError::runtime(format!("{name}: {e}"))
+}
+
+fn whirl_str(w: Whirl) -> &'static str {
+    match w {
+        Whirl::Forward => "forward",
+        Whirl::Backward => "backward",
+        Whirl::Mixed => "mixed",
+    }
+}
+
+/// `rotordyn modal MODEL --speed RPM`.
+pub fn modal(model_arg: &str, speed_rpm: Option<f64>, json: bool) -> CliResult<()> {
+    let lm = load_model(model_arg)?;
+    let sys = assemble(&lm.model, &lm.name)?;
+    let l = rotordyn_fe::linearization_of(&lm.model);
+    let rpm = speed_rpm.unwrap_or(lm.model.operating.speed_rpm);
+    let r = lin::modal(&sys, rpm_to_rad_s(rpm), l).map_err(lerr(&lm.name))?;
+    if json {
+        return print_json(&r);
+    }
+    println!("modal analysis of {} at {rpm} rpm", lm.name);
+    println!("linearisation: {}", linearization_label(l));
+    println!(
+        "{:>4} {:>12} {:>12} {:>10} {:>10} {:>9} {:>8}",
+        "mode", "f_d [Hz]", "|λ|/2π [Hz]", "ζ", "log dec", "whirl", "fwd"
+    );
+    for m in &r.modes {
+        println!(
+            "{:>4} {:>12.4} {:>12.4} {:>10.5} {:>10.5} {:>9} {:>8.3}",
+            m.index,
+            m.wd_hz,
+            m.wn_hz,
+            m.damping_ratio,
+            m.log_dec,
+            whirl_str(m.whirl),
+            m.forward_share
+        );
+    }
+    if !r.overdamped.is_empty() {
+        println!("overdamped roots (listed apart):");
+        for o in &r.overdamped {
+            println!(
+                "     |λ|/2π = {:.4} Hz, ζ = {:.4}",
+                o.wn_hz, o.damping_ratio
+            );
+        }
+    }
+    Ok(())
+}
+
+/// `rotordyn campbell MODEL --speeds a:b:step --out DIR`.
+pub fn campbell(
+    model_arg: &str,
+    speeds: &str,
+    n_modes: usize,
+    out: &Path,
+    json: bool,
+) -> CliResult<()> {
+    let lm = load_model(model_arg)?;
+    let sys = assemble(&lm.model, &lm.name)?;
+    let l = rotordyn_fe::linearization_of(&lm.model);
+    let rpm = parse_range(speeds, "--speeds")?;
+    if rpm.iter().any(|&s| s < 0.0) {
+        return Err(CliError::input("--speeds: speeds must be ≥ 0 rpm"));
+    }
+    let omegas: Vec<f64> = rpm.iter().map(|&s| rpm_to_rad_s(s)).collect();
+    let r = lin::campbell(&sys, &omegas, n_modes, l).map_err(lerr(&lm.name))?;
+    let crit = lin::critical_speeds(
+        &sys,
+        (omegas[0].max(0.0), *omegas.last().unwrap_or(&0.0)),
+        l,
+        1,
+    )
+    .ok();
+    let mut table =
+        Table::new("campbell").with("speed [rpm]", ColumnData::F64(r.speeds_rpm.clone()));
+    for t in &r.tracks {
+        table = table
+            .with(
+                format!("mode{} f [Hz]", t.id),
+                ColumnData::F64(t.frequencies_hz.clone()),
+            )
+            .with(
+                format!("mode{} zeta", t.id),
+                ColumnData::F64(t.damping_ratios.clone()),
+            )
+            .with(
+                format!("mode{} whirl", t.id),
+                ColumnData::Str(t.whirl.iter().map(|w| whirl_str(*w).to_string()).collect()),
+            );
+    }
+    table.write_csv(&out.join("campbell.csv"))?;
+    let data = rotordyn_plot::CampbellData {
+        title: format!("Campbell diagram — {}", lm.name),
+        speed_rpm: r.speeds_rpm.clone(),
+        modes: r
+            .tracks
+            .iter()
+            .map(|t| {
+                let fwd = t.forward_share.iter().sum::<f64>() / t.forward_share.len().max(1) as f64;
+                rotordyn_plot::CampbellMode {
+                    label: format!("mode {}", t.id),
+                    whirl: if fwd >= 0.5 {
+                        rotordyn_plot::Whirl::Forward
+                    } else {
+                        rotordyn_plot::Whirl::Backward
+                    },
+                    freq_hz: t.frequencies_hz.clone(),
+                }
+            })
+            .collect(),
+        excitation_orders: vec![1.0, 2.0],
+        criticals: crit
+            .as_ref()
+            .map(|c| {
+                c.damped
+                    .iter()
+                    .map(|s| rotordyn_plot::CriticalSpeed {
+                        speed_rpm: s.speed_rpm,
+                        freq_hz: s.frequency_hz,
+                        label: format!("{:.0} rpm ({})", s.speed_rpm, whirl_str(s.whirl)),
+                    })
+                    .collect()
+            })
+            .unwrap_or_default(),
+        max_freq_hz: None,
+    };
+    rotordyn_plot::campbell(&data, &out.join("campbell"), rotordyn_plot::Format::Both)
+        .map_err(|e| CliError::runtime(e.to_string()))?;
+    if json {
+        return print_json(&r);
+    }
+    println!(
+        "Campbell diagram of {}: {} speeds, {} tracked modes (MAC) → {}",
+        lm.name,
+        r.speeds_rpm.len(),
+        r.tracks.len(),
+        out.display()
+    );
+    println!("linearisation: {}", linearization_label(l));
+    Ok(())
+}
+
+/// `rotordyn critical MODEL`: damped and undamped critical speeds, and where
+/// the model's operating speed lies between them.
+pub fn critical(model_arg: &str, max_rpm: f64, json: bool) -> CliResult<()> {
+    let lm = load_model(model_arg)?;
+    let sys = assemble(&lm.model, &lm.name)?;
+    let l = rotordyn_fe::linearization_of(&lm.model);
+    let r =
+        lin::critical_speeds(&sys, (0.0, rpm_to_rad_s(max_rpm)), l, 1).map_err(lerr(&lm.name))?;
+    if json {
+        return print_json(&r);
+    }
+    let op = lm.model.operating.speed_rpm;
+    println!(
+        "critical speeds (1X crossings, root-found) of {} up to {max_rpm} rpm",
+        lm.name
+    );
+    println!("linearisation: {}", linearization_label(l));
+    for (label, list) in [
+        ("damped bearings", &r.damped),
+        ("undamped bearings (C = 0)", &r.undamped),
+    ] {
+        println!("{label}:");
+        for c in list.iter() {
+            println!(
+                "  {:>10.1} rpm  {:>9.3} Hz  {:<8}  ζ = {:.4}",
+                c.speed_rpm,
+                c.frequency_hz,
+                whirl_str(c.whirl),
+                c.damping_ratio
+            );
+        }
+        println!("  {}", between_sentence(list, op));
+    }
+    Ok(())
+}
+
+/// Where `op_rpm` lies relative to the forward critical speeds.
+pub fn between_sentence(list: &[lin::CriticalSpeed], op_rpm: f64) -> String {
+    let fwd: Vec<f64> = list
+        .iter()
+        .filter(|c| c.whirl != Whirl::Backward)
+        .map(|c| c.speed_rpm)
+        .collect();
+    let below = fwd.iter().filter(|&&s| s < op_rpm).count();
+    match (fwd.first(), fwd.get(1)) {
+        (None, _) => format!("no forward critical speed in range; {op_rpm} rpm is below all"),
+        (Some(&c1), Some(&c2)) if below == 1 => {
+            format!("{op_rpm} rpm lies between the 1st ({c1:.0} rpm) and 2nd ({c2:.0} rpm) forward critical speeds: yes")
+        }
+        (Some(&c1), _) if below == 0 => format!("{op_rpm} rpm lies below the 1st forward critical speed ({c1:.0} rpm): not between 1st and 2nd"),
+        _ => format!("{op_rpm} rpm lies above {below} forward critical speed(s): not between the 1st and 2nd"),
+    }
+}
+
+/// `rotordyn unbalance MODEL --speeds a:b:step --out DIR [--nodes 2,4]`.
+pub fn unbalance(
+    model_arg: &str,
+    speeds: &str,
+    nodes: &[usize],
+    out: &Path,
+    json: bool,
+) -> CliResult<()> {
+    let lm = load_model(model_arg)?;
+    let sys = assemble(&lm.model, &lm.name)?;
+    let l = rotordyn_fe::linearization_of(&lm.model);
+    let rpm = parse_range(speeds, "--speeds")?;
+    let omegas: Vec<f64> = rpm.iter().map(|&s| rpm_to_rad_s(s)).collect();
+    for n in nodes {
+        if !sys.dofs.nodes().contains(n) {
+            return Err(CliError::input(format!(
+                "--nodes: node {n} does not exist (nodes: {:?})",
+                sys.dofs.nodes()
+            )));
+        }
+    }
+    let r = lin::unbalance_response(&sys, &omegas, nodes, l).map_err(lerr(&lm.name))?;
+    let mut table =
+        Table::new("unbalance").with("speed [rpm]", ColumnData::F64(r.speeds_rpm.clone()));
+    for n in &r.nodes {
+        let p = format!("node{}", n.node);
+        table = table
+            .with(
+                format!("{p}.x amp [m]"),
+                ColumnData::F64(n.amplitude_x_m.clone()),
+            )
+            .with(
+                format!("{p}.x lag [deg]"),
+                ColumnData::F64(n.phase_lag_x_deg.clone()),
+            )
+            .with(
+                format!("{p}.y amp [m]"),
+                ColumnData::F64(n.amplitude_y_m.clone()),
+            )
+            .with(
+                format!("{p}.y lag [deg]"),
+                ColumnData::F64(n.phase_lag_y_deg.clone()),
+            )
+            .with(format!("{p} major [m]"), ColumnData::F64(n.major_m.clone()))
+            .with(format!("{p} minor [m]"), ColumnData::F64(n.minor_m.clone()));
+    }
+    table.write_csv(&out.join("unbalance.csv"))?;
+    // Bode plot: added with the plot crate's bode figure.
+    if json {
+        return print_json(&r);
+    }
+    println!(
+        "unbalance response of {} ({} speeds) → {}",
+        lm.name,
+        rpm.len(),
+        out.display()
+    );
+    println!("linearisation: {}", linearization_label(l));
+    for n in &r.nodes {
+        let (i, amax) =
+            n.major_m.iter().enumerate().fold(
+                (0, 0.0),
+                |acc, (i, &a)| if a > acc.1 { (i, a) } else { acc },
+            );
+        println!(
+            "  node {:>2}: peak major semi-axis {:.3e} m at {:.0} rpm",
+            n.node, amax, r.speeds_rpm[i]
+        );
+    }
+    Ok(())
+}
+
+/// `rotordyn static MODEL`: gravity deflection and bearing reactions.
+pub fn statics(model_arg: &str, json: bool) -> CliResult<()> {
+    let lm = load_model(model_arg)?;
+    let sys = assemble(&lm.model, &lm.name)?;
+    let l = rotordyn_fe::linearization_of(&lm.model);
+    let r = lin::static_deflection(&sys, l).map_err(lerr(&lm.name))?;
+    if json {
+        return print_json(&r);
+    }
+    println!(
+        "static deflection of {} (gravity {})",
+        lm.name,
+        if lm.model.gravity.enabled {
+            "on"
+        } else {
+            "OFF: enable [gravity] for sag"
+        }
+    );
+    println!("linearisation: {}", linearization_label(l));
+    for (name, v) in r.dof_names.iter().zip(&r.deflection) {
+        if name.ends_with(".y") || name.ends_with(".x") {
+            println!("  {name:<10} {v:>12.4e} m");
+        }
+    }
+    println!("bearing reactions:");
+    for s in &r.reactions {
+        println!(
+            "  {:<20} node {:>2}: Fx = {:>10.4} N, Fy = {:>10.4} N",
+            s.name, s.node, s.fx_n, s.fy_n
+        );
+    }
+    Ok(())
+}

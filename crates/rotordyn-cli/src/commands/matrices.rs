@@ -1,0 +1,91 @@
+//! `rotordyn matrices MODEL --out DIR`: export M, K, C, G with the DOF table.
+//!
+//! Files: `M.npy`, `K.npy`, `C.npy`, `G.npy` (row-major f64, n×n), and
+//! `matrices.json` with the DOF table, the matrices as nested arrays, the
+//! speed at which K and C were evaluated and the equation they belong to.
+
+use super::common::{assemble, load_model, rpm_to_rad_s};
+use crate::error::CliResult;
+use faer::Mat;
+use serde::Serialize;
+use std::path::Path;
+
+#[derive(Serialize)]
+struct DofRow {
+    index: usize,
+    name: String,
+    node: usize,
+    direction: String,
+    kind: rotordyn_fe::NodeKind,
+}
+
+#[derive(Serialize)]
+struct Export {
+    model: String,
+    equation: &'static str,
+    units: &'static str,
+    speed_rpm: f64,
+    linearization: rotordyn_fe::Linearization,
+    dofs: Vec<DofRow>,
+    m: Vec<Vec<f64>>,
+    k: Vec<Vec<f64>>,
+    c: Vec<Vec<f64>>,
+    g: Vec<Vec<f64>>,
+}
+
+fn rows(m: &Mat<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+        .collect()
+}
+
+fn flat(m: &Mat<f64>) -> Vec<f64> {
+    rows(m).into_iter().flatten().collect()
+}
+
+/// Runs the command; K includes the looseness tangent of the model's
+/// linearisation choice, K and C are evaluated at `speed_rpm`.
+pub fn run(model_arg: &str, out: &Path, speed_rpm: Option<f64>) -> CliResult<()> {
+    let lm = load_model(model_arg)?;
+    let sys = assemble(&lm.model, &lm.name)?;
+    let lin = rotordyn_fe::linearization_of(&lm.model);
+    let rpm = speed_rpm.unwrap_or(0.0);
+    let omega = rpm_to_rad_s(rpm);
+    let k = sys.k_linearized(omega, lin);
+    let c = sys.c_at(omega);
+    let n = sys.dofs.len();
+    for (name, mat) in [("M", &sys.m), ("K", &k), ("C", &c), ("G", &sys.g)] {
+        rotordyn_io::write_npy(&out.join(format!("{name}.npy")), &flat(mat), n, Some(n))?;
+    }
+    let dofs = sys
+        .dofs
+        .dofs()
+        .iter()
+        .enumerate()
+        .map(|(i, d)| DofRow {
+            index: i,
+            name: d.to_string(),
+            node: d.node,
+            direction: d.dir.as_str().into(),
+            kind: d.kind,
+        })
+        .collect();
+    let export = Export {
+        model: lm.name.clone(),
+        equation: "M q'' + (C + Omega G) q' + K q = F, Omega in rad/s positive from x to y",
+        units: "SI: kg, N/m, N s/m, kg m^2; rotations rx = -dy/dz, ry = +dx/dz",
+        speed_rpm: rpm,
+        linearization: lin,
+        dofs,
+        m: rows(&sys.m),
+        k: rows(&k),
+        c: rows(&c),
+        g: rows(&sys.g),
+    };
+    rotordyn_io::write_json(&out.join("matrices.json"), &export)?;
+    println!(
+        "wrote M.npy K.npy C.npy G.npy matrices.json ({n} DOF) to {}",
+        out.display()
+    );
+    Ok(())
+}

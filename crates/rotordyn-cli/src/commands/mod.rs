@@ -1,0 +1,9 @@
+//! One module per subcommand (linear analyses share one).
+
+pub mod bands;
+pub mod common;
+pub mod figures;
+pub mod linear;
+pub mod matrices;
+pub mod preset;
+pub mod run;

@@ -1,0 +1,183 @@
+//! `rotordyn run MODEL --out DIR`: one nonlinear transient run.
+//!
+//! Writes `probes.parquet` (time and every probe after the discard; CSV too
+//! with `--csv`), `poincare.parquet` (once-per-revolution state of the probed
+//! DOFs), `summary.json` (solver summary, divergence diagnosis, motion
+//! classification at the observation, Δt/2 check) and, with `--figure NODE`,
+//! the 4-panel figure `figure-nodeN.svg/png`.
+
+use super::common::{assemble, load_model, print_json};
+use crate::case::{add_probes, run_case, settings_from_model, Observe};
+use crate::error::{CliError, CliResult};
+use rotordyn_io::{ColumnData, Table};
+use serde::Serialize;
+use std::path::Path;
+
+/// Command-line options of `run`.
+#[derive(Clone, Debug, Default)]
+pub struct RunOptions {
+    /// Speed (rpm); default: the model's operating speed.
+    pub speed_rpm: Option<f64>,
+    /// Revolutions in total (default: the model's).
+    pub revs: Option<usize>,
+    /// Revolutions discarded (default: the model's).
+    pub discard: Option<usize>,
+    /// Steps per revolution (default: the model's).
+    pub steps_per_rev: Option<usize>,
+    /// Also write CSV.
+    pub csv: bool,
+    /// Print the summary as JSON.
+    pub json: bool,
+    /// Node for the 4-panel figure and the classification (default: the first probe's node).
+    pub figure: Option<String>,
+    /// Check the verdict at Δt/2.
+    pub verify_dt: bool,
+}
+
+#[derive(Serialize)]
+struct RunSummary<'a> {
+    model: &'a str,
+    model_hash: String,
+    speed_rpm: f64,
+    settings: &'a rotordyn_transient::TransientSettings,
+    solver: &'a rotordyn_transient::Summary,
+    diverged: &'a Option<rotordyn_transient::Divergence>,
+    observe: &'a Observe,
+    classification: &'a Option<rotordyn_signals::classify::Classification>,
+    orders: &'a Option<rotordyn_signals::spectrum::OrderTable>,
+    classification_half_dt: &'a Option<rotordyn_signals::classify::Classification>,
+    dt_check: &'a Option<rotordyn_signals::classify::VerdictComparison>,
+}
+
+/// Runs the command.
+pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
+    let lm = load_model(model_arg)?;
+    let sys = assemble(&lm.model, &lm.name)?;
+    let mut settings = settings_from_model(&lm.model);
+    if let Some(r) = o.revs {
+        settings.periods = r;
+    }
+    if let Some(d) = o.discard {
+        settings.discard_periods = d;
+    }
+    if let Some(s) = o.steps_per_rev {
+        if s == 0 {
+            return Err(CliError::input(
+                "--steps-per-rev 0: must be ≥ 1 (e.g. 1024)",
+            ));
+        }
+        settings.steps_per_period = s;
+    }
+    settings
+        .validate()
+        .map_err(|e| CliError::input(format!("{}: {e}", lm.name)))?;
+    let probes: Vec<String> = lm.model.output.probes.clone();
+    let probe_refs: Vec<&str> = probes.iter().map(String::as_str).collect();
+    add_probes(&mut settings, &sys, &probe_refs)?;
+    let observe = match (&o.figure, probes.first()) {
+        (Some(f), _) => Observe::parse(&sys, f)?,
+        (None, Some(p)) => Observe::parse(&sys, p)?,
+        (None, None) => Observe::node(&sys, 1)?,
+    };
+    let speed = o.speed_rpm.unwrap_or(lm.model.operating.speed_rpm);
+    let case = run_case(
+        &lm.model,
+        &sys,
+        speed,
+        &settings,
+        &observe,
+        None,
+        o.verify_dt,
+    )?;
+    let r = &case.response;
+    // Probes table.
+    let mut t = Table::new("probes").with("t [s]", ColumnData::F64(r.t.clone()));
+    for p in &r.probes {
+        t = t.with(
+            format!("{} [{}]", p.name, p.unit),
+            ColumnData::F64(p.values.clone()),
+        );
+    }
+    let hash = lm.model.model_hash().unwrap_or_default();
+    t = t
+        .meta("program", concat!("rotordyn ", env!("CARGO_PKG_VERSION")))
+        .meta("model", lm.name.clone())
+        .meta("model_hash", hash.clone())
+        .meta("speed_rpm", speed.to_string());
+    t.write_parquet(&out.join("probes.parquet"))?;
+    if o.csv {
+        t.write_csv(&out.join("probes.csv"))?;
+    }
+    let mut pc = Table::new("poincare").with("t [s]", ColumnData::F64(r.poincare.t.clone()));
+    for (k, name) in r.poincare.dofs.iter().enumerate() {
+        let q = r.poincare.q.get(k).cloned().unwrap_or_default();
+        let v = r.poincare.v.get(k).cloned().unwrap_or_default();
+        pc = pc
+            .with(format!("{name} [m]"), ColumnData::F64(q))
+            .with(format!("{name}.vel [m/s]"), ColumnData::F64(v));
+    }
+    pc.write_parquet(&out.join("poincare.parquet"))?;
+    let summary = RunSummary {
+        model: &lm.name,
+        model_hash: hash,
+        speed_rpm: speed,
+        settings: &settings,
+        solver: &r.summary,
+        diverged: &r.diverged,
+        observe: &observe,
+        classification: &case.classification,
+        orders: &case.orders,
+        classification_half_dt: &case.half_dt,
+        dt_check: &case.dt_check,
+    };
+    rotordyn_io::write_json(&out.join("summary.json"), &summary)?;
+    if o.figure.is_some() {
+        let node = observe.dof.split('.').next().unwrap_or("node").to_string();
+        super::figures::four_panel(
+            &case,
+            &format!("{} at {speed} rpm, {}", lm.name, observe.dof),
+            &out.join(format!("figure-{node}")),
+            settings.steps_per_period / settings.decimation.max(1),
+            10,
+        )?;
+    }
+    if o.json {
+        print_json(&summary)?;
+    } else {
+        println!(
+            "run of {} at {speed} rpm: {} steps, {} Newton iterations (max {}), {} events → {}",
+            lm.name,
+            r.summary.steps,
+            r.summary.newton_iterations,
+            r.summary.newton_max,
+            r.summary.events,
+            out.display()
+        );
+        for st in &r.summary.state_time {
+            let parts: Vec<String> = st
+                .time_s
+                .iter()
+                .map(|(s, t)| format!("{s} {t:.4} s"))
+                .collect();
+            println!("  {}: {}", st.element, parts.join(", "));
+        }
+        if let Some(c) = &case.classification {
+            println!("  motion at {}: {} — {}", observe.dof, c.verdict, c.reason);
+        }
+        if let Some(chk) = &case.dt_check {
+            println!("  Δt/2 check: {}", chk.message);
+        }
+    }
+    if let Some(d) = &r.diverged {
+        return Err(CliError::runtime(format!(
+            "run diverged at t = {:.4} s ({} = {:.3e}): {} — {}; the computed part is in {}",
+            d.t_s,
+            d.dof,
+            d.value,
+            d.trigger,
+            d.cause,
+            out.display()
+        )));
+    }
+    Ok(())
+}

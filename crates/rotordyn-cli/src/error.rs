@@ -1,0 +1,68 @@
+//! CLI error: a message and an exit code class.
+//!
+//! Exit codes (documented in the README): 0 success, 1 runtime or numerical
+//! failure (divergence, Newton failure, I/O), 2 bad input (model file, flags,
+//! signal file).
+
+use std::fmt;
+
+/// Which exit code an error maps to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ErrorKind {
+    /// Bad input: exit code 2.
+    Input,
+    /// Runtime or numerical failure: exit code 1.
+    Runtime,
+}
+
+/// An error to show the user: one line (or a short block) and its exit class.
+#[derive(Debug)]
+pub struct CliError {
+    /// Exit class.
+    pub kind: ErrorKind,
+    /// Human-readable message, already naming file/field/range.
+    pub message: String,
+}
+
+impl CliError {
+    /// Bad-input error (exit code 2).
+    pub fn input(message: impl Into<String>) -> Self {
+        CliError {
+            kind: ErrorKind::Input,
+            message: message.into(),
+        }
+    }
+
+    /// Runtime error (exit code 1).
+    pub fn runtime(message: impl Into<String>) -> Self {
+        CliError {
+            kind: ErrorKind::Runtime,
+            message: message.into(),
+        }
+    }
+
+    /// Process exit code for this error.
+    pub fn exit_code(&self) -> i32 {
+        match self.kind {
+            ErrorKind::Input => 2,
+            ErrorKind::Runtime => 1,
+        }
+    }
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for CliError {}
+
+impl From<rotordyn_io::IoError> for CliError {
+    fn from(e: rotordyn_io::IoError) -> Self {
+        CliError::runtime(e.to_string())
+    }
+}
+
+/// Result alias for CLI code.
+pub type CliResult<T> = Result<T, CliError>;

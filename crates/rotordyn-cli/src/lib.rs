@@ -1,0 +1,8 @@
+//! The `rotordyn` command-line program, as a library so tests can drive it.
+
+pub mod case;
+pub mod commands;
+pub mod error;
+pub mod range;
+pub mod sanity;
+pub mod sweep;

@@ -1,0 +1,273 @@
+//! Append-only journal of finished points: the resume mechanism.
+//!
+//! One JSON line per finished point, flushed and synced after each line. A
+//! process killed mid-write leaves at most one incomplete last line, which
+//! [`Journal::open`] drops (and truncates away), so a restarted sweep skips
+//! exactly the points that finished. f64 values round-trip exactly through
+//! serde_json (`float_roundtrip`); non-finite values are stored as the strings
+//! `NaN`, `inf`, `-inf`.
+
+use super::record::PointRecord;
+use crate::error::{CliError, CliResult};
+use std::collections::BTreeMap;
+use std::fs::{File, OpenOptions};
+use std::io::{BufRead, BufReader, Write};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// The journal file and the points it already holds.
+pub struct Journal {
+    path: PathBuf,
+    file: Mutex<File>,
+    done: BTreeMap<usize, PointRecord>,
+}
+
+/// One journal line.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Line {
+    /// Sweep identity (hash of model + settings): a journal from another sweep is refused.
+    sweep: String,
+    record: serde_json::Value,
+}
+
+fn encode(record: &PointRecord) -> CliResult<serde_json::Value> {
+    serde_json::to_value(Shadow::from(record)).map_err(|e| {
+        CliError::runtime(format!(
+            "journal: cannot encode point {}: {e}",
+            record.index
+        ))
+    })
+}
+
+/// Field-by-field copy of [`PointRecord`] with floats as `F` (finite number or text).
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Shadow {
+    index: usize,
+    values: Vec<F>,
+    status: super::record::PointStatus,
+    verdict: String,
+    period: i64,
+    k_01: F,
+    lyapunov: F,
+    orders: Vec<F>,
+    max_penetration_m: F,
+    contact_fraction: F,
+    poincare: Vec<F>,
+    poincare_velocity: Vec<F>,
+    verdict_half_dt: String,
+    dt_sensitive: bool,
+    diagnosis: String,
+    final_state: Vec<F>,
+}
+
+#[derive(serde::Serialize, serde::Deserialize, Clone, Copy)]
+#[serde(untagged)]
+enum F {
+    Num(f64),
+    Text(NonFinite),
+}
+
+#[derive(serde::Serialize, serde::Deserialize, Clone, Copy)]
+enum NonFinite {
+    NaN,
+    #[serde(rename = "inf")]
+    Inf,
+    #[serde(rename = "-inf")]
+    NegInf,
+}
+
+impl From<f64> for F {
+    fn from(x: f64) -> F {
+        if x.is_nan() {
+            F::Text(NonFinite::NaN)
+        } else if x == f64::INFINITY {
+            F::Text(NonFinite::Inf)
+        } else if x == f64::NEG_INFINITY {
+            F::Text(NonFinite::NegInf)
+        } else {
+            F::Num(x)
+        }
+    }
+}
+
+impl From<F> for f64 {
+    fn from(f: F) -> f64 {
+        match f {
+            F::Num(x) => x,
+            F::Text(NonFinite::NaN) => f64::NAN,
+            F::Text(NonFinite::Inf) => f64::INFINITY,
+            F::Text(NonFinite::NegInf) => f64::NEG_INFINITY,
+        }
+    }
+}
+
+fn fv(v: &[f64]) -> Vec<F> {
+    v.iter().map(|&x| F::from(x)).collect()
+}
+
+fn vf(v: Vec<F>) -> Vec<f64> {
+    v.into_iter().map(f64::from).collect()
+}
+
+impl From<&PointRecord> for Shadow {
+    fn from(r: &PointRecord) -> Shadow {
+        Shadow {
+            index: r.index,
+            values: fv(&r.values),
+            status: r.status,
+            verdict: r.verdict.clone(),
+            period: r.period,
+            k_01: r.k_01.into(),
+            lyapunov: r.lyapunov.into(),
+            orders: fv(&r.orders),
+            max_penetration_m: r.max_penetration_m.into(),
+            contact_fraction: r.contact_fraction.into(),
+            poincare: fv(&r.poincare),
+            poincare_velocity: fv(&r.poincare_velocity),
+            verdict_half_dt: r.verdict_half_dt.clone(),
+            dt_sensitive: r.dt_sensitive,
+            diagnosis: r.diagnosis.clone(),
+            final_state: fv(&r.final_state),
+        }
+    }
+}
+
+impl TryFrom<Shadow> for PointRecord {
+    type Error = String;
+    fn try_from(s: Shadow) -> Result<PointRecord, String> {
+        let orders = vf(s.orders);
+        let orders: [f64; 6] = orders
+            .try_into()
+            .map_err(|_| "orders must have 6 values".to_string())?;
+        Ok(PointRecord {
+            index: s.index,
+            values: vf(s.values),
+            status: s.status,
+            verdict: s.verdict,
+            period: s.period,
+            k_01: s.k_01.into(),
+            lyapunov: s.lyapunov.into(),
+            orders,
+            max_penetration_m: s.max_penetration_m.into(),
+            contact_fraction: s.contact_fraction.into(),
+            poincare: vf(s.poincare),
+            poincare_velocity: vf(s.poincare_velocity),
+            verdict_half_dt: s.verdict_half_dt,
+            dt_sensitive: s.dt_sensitive,
+            diagnosis: s.diagnosis,
+            final_state: vf(s.final_state),
+        })
+    }
+}
+
+impl Journal {
+    /// Opens (or creates) the journal at `path` for the sweep identified by
+    /// `sweep_id`, loading the finished points. Fails if the journal belongs to
+    /// a different sweep (other model or settings).
+    pub fn open(path: &Path, sweep_id: &str) -> CliResult<Journal> {
+        let io = |e: std::io::Error| CliError::runtime(format!("{}: {e}", path.display()));
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(io)?;
+        }
+        let mut done = BTreeMap::new();
+        let mut good_len: u64 = 0;
+        if path.exists() {
+            let reader = BufReader::new(File::open(path).map_err(io)?);
+            for line in reader.split(b'\n') {
+                let line = line.map_err(io)?;
+                // A line is complete only if it parses; the last may be cut.
+                let Ok(parsed) = serde_json::from_slice::<Line>(&line) else {
+                    break;
+                };
+                if parsed.sweep != sweep_id {
+                    return Err(CliError::input(format!(
+                        "{}: this output folder holds a different sweep (other model, parameters or settings); use a new --out folder or delete it",
+                        path.display()
+                    )));
+                }
+                let shadow: Shadow = serde_json::from_value(parsed.record).map_err(|e| {
+                    CliError::runtime(format!("{}: bad record: {e}", path.display()))
+                })?;
+                let rec = PointRecord::try_from(shadow)
+                    .map_err(|e| CliError::runtime(format!("{}: {e}", path.display())))?;
+                done.insert(rec.index, rec);
+                good_len += line.len() as u64 + 1;
+            }
+        }
+        let file = OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .read(true)
+            .write(true)
+            .open(path)
+            .map_err(io)?;
+        // Drop a partial last line left by a killed process.
+        file.set_len(good_len).map_err(io)?;
+        let mut file = file;
+        use std::io::Seek;
+        file.seek(std::io::SeekFrom::End(0)).map_err(io)?;
+        Ok(Journal {
+            path: path.to_path_buf(),
+            file: Mutex::new(file),
+            done,
+        })
+    }
+
+    /// Finished points read at open time.
+    pub fn done(&self) -> &BTreeMap<usize, PointRecord> {
+        &self.done
+    }
+
+    /// Appends one finished point (whole line, then fsync).
+    pub fn append(&self, sweep_id: &str, record: &PointRecord) -> CliResult<()> {
+        let line = Line {
+            sweep: sweep_id.to_string(),
+            record: encode(record)?,
+        };
+        let mut text =
+            serde_json::to_string(&line).map_err(|e| CliError::runtime(format!("journal: {e}")))?;
+        text.push('\n');
+        let io = |e: std::io::Error| CliError::runtime(format!("{}: {e}", self.path.display()));
+        let mut f = self
+            .file
+            .lock()
+            .map_err(|_| CliError::runtime("journal lock poisoned"))?;
+        f.write_all(text.as_bytes()).map_err(io)?;
+        f.sync_data().map_err(io)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::record::PointStatus;
+
+    #[test]
+    fn survives_a_cut_last_line_and_keeps_floats_exact() {
+        let dir = std::env::temp_dir().join(format!("rotordyn-journal-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let path = dir.join("journal.jsonl");
+        let mut r = PointRecord::failed(3, vec![0.1 + 0.2, 1e-300], PointStatus::Ok, String::new());
+        r.poincare = vec![std::f64::consts::PI, -0.0, 5e-324];
+        {
+            let j = Journal::open(&path, "id").unwrap();
+            j.append("id", &r).unwrap();
+            let mut r2 = r.clone();
+            r2.index = 4;
+            j.append("id", &r2).unwrap();
+        }
+        // Simulate a kill in the middle of the second line.
+        let bytes = std::fs::read(&path).unwrap();
+        let first_end = bytes.iter().position(|&b| b == b'\n').unwrap() + 1;
+        std::fs::write(&path, &bytes[..first_end + 10]).unwrap();
+        let j = Journal::open(&path, "id").unwrap();
+        assert_eq!(j.done().len(), 1);
+        let back = &j.done()[&3];
+        assert_eq!(back.values[0].to_bits(), (0.1f64 + 0.2).to_bits());
+        assert_eq!(back.poincare[2].to_bits(), 5e-324f64.to_bits());
+        assert!(back.k_01.is_nan());
+        assert_eq!(std::fs::metadata(&path).unwrap().len() as usize, first_end);
+        assert!(Journal::open(&path, "other").is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

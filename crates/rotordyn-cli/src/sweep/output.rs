@@ -1,0 +1,206 @@
+//! Sweep manifest, result tables and the merge of shards.
+
+use super::grid::{Direction, Grid, IcPolicy};
+use super::journal::Journal;
+use super::record::PointRecord;
+use crate::error::{CliError, CliResult};
+use rotordyn_io::{ColumnData, Table};
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+use std::path::Path;
+
+/// Everything that defines a sweep's results (not how it is run: shard and
+/// thread count are not part of it).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepManifest {
+    /// Program name and version.
+    pub program: String,
+    /// Model name.
+    pub model_name: String,
+    /// Hash of the model text.
+    pub model_hash: String,
+    /// The model file as run.
+    pub model_toml: String,
+    /// Swept parameters.
+    pub grid: Grid,
+    /// Initial-condition policy.
+    pub ic: IcPolicy,
+    /// Direction along the first parameter.
+    pub direction: Direction,
+    /// Observed DOF name.
+    pub observe: String,
+    /// Run settings (integrator, revolutions, verify-dt…), as JSON.
+    pub settings: serde_json::Value,
+}
+
+impl SweepManifest {
+    /// Stable identity of the sweep (hex SHA-256 of the manifest JSON).
+    pub fn id(&self) -> String {
+        let text = serde_json::to_string(self).unwrap_or_default();
+        hex(&Sha256::digest(text.as_bytes()))
+    }
+}
+
+/// Lowercase hex of bytes.
+pub fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// Builds the per-point table and the long-form Poincaré table.
+pub fn tables(manifest: &SweepManifest, records: &[PointRecord]) -> (Table, Table) {
+    let f = |g: &dyn Fn(&PointRecord) -> f64| ColumnData::F64(records.iter().map(g).collect());
+    let mut main = Table::new("sweep").with(
+        "index",
+        ColumnData::I64(records.iter().map(|r| r.index as i64).collect()),
+    );
+    for (i, p) in manifest.grid.params.iter().enumerate() {
+        main = main.with(p.path.clone(), f(&|r| r.values[i]));
+    }
+    let s = |g: &dyn Fn(&PointRecord) -> String| ColumnData::Str(records.iter().map(g).collect());
+    main = main
+        .with("status", s(&|r| r.status.as_str().to_string()))
+        .with("verdict", s(&|r| r.verdict.clone()))
+        .with(
+            "period",
+            ColumnData::I64(records.iter().map(|r| r.period).collect()),
+        )
+        .with("k_01", f(&|r| r.k_01))
+        .with("lyapunov [1/s]", f(&|r| r.lyapunov));
+    for (k, name) in ["1X", "2X", "3X", "1/2X", "1/3X", "1/4X"]
+        .iter()
+        .enumerate()
+    {
+        main = main.with(format!("amp_{name} [m]"), f(&|r| r.orders[k]));
+    }
+    main = main
+        .with("max_penetration [m]", f(&|r| r.max_penetration_m))
+        .with("contact_fraction", f(&|r| r.contact_fraction))
+        .with("verdict_half_dt", s(&|r| r.verdict_half_dt.clone()))
+        .with(
+            "dt_sensitive",
+            ColumnData::Bool(records.iter().map(|r| r.dt_sensitive).collect()),
+        )
+        .with("diagnosis", s(&|r| r.diagnosis.clone()))
+        .with(
+            "poincare [m]",
+            ColumnData::ListF64(records.iter().map(|r| r.poincare.clone()).collect()),
+        )
+        .with(
+            "poincare_velocity [m/s]",
+            ColumnData::ListF64(
+                records
+                    .iter()
+                    .map(|r| r.poincare_velocity.clone())
+                    .collect(),
+            ),
+        );
+    let mut idx = Vec::new();
+    let mut k = Vec::new();
+    let mut vals: Vec<Vec<f64>> = vec![Vec::new(); manifest.grid.params.len()];
+    let mut disp = Vec::new();
+    let mut vel = Vec::new();
+    for r in records {
+        for (j, &p) in r.poincare.iter().enumerate() {
+            idx.push(r.index as i64);
+            k.push(j as i64);
+            for (i, v) in vals.iter_mut().enumerate() {
+                v.push(r.values[i]);
+            }
+            disp.push(p);
+            vel.push(r.poincare_velocity.get(j).copied().unwrap_or(f64::NAN));
+        }
+    }
+    let mut pc = Table::new("poincare")
+        .with("index", ColumnData::I64(idx))
+        .with("revolution", ColumnData::I64(k));
+    for (i, p) in manifest.grid.params.iter().enumerate() {
+        pc = pc.with(
+            p.path.clone(),
+            ColumnData::F64(std::mem::take(&mut vals[i])),
+        );
+    }
+    pc = pc
+        .with("poincare [m]", ColumnData::F64(disp))
+        .with("poincare_velocity [m/s]", ColumnData::F64(vel));
+    let meta = |t: Table| {
+        t.meta("program", manifest.program.clone())
+            .meta("model_name", manifest.model_name.clone())
+            .meta("model_hash", manifest.model_hash.clone())
+            .meta("sweep_id", manifest.id())
+            .meta(
+                "manifest",
+                serde_json::to_string(manifest).unwrap_or_default(),
+            )
+    };
+    (meta(main), meta(pc))
+}
+
+/// Writes `sweep.parquet` and `poincare.parquet` into `dir`.
+pub fn write_tables(
+    dir: &Path,
+    manifest: &SweepManifest,
+    records: &[PointRecord],
+) -> CliResult<()> {
+    let (main, pc) = tables(manifest, records);
+    main.write_parquet(&dir.join("sweep.parquet"))?;
+    pc.write_parquet(&dir.join("poincare.parquet"))?;
+    Ok(())
+}
+
+/// Reads a sweep folder's manifest.
+pub fn read_manifest(dir: &Path) -> CliResult<SweepManifest> {
+    let path = dir.join("sweep.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        CliError::input(format!(
+            "{}: {e} (is this a sweep output folder?)",
+            path.display()
+        ))
+    })?;
+    serde_json::from_str(&text).map_err(|e| CliError::input(format!("{}: {e}", path.display())))
+}
+
+/// Merges shard folders into `out`: checks they are shards of one sweep,
+/// that no point is missing or duplicated, and writes the same files an
+/// unsharded run writes.
+pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<usize> {
+    let first = dirs
+        .first()
+        .ok_or_else(|| CliError::input("merge: give at least one shard folder"))?;
+    let manifest = read_manifest(first)?;
+    let id = manifest.id();
+    let mut all: std::collections::BTreeMap<usize, PointRecord> = Default::default();
+    for d in dirs {
+        let m = read_manifest(d)?;
+        if m.id() != id {
+            return Err(CliError::input(format!(
+                "merge: {} is a different sweep from {} (model, parameters or settings differ)",
+                d.display(),
+                first.display()
+            )));
+        }
+        let j = Journal::open(&d.join("journal.jsonl"), &id)?;
+        for (i, r) in j.done() {
+            if let Some(prev) = all.get(i) {
+                if prev != r {
+                    return Err(CliError::input(format!(
+                        "merge: point {i} appears in two shards with different results"
+                    )));
+                }
+            }
+            all.insert(*i, r.clone());
+        }
+    }
+    let total = manifest.grid.len();
+    let missing: Vec<usize> = (0..total).filter(|i| !all.contains_key(i)).collect();
+    if !missing.is_empty() {
+        return Err(CliError::input(format!(
+            "merge: {} of {total} points missing (first: {:?}); run the missing shards first",
+            missing.len(),
+            &missing[..missing.len().min(5)]
+        )));
+    }
+    let records: Vec<PointRecord> = all.into_values().collect();
+    rotordyn_io::write_json(&out.join("sweep.json"), &manifest)?;
+    write_tables(out, &manifest, &records)?;
+    Ok(records.len())
+}

@@ -1,0 +1,88 @@
+//! What a sweep stores per point.
+
+use serde::{Deserialize, Serialize};
+
+/// Outcome class of one point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PointStatus {
+    /// The run completed and was classified.
+    Ok,
+    /// The physics (or the integrator) diverged; `diagnosis` says how.
+    Diverged,
+    /// The point could not be run (e.g. a parameter value the model rejects).
+    Failed,
+}
+
+impl PointStatus {
+    /// Lowercase label.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PointStatus::Ok => "ok",
+            PointStatus::Diverged => "diverged",
+            PointStatus::Failed => "failed",
+        }
+    }
+}
+
+/// Result of one sweep point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PointRecord {
+    /// Point index in the grid.
+    pub index: usize,
+    /// Parameter values (file units), in `--param` order.
+    pub values: Vec<f64>,
+    /// Outcome class.
+    pub status: PointStatus,
+    /// Motion verdict (`period-2`, `chaos`, …) or the status label.
+    pub verdict: String,
+    /// Period n for period-n motion, 0 otherwise.
+    pub period: i64,
+    /// Gottwald–Melbourne K (NaN when not computed).
+    pub k_01: f64,
+    /// Largest Lyapunov exponent estimate (1/s; NaN when not computed).
+    pub lyapunov: f64,
+    /// Amplitudes (m) at 1X, 2X, 3X, ½X, ⅓X, ¼X of the observed DOF.
+    pub orders: [f64; 6],
+    /// Maximum rub penetration (m).
+    pub max_penetration_m: f64,
+    /// Fraction of the recorded time in rub contact.
+    pub contact_fraction: f64,
+    /// Poincaré section of the observed DOF (m), once per revolution.
+    pub poincare: Vec<f64>,
+    /// Poincaré section of the observed DOF's velocity (m/s).
+    pub poincare_velocity: Vec<f64>,
+    /// Verdict at Δt/2 when `--verify-dt` is on, else empty.
+    pub verdict_half_dt: String,
+    /// True when the Δt/2 verdict differs (a numerical artefact).
+    pub dt_sensitive: bool,
+    /// Diagnosis or failure message (empty when ok).
+    pub diagnosis: String,
+    /// Final state (q then v) for continuation; not written to the result table.
+    #[serde(default)]
+    pub final_state: Vec<f64>,
+}
+
+impl PointRecord {
+    /// A record for a point that failed before or during its run.
+    pub fn failed(index: usize, values: Vec<f64>, status: PointStatus, diagnosis: String) -> Self {
+        PointRecord {
+            index,
+            values,
+            status,
+            verdict: status.as_str().to_string(),
+            period: 0,
+            k_01: f64::NAN,
+            lyapunov: f64::NAN,
+            orders: [f64::NAN; 6],
+            max_penetration_m: f64::NAN,
+            contact_fraction: f64::NAN,
+            poincare: vec![],
+            poincare_velocity: vec![],
+            verdict_half_dt: String::new(),
+            dt_sensitive: false,
+            diagnosis,
+            final_state: vec![],
+        }
+    }
+}
