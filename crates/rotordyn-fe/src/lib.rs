@@ -1,6 +1,6 @@
 //! Finite-element assembly of rotor-bearing systems.
 //!
-//! [`assemble`] turns a validated [`rotordyn_model::Model`] into a
+//! [`assemble()`] turns a validated [`rotordyn_model::Model`] into a
 //! [`RotorSystem`]: global M, C, K, G (faer `Mat<f64>`, DOF order per shaft
 //! node `[x, y, rx, ry]` = ROSS `[x, y, α, β]`, pedestal DOFs after all shaft
 //! DOFs), unbalance and gravity loads, tabulated bearings and the nonlinear

@@ -158,6 +158,8 @@ pub enum ShearFormula {
     Cowper,
     /// Hutchinson (2001): solid κ = 6(1+ν)²/(7+12ν+4ν²); hollow
     /// κ = 6(a²+b²)²(1+ν)² / (7a⁴+34a²b²+7b⁴ + ν(12a⁴+48a²b²+12b⁴) + ν²(4a⁴+16a²b²+4b⁴)).
+    /// (The hollow form as commonly tabulated; only the solid limit is
+    /// checked against an independent value in this crate's tests.)
     Hutchinson,
 }
 
