@@ -435,6 +435,14 @@ fn main() -> Result<()> {
         source,
     })?;
     four_panel(&four_panel_data(), &dir.join("four_panel"), Format::Both)?;
+    // Variant: log-amplitude stem spectrum and a (displacement, velocity) Poincaré section.
+    let mut v = four_panel_data();
+    v.spectrum.style = SpectrumStyle::Stem;
+    v.spectrum.amplitude_scale = AxisScale::Log;
+    v.poincare.ordinate = PoincareOrdinate::VelocityMmPerS;
+    v.poincare.y_name = "dy4/dt".into();
+    v.poincare.y = v.poincare.y.iter().map(|y| y * 4.0e-1 + 3.0).collect();
+    four_panel(&v, &dir.join("four_panel_log"), Format::Both)?;
     campbell(&campbell_data(), &dir.join("campbell"), Format::Both)?;
     bode(&bode_data(), &dir.join("bode"), Format::Both)?;
     waterfall(&waterfall_data(), &dir.join("waterfall"), Format::Both)?;

@@ -242,7 +242,17 @@ pub fn four_panel(data: &FourPanelData, path_stem: &Path, format: Format) -> Res
             // Floor: at most 8 decades below the peak, so numerical-noise bins do not squash
             // the physical lines.
             let lo = a_min.max(a_max * 1e-8);
-            Axis::new(lo / 2.0, a_max * headroom.powi(4), sscale)
+            {
+                // Headroom as a fraction of the decades shown (the linear 18 % would be
+                // invisible on an 8-decade axis and the order labels would sit on the peaks).
+                let decades = (a_max / (lo / 2.0)).log10().max(1.0);
+                let head = if d.spectrum.rotor_freq_hz.is_some() {
+                    0.16
+                } else {
+                    0.05
+                };
+                Axis::new(lo / 2.0, a_max * 10f64.powf(head * decades), sscale)
+            }
         }
     };
 
