@@ -170,7 +170,10 @@ pub struct Classification {
 pub struct ClassifyInput<'a> {
     /// Poincaré section (transient already discarded).
     pub section: &'a PoincareSection,
-    /// Undecimated windowed spectrum of the same record, if available.
+    /// Undecimated spectrum of the same record, if available. Use the **Hann** window:
+    /// with the rectangular window every non-synchronous line leaks over the whole
+    /// axis, so a quasi-periodic spectrum no longer looks discrete and the flatness
+    /// rises ([`crate::analyze`] does this for you).
     pub spectrum: Option<&'a Spectrum>,
     /// Largest Lyapunov exponent, if available.
     pub lyapunov: Option<&'a LyapunovExponent>,

@@ -1,7 +1,7 @@
 //! Once-per-revolution Poincaré sections.
 //!
 //! **Simulated series** with an integer number s of steps per revolution: the section
-//! is the exact samples P_k = x[o + k s], k = 0, 1, …, o the phase offset in steps
+//! is the exact samples P_k = x\[o + k s\], k = 0, 1, …, o the phase offset in steps
 //! (o = 0 … s−1 selects the shaft angle 2π o / s after the first sample). No
 //! interpolation, so a period-n motion gives exactly n distinct points up to the
 //! integration error.
@@ -64,7 +64,7 @@ fn check_spr(steps_per_rev: usize, offset: usize, len: usize) -> Result<()> {
     Ok(())
 }
 
-/// Exact once-per-revolution samples x[offset + k·steps_per_rev].
+/// Exact once-per-revolution samples x\[offset + k·steps_per_rev\].
 pub fn poincare(x: &[f64], steps_per_rev: usize, offset: usize) -> Result<Vec<f64>> {
     check_spr(steps_per_rev, offset, x.len())?;
     Ok(x.iter()

@@ -1,11 +1,11 @@
 //! Waveform measures: local peaks and "alternating high and low peaks".
 //!
-//! **Peaks.** Sample i is a local maximum when x[i−1] < x[i] ≥ x[i+1] (a flat top
+//! **Peaks.** Sample i is a local maximum when x\[i−1\] < x\[i\] ≥ x\[i+1\] (a flat top
 //! counts once, at its middle sample; the two end samples never count). Its
-//! prominence is x[i] minus the higher of the two minima of x between i and the
-//! nearest sample on each side that is at least as high as x[i] (or the record end).
+//! prominence is x\[i\] minus the higher of the two minima of x between i and the
+//! nearest sample on each side that is at least as high as x\[i\] (or the record end).
 //! Kept peaks are those with prominence ≥ `min_prominence`·(max x − min x) that lie
-//! above the mean of x. Their **height** is h_i = x[p_i] − mean(x) (signal units),
+//! above the mean of x. Their **height** is h_i = x\[p_i\] − mean(x) (signal units),
 //! the amplitude read from the waveform.
 //!
 //! **Measures of alternation** over the sequence h_1, h_2, … (all dimensionless):

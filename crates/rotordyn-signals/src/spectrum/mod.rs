@@ -1,8 +1,8 @@
 //! One-sided amplitude spectrum in true amplitude units.
 //!
-//! For a record x[n], n = 0..N−1, sampled at f_s, windowed by w[n]:
+//! For a record x\[n\], n = 0..N−1, sampled at f_s, windowed by w\[n\]:
 //!
-//! X_k = Σ_n w[n] x[n] e^{−2πi kn/N},   f_k = k f_s / N,
+//! X_k = Σ_n w\[n\] x\[n\] e^{−2πi kn/N},   f_k = k f_s / N,
 //!
 //! A_k = 2|X_k| / Σ w  (0 < k < N/2),   A_0 = |X_0| / Σ w,   A_{N/2} = |X_{N/2}| / Σ w,
 //!
@@ -173,7 +173,7 @@ impl SpectrumPlan {
         false
     }
 
-    /// Sum of the window, Σ w[n] (N for rectangular).
+    /// Sum of the window, Σ w\[n\] (N for rectangular).
     pub fn window_sum(&self) -> f64 {
         self.w_sum
     }

@@ -7,7 +7,7 @@
 //!   periods of the order): the exact bin is read, A = 2|X_b|/Σw, φ = arg X_b.
 //! - **Non-coherent**: the largest bin within ±r of b is found (r = max(2·main lobe,
 //!   ¼ of the order spacing 1/m in bins)); the windowed DTFT
-//!   X(ν) = Σ w[n] x[n] e^{−2πiνn/N} is then maximised over ν ∈ [k−1, k+1] by golden
+//!   X(ν) = Σ w\[n\] x\[n\] e^{−2πiνn/N} is then maximised over ν ∈ [k−1, k+1] by golden
 //!   section (to 1e-7 bin), giving the tone's frequency, A = 2|X(ν)|/Σw and φ = arg X(ν),
 //!   free of scalloping loss. If the largest bin sits on the edge of the search range
 //!   there is no peak: the DTFT at the nominal frequency is reported and flagged.
@@ -107,7 +107,7 @@ impl OrderTable {
     }
 }
 
-/// Windowed DTFT X(ν) = Σ w[n] x[n] e^{−2πiνn/N} at fractional bin ν; the rotation is
+/// Windowed DTFT X(ν) = Σ w\[n\] x\[n\] e^{−2πiνn/N} at fractional bin ν; the rotation is
 /// re-synchronised from exact sin/cos every 128 samples to bound round-off.
 fn windowed_dtft(x: &[f64], w: &[f64], nu: f64) -> (f64, f64) {
     let n = x.len() as f64;

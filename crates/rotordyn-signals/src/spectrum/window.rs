@@ -1,9 +1,9 @@
 //! Spectral windows and their amplitude correction.
 //!
-//! All windows are the *periodic* (DFT-even) forms, w[n] = Σ_k (−1)^k a_k cos(2πkn/N),
+//! All windows are the *periodic* (DFT-even) forms, w\[n\] = Σ_k (−1)^k a_k cos(2πkn/N),
 //! n = 0..N−1, so that a record of an integer number of periods keeps its tones on
 //! exact bins. The amplitude correction is the inverse coherent gain
-//! N / Σ w[n]: a cosine of amplitude A centred on a bin then reads A.
+//! N / Σ w\[n\]: a cosine of amplitude A centred on a bin then reads A.
 //!
 //! - Rectangular: a_0 = 1. Exact for coherent (integer-period) records.
 //! - Hann: a = (0.5, 0.5); scalloping loss up to 1.42 dB, removed here by peak
