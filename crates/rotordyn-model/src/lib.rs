@@ -112,6 +112,20 @@ pub(crate) fn parse_error(e: &toml::de::Error, source_name: &str, spans: &SpanIn
         .filter(|l| !l.is_empty())
         .collect::<Vec<_>>()
         .join("; ");
+    // an unknown key reported at its table (tagged enums lose the key's
+    // span): point at the key itself
+    let (mut line_col, mut path) = (line_col, path);
+    if let Some(name) = message
+        .strip_prefix("unknown field `")
+        .and_then(|r| r.split('`').next())
+    {
+        if !path.ends_with(&format!(".{name}")) && path != name {
+            if let Some((p, lc)) = spans.find_key_under(&path, name) {
+                path = p;
+                line_col = Some(lc);
+            }
+        }
+    }
     // serde's untagged-enum message names a Rust type: say what is allowed
     if message.contains("untagged enum Coefficient") {
         message = "expected a number (N/m or N*s/m), or with `speeds_rpm` a list of numbers".into();

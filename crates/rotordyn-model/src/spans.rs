@@ -110,14 +110,40 @@ impl SpanIndex {
         }
     }
 
-    /// The field path whose key or value is nearest before `offset`: the
-    /// entry with the latest start ≤ offset (ties → the deepest path).
+    /// The field path an error offset belongs to: the key starting exactly
+    /// there (an unknown key), else the smallest value span containing it
+    /// (a table with a missing key), else the entry with the latest start
+    /// before it.
     pub fn path_at(&self, offset: usize) -> Option<String> {
+        if let Some(e) = self.entries.iter().find(|e| e.key_start == offset) {
+            return Some(e.path.clone());
+        }
+        let containing = self
+            .entries
+            .iter()
+            .filter(|e| e.value.start <= offset && offset < e.value.end.max(e.value.start + 1))
+            .min_by_key(|e| (e.value.end - e.value.start, usize::MAX - e.path.len()));
+        if let Some(e) = containing {
+            return Some(e.path.clone());
+        }
         self.entries
             .iter()
             .filter(|e| e.key_start <= offset)
             .max_by_key(|e| (e.key_start, e.path.len()))
             .map(|e| e.path.clone())
+    }
+
+    /// A key named `name` inside the table at `prefix` (directly or in a
+    /// nested table): its path and 1-based (line, column).
+    pub fn find_key_under(&self, prefix: &str, name: &str) -> Option<(String, (usize, usize))> {
+        self.entries
+            .iter()
+            .filter(|e| {
+                (prefix.is_empty() || e.path.starts_with(&format!("{prefix}.")))
+                    && e.path.rsplit('.').next() == Some(name)
+            })
+            .min_by_key(|e| e.path.len())
+            .map(|e| (e.path.clone(), self.line_col(e.key_start)))
     }
 
     /// Every field path in the text (for suggestions).
