@@ -161,6 +161,10 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Parameter sweep (speed, fault parameters…): bifurcation data, motion maps; resumable, shardable.
+    Sweep(commands::sweep::SweepArgs),
+    /// Merge sweep shards into the file an unsharded run writes.
+    Merge(commands::sweep::MergeArgs),
 }
 
 fn run(cli: Cli) -> CliResult<()> {
@@ -239,6 +243,8 @@ fn run(cli: Cli) -> CliResult<()> {
             };
             commands::bands::run(&signal, &o)
         }
+        Command::Sweep(args) => commands::sweep::run(&args),
+        Command::Merge(args) => commands::sweep::merge(&args),
     }
 }
 

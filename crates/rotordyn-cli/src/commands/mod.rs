@@ -7,3 +7,4 @@ pub mod linear;
 pub mod matrices;
 pub mod preset;
 pub mod run;
+pub mod sweep;
