@@ -113,6 +113,33 @@ pub(crate) fn lu_solve(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
     }
 }
 
+/// Solves `A x = b` in place from faer's in-place LU `P A = L U` stored in
+/// the column-major `lu` (unit L below, U on and above the diagonal) with
+/// the forward row permutation `fwd` ((P b)ᵢ = b[fwd[i]]); `tmp` has length n.
+pub(crate) fn perm_lu_solve(lu: &[f64], n: usize, fwd: &[usize], b: &mut [f64], tmp: &mut [f64]) {
+    for i in 0..n {
+        tmp[i] = b[fwd[i]];
+    }
+    b[..n].copy_from_slice(&tmp[..n]);
+    for j in 0..n {
+        let bj = b[j];
+        if bj != 0.0 {
+            for i in (j + 1)..n {
+                b[i] -= lu[i + j * n] * bj;
+            }
+        }
+    }
+    for j in (0..n).rev() {
+        b[j] /= lu[j + j * n];
+        let bj = b[j];
+        if bj != 0.0 {
+            for i in 0..j {
+                b[i] -= lu[i + j * n] * bj;
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

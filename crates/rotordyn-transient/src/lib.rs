@@ -28,7 +28,23 @@
 //! The linear effective matrix is factorised once per run; a step costs one
 //! dense n × 3n product (the step-transition map) plus Newton on the m
 //! nonlinear DOFs only (Woodbury/Schur correction). No allocation in the step
-//! loop; event sub-steps refactorise a small dense matrix.
+//! loop; event sub-steps refactorise K_eff in place (faer LU, preallocated).
+//!
+//! Measured (`benches/newmark.rs`, paper preset at 4500 rpm, k_r = 5e6,
+//! 256 steps/rev, one shared core, release): without event location and
+//! energy balance ≈ 0.55–0.67 M steps/s at 21 DOF, 0.17 M at 69 DOF,
+//! 0.037 M at 133 DOF; with the defaults (event location on: the pedestal
+//! chatters across y = 0 and y = δ ≈ 140 times per revolution, each event
+//! refactorising twice or three times) 0.15 M, 0.022 M and 0.0056 M steps/s.
+//! The 3 M steps/s target is not met: at 21 DOF the step is dominated by
+//! per-step overhead (Newton bookkeeping, element calls, output extrema),
+//! not by the n × 3n product.
+//!
+//! ## Conventions
+//!
+//! SI units, Ω in rad/s positive from x to y; forces positive along the DOF.
+//! Element names: `looseness@node6.y`, `rub@node4`; probe names `node4.x`,
+//! `node4.x.vel`, `rub@node4.normal_force`, `rub@node4.state`.
 
 pub(crate) mod dense;
 pub mod elements;

@@ -26,11 +26,12 @@
 //! dense LU and forms the predictor from M, C_Ω, K products; it caches the
 //! last length.
 
-use crate::dense::{lu_in_place, lu_solve, matvec, matvec_acc};
+use crate::dense::{matvec, matvec_acc, perm_lu_solve};
 use crate::error::TransientError;
 use crate::model::LinearModel;
+use dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::solvers::Solve;
-use faer::Mat;
+use faer::{Mat, MatMut, Par};
 
 /// Newmark/HHT coefficients for one step length.
 #[derive(Clone, Copy, Debug)]
@@ -58,7 +59,6 @@ impl Coef {
     }
 }
 
-#[derive(Clone, Debug)]
 enum Kind {
     Base {
         t_map: Vec<f64>,
@@ -67,15 +67,18 @@ enum Kind {
         wg: Vec<f64>,
     },
     Scratch {
+        /// P K_eff = L U (faer, column-major n × n, no padding).
         lu: Vec<f64>,
-        piv: Vec<usize>,
+        /// Row permutation: (P b)ᵢ = b[fwd[i]].
+        fwd: Vec<usize>,
+        bwd: Vec<usize>,
+        mem: MemBuffer,
         rhs: Vec<f64>,
         tmp: Vec<f64>,
     },
 }
 
 /// One step operator (see module docs).
-#[derive(Clone, Debug)]
 pub(crate) struct StepOperator {
     pub coef: Coef,
     /// Z = K_eff⁻¹ P, column-major n × m.
@@ -209,7 +212,16 @@ impl StepOperator {
             s: vec![0.0; m * m],
             kind: Kind::Scratch {
                 lu: vec![0.0; n * n],
-                piv: vec![0; n],
+                fwd: vec![0; n],
+                bwd: vec![0; n],
+                mem: MemBuffer::new(
+                    faer::linalg::lu::partial_pivoting::factor::lu_in_place_scratch::<usize, f64>(
+                        n,
+                        n,
+                        Par::Seq,
+                        Default::default(),
+                    ),
+                ),
                 rhs: vec![0.0; n],
                 tmp: vec![0.0; n],
             },
@@ -227,11 +239,30 @@ impl StepOperator {
         let n = model.n;
         let m = model.nl_dofs.len();
         let c = Coef::new(h, self.gamma, self.beta, self.coef.alpha);
-        let Kind::Scratch { lu, piv, .. } = &mut self.kind else {
+        let Kind::Scratch {
+            lu,
+            fwd,
+            bwd,
+            mem,
+            tmp,
+            ..
+        } = &mut self.kind
+        else {
             return true;
         };
         fill_keff(model, &c, lu);
-        if !lu_in_place(lu, n, piv) {
+        faer::linalg::lu::partial_pivoting::factor::lu_in_place(
+            MatMut::from_column_major_slice_mut(lu, n, n),
+            fwd,
+            bwd,
+            Par::Seq,
+            MemStack::new(mem),
+            Default::default(),
+        );
+        if (0..n).any(|i| {
+            let d = lu[i + i * n];
+            d == 0.0 || !d.is_finite()
+        }) {
             self.coef.h = f64::NAN;
             return false;
         }
@@ -239,7 +270,7 @@ impl StepOperator {
             let col = &mut self.z[b * n..(b + 1) * n];
             col.fill(0.0);
             col[model.nl_dofs[b]] = 1.0;
-            lu_solve(lu, n, piv, col);
+            perm_lu_solve(lu, n, fwd, col, tmp);
         }
         for b in 0..m {
             for a in 0..m {
@@ -283,7 +314,9 @@ impl StepOperator {
                     q_lin[i] += cc * wc[i] + cs * ws[i] + wg[i];
                 }
             }
-            Kind::Scratch { lu, piv, rhs, tmp } => {
+            Kind::Scratch {
+                lu, fwd, rhs, tmp, ..
+            } => {
                 for i in 0..n {
                     tmp[i] = c.a0c * q_t[i];
                 }
@@ -301,7 +334,7 @@ impl StepOperator {
                 for i in 0..n {
                     rhs[i] += cc * model.fc[i] + cs * model.fs[i] + model.fg[i];
                 }
-                lu_solve(lu, n, piv, rhs);
+                perm_lu_solve(lu, n, fwd, rhs, tmp);
                 q_lin[..n].copy_from_slice(&rhs[..n]);
             }
         }
