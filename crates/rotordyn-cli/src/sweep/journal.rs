@@ -39,6 +39,15 @@ fn encode(record: &PointRecord) -> CliResult<serde_json::Value> {
     })
 }
 
+/// True when two records are equal field by field, NaN equal to NaN (as the
+/// journal stores them).
+pub fn same_record(a: &PointRecord, b: &PointRecord) -> bool {
+    match (encode(a), encode(b)) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => false,
+    }
+}
+
 /// Field-by-field copy of [`PointRecord`] with floats as `F` (finite number or text).
 #[derive(serde::Serialize, serde::Deserialize)]
 struct Shadow {
@@ -57,6 +66,10 @@ struct Shadow {
     verdict_half_dt: String,
     dt_sensitive: bool,
     diagnosis: String,
+    #[serde(default)]
+    spectrum_order: Vec<F>,
+    #[serde(default)]
+    spectrum_amp: Vec<F>,
     final_state: Vec<F>,
 }
 
@@ -127,6 +140,8 @@ impl From<&PointRecord> for Shadow {
             verdict_half_dt: r.verdict_half_dt.clone(),
             dt_sensitive: r.dt_sensitive,
             diagnosis: r.diagnosis.clone(),
+            spectrum_order: fv(&r.spectrum_order),
+            spectrum_amp: fv(&r.spectrum_amp),
             final_state: fv(&r.final_state),
         }
     }
@@ -155,6 +170,8 @@ impl TryFrom<Shadow> for PointRecord {
             verdict_half_dt: s.verdict_half_dt,
             dt_sensitive: s.dt_sensitive,
             diagnosis: s.diagnosis,
+            spectrum_order: vf(s.spectrum_order),
+            spectrum_amp: vf(s.spectrum_amp),
             final_state: vf(s.final_state),
         })
     }

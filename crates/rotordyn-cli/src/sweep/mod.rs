@@ -5,8 +5,10 @@
 //! `sweep.parquet` (one row per point, Poincaré points as list columns) and
 //! `poincare.parquet` (one row per Poincaré point), plus figures.
 
+pub mod figures;
 pub mod grid;
 pub mod journal;
 pub mod output;
+pub mod point;
 pub mod record;
 pub mod runner;

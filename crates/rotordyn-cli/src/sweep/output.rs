@@ -1,4 +1,10 @@
 //! Sweep manifest, result tables and the merge of shards.
+//!
+//! The tables are a pure function of the manifest and the records sorted by
+//! index, so the same points give the same bytes whichever way they were
+//! computed (threads, shards, resumed runs). NaN is written as the canonical
+//! quiet NaN: a NaN computed by the FPU (sign bit set on x86 for 0/0) and one
+//! read back from the journal must not differ in bits.
 
 use super::grid::{Direction, Grid, IcPolicy};
 use super::journal::Journal;
@@ -46,15 +52,36 @@ pub fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
+/// `x`, with every NaN replaced by the canonical `f64::NAN`.
+pub fn canonical(x: f64) -> f64 {
+    if x.is_nan() {
+        f64::NAN
+    } else {
+        x
+    }
+}
+
+fn canonical_list(v: &[f64]) -> Vec<f64> {
+    v.iter().map(|&x| canonical(x)).collect()
+}
+
 /// Builds the per-point table and the long-form Poincaré table.
 pub fn tables(manifest: &SweepManifest, records: &[PointRecord]) -> (Table, Table) {
-    let f = |g: &dyn Fn(&PointRecord) -> f64| ColumnData::F64(records.iter().map(g).collect());
+    let f = |g: &dyn Fn(&PointRecord) -> f64| {
+        ColumnData::F64(records.iter().map(|r| canonical(g(r))).collect())
+    };
+    let list = |g: &dyn Fn(&PointRecord) -> &[f64]| {
+        ColumnData::ListF64(records.iter().map(|r| canonical_list(g(r))).collect())
+    };
     let mut main = Table::new("sweep").with(
         "index",
         ColumnData::I64(records.iter().map(|r| r.index as i64).collect()),
     );
     for (i, p) in manifest.grid.params.iter().enumerate() {
-        main = main.with(p.path.clone(), f(&|r| r.values[i]));
+        main = main.with(
+            p.path.clone(),
+            f(&|r| r.values.get(i).copied().unwrap_or(f64::NAN)),
+        );
     }
     let s = |g: &dyn Fn(&PointRecord) -> String| ColumnData::Str(records.iter().map(g).collect());
     main = main
@@ -81,19 +108,10 @@ pub fn tables(manifest: &SweepManifest, records: &[PointRecord]) -> (Table, Tabl
             ColumnData::Bool(records.iter().map(|r| r.dt_sensitive).collect()),
         )
         .with("diagnosis", s(&|r| r.diagnosis.clone()))
-        .with(
-            "poincare [m]",
-            ColumnData::ListF64(records.iter().map(|r| r.poincare.clone()).collect()),
-        )
-        .with(
-            "poincare_velocity [m/s]",
-            ColumnData::ListF64(
-                records
-                    .iter()
-                    .map(|r| r.poincare_velocity.clone())
-                    .collect(),
-            ),
-        );
+        .with("poincare [m]", list(&|r| &r.poincare))
+        .with("poincare_velocity [m/s]", list(&|r| &r.poincare_velocity))
+        .with("spectrum_order", list(&|r| &r.spectrum_order))
+        .with("spectrum_amp [m]", list(&|r| &r.spectrum_amp));
     let mut idx = Vec::new();
     let mut k = Vec::new();
     let mut vals: Vec<Vec<f64>> = vec![Vec::new(); manifest.grid.params.len()];
@@ -104,10 +122,12 @@ pub fn tables(manifest: &SweepManifest, records: &[PointRecord]) -> (Table, Tabl
             idx.push(r.index as i64);
             k.push(j as i64);
             for (i, v) in vals.iter_mut().enumerate() {
-                v.push(r.values[i]);
+                v.push(canonical(r.values.get(i).copied().unwrap_or(f64::NAN)));
             }
-            disp.push(p);
-            vel.push(r.poincare_velocity.get(j).copied().unwrap_or(f64::NAN));
+            disp.push(canonical(p));
+            vel.push(canonical(
+                r.poincare_velocity.get(j).copied().unwrap_or(f64::NAN),
+            ));
         }
     }
     let mut pc = Table::new("poincare")
@@ -161,8 +181,8 @@ pub fn read_manifest(dir: &Path) -> CliResult<SweepManifest> {
 
 /// Merges shard folders into `out`: checks they are shards of one sweep,
 /// that no point is missing or duplicated, and writes the same files an
-/// unsharded run writes.
-pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<usize> {
+/// unsharded run writes. Returns the manifest and all records by index.
+pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<(SweepManifest, Vec<PointRecord>)> {
     let first = dirs
         .first()
         .ok_or_else(|| CliError::input("merge: give at least one shard folder"))?;
@@ -181,7 +201,7 @@ pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<usize> {
         let j = Journal::open(&d.join("journal.jsonl"), &id)?;
         for (i, r) in j.done() {
             if let Some(prev) = all.get(i) {
-                if prev != r {
+                if !super::journal::same_record(prev, r) {
                     return Err(CliError::input(format!(
                         "merge: point {i} appears in two shards with different results"
                     )));
@@ -202,5 +222,5 @@ pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<usize> {
     let records: Vec<PointRecord> = all.into_values().collect();
     rotordyn_io::write_json(&out.join("sweep.json"), &manifest)?;
     write_tables(out, &manifest, &records)?;
-    Ok(records.len())
+    Ok((manifest, records))
 }

@@ -1,4 +1,6 @@
-//! What a sweep stores per point.
+//! What a sweep stores per point: parameter values, outcome, motion verdict
+//! with its numbers, order amplitudes, rub contact measures, the Poincaré
+//! section, a decimated spectrum and (for continuation) the final state.
 
 use serde::{Deserialize, Serialize};
 
@@ -58,10 +60,27 @@ pub struct PointRecord {
     pub dt_sensitive: bool,
     /// Diagnosis or failure message (empty when ok).
     pub diagnosis: String,
-    /// Final state (q then v) for continuation; not written to the result table.
+    /// Decimated amplitude spectrum of the observed DOF for the waterfall:
+    /// bin centres in orders of the running speed (f / f_rev), up to
+    /// [`SPECTRUM_MAX_ORDER`]. Empty when not computed.
+    #[serde(default)]
+    pub spectrum_order: Vec<f64>,
+    /// Peak amplitude (m) in each decimated bin (maximum over the original
+    /// bins it covers, so spectral lines keep their height).
+    #[serde(default)]
+    pub spectrum_amp: Vec<f64>,
+    /// Final state for continuation: q (m, rad), then v (m/s, rad/s), then the
+    /// rotor angle Ωt mod 2π (rad) at the end of the run, so the next point
+    /// starts with the unbalance forcing in phase. Not written to the tables.
     #[serde(default)]
     pub final_state: Vec<f64>,
 }
+
+/// Highest order kept in [`PointRecord::spectrum_order`].
+pub const SPECTRUM_MAX_ORDER: f64 = 4.0;
+
+/// Largest number of decimated spectrum bins stored per point.
+pub const SPECTRUM_MAX_BINS: usize = 400;
 
 impl PointRecord {
     /// A record for a point that failed before or during its run.
@@ -82,6 +101,8 @@ impl PointRecord {
             verdict_half_dt: String::new(),
             dt_sensitive: false,
             diagnosis,
+            spectrum_order: vec![],
+            spectrum_amp: vec![],
             final_state: vec![],
         }
     }

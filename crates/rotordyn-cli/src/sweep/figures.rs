@@ -1,0 +1,209 @@
+//! Sweep figures from the records: bifurcation diagram (1-D sweeps: the
+//! parameter against every Poincaré point of the observed DOF, µm, coloured
+//! by verdict), motion-type map (2-D sweeps: one cell per point, coloured by
+//! verdict) and waterfall (1-D speed sweeps: the decimated spectrum of each
+//! point, frequency = order × n/60 Hz, amplitude in µm).
+//!
+//! A log axis is used for a parameter whose values are positive and
+//! geometrically spaced (constant ratio to 1e-9), as `a:b:N:log` produces.
+
+use super::output::SweepManifest;
+use super::record::{PointRecord, PointStatus};
+use crate::error::{CliError, CliResult};
+use rotordyn_plot::{
+    AxisScale, BifurcationData, Category, Format, MotionClass, MotionMapData, SpeedSpectrum,
+    WaterfallData,
+};
+use std::path::{Path, PathBuf};
+
+/// The motion class of a record, for colours.
+pub fn motion_class(r: &PointRecord) -> MotionClass {
+    match r.status {
+        PointStatus::Diverged | PointStatus::Failed => MotionClass::Diverged,
+        PointStatus::Ok => match r.verdict.as_str() {
+            "chaos" => MotionClass::Chaos,
+            "quasi-periodic" => MotionClass::QuasiPeriodic,
+            v => match v.strip_prefix("period-").and_then(|n| n.parse().ok()) {
+                Some(n) => MotionClass::Period(n),
+                None => MotionClass::Undetermined,
+            },
+        },
+    }
+}
+
+/// Axis scale for a parameter's values (see module doc).
+pub fn scale_of(values: &[f64]) -> AxisScale {
+    let mut v: Vec<f64> = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    if v.len() < 3 || v.iter().any(|&x| x.is_nan() || x <= 0.0) {
+        return AxisScale::Linear;
+    }
+    let r0 = v[1] / v[0];
+    let geometric = v
+        .windows(2)
+        .all(|w| ((w[1] / w[0]) / r0 - 1.0).abs() < 1e-9);
+    let d0 = v[1] - v[0];
+    let arithmetic = v
+        .windows(2)
+        .all(|w| ((w[1] - w[0]) - d0).abs() <= 1e-9 * d0.abs());
+    if geometric && !arithmetic {
+        AxisScale::Log
+    } else {
+        AxisScale::Linear
+    }
+}
+
+fn is_speed(path: &str) -> bool {
+    matches!(path, "speed" | "speed_rpm" | "operating.speed_rpm")
+}
+
+fn plot_err(what: &str, e: rotordyn_plot::PlotError) -> CliError {
+    CliError::runtime(format!("{what}: {e}"))
+}
+
+/// Draws the figures that fit the sweep's dimension into `dir`; returns the
+/// stems written. `records` must be the whole sweep, sorted by index.
+pub fn draw(
+    dir: &Path,
+    manifest: &SweepManifest,
+    records: &[PointRecord],
+    format: Format,
+) -> CliResult<Vec<PathBuf>> {
+    let params = &manifest.grid.params;
+    let mut written = Vec::new();
+    let title = format!("{} — {}", manifest.model_name, manifest.observe);
+    match params.as_slice() {
+        [p] => {
+            let mut data = BifurcationData {
+                title: title.clone(),
+                parameter_label: p.path.clone(),
+                coordinate_label: format!(
+                    "{} at once-per-revolution samples (µm)",
+                    manifest.observe
+                ),
+                parameter_scale: scale_of(&p.values),
+                ..Default::default()
+            };
+            let mut classes: Vec<MotionClass> = Vec::new();
+            let mut cat = Vec::new();
+            for r in records {
+                let c = motion_class(r);
+                let k = match classes.iter().position(|x| *x == c) {
+                    Some(k) => k,
+                    None => {
+                        classes.push(c);
+                        classes.len() - 1
+                    }
+                };
+                for &y in r.poincare.iter().filter(|y| y.is_finite()) {
+                    data.parameter
+                        .push(r.values.first().copied().unwrap_or(f64::NAN));
+                    data.coordinate.push(y * 1e6);
+                    cat.push(k);
+                }
+            }
+            data.categories = classes
+                .iter()
+                .map(|c| Category {
+                    label: c.label(),
+                    rgb: Some(c.rgb()),
+                })
+                .collect();
+            data.category = Some(cat);
+            if !data.parameter.is_empty() {
+                let stem = dir.join("bifurcation");
+                rotordyn_plot::bifurcation(&data, &stem, format)
+                    .map_err(|e| plot_err("bifurcation diagram", e))?;
+                written.push(stem);
+            }
+            if is_speed(&p.path) {
+                let spectra: Vec<SpeedSpectrum> = records
+                    .iter()
+                    .filter(|r| !r.spectrum_order.is_empty())
+                    .filter_map(|r| {
+                        let rpm = *r.values.first()?;
+                        Some(SpeedSpectrum {
+                            speed_rpm: rpm,
+                            freq_hz: r.spectrum_order.iter().map(|o| o * rpm / 60.0).collect(),
+                            amplitude_um: r.spectrum_amp.iter().map(|a| a * 1e6).collect(),
+                        })
+                    })
+                    .collect();
+                if spectra.len() >= 2 {
+                    let data = WaterfallData {
+                        title,
+                        spectra,
+                        orders: vec![0.5, 1.0, 2.0, 3.0],
+                        max_freq_hz: None,
+                        coordinate: manifest.observe.clone(),
+                        map_decades: None,
+                    };
+                    let stem = dir.join("waterfall");
+                    rotordyn_plot::waterfall(&data, &stem, format)
+                        .map_err(|e| plot_err("waterfall", e))?;
+                    written.push(stem);
+                }
+            }
+        }
+        [px, py] => {
+            let sorted = |v: &[f64]| {
+                let mut s = v.to_vec();
+                s.sort_by(f64::total_cmp);
+                s.dedup();
+                s
+            };
+            let (xs, ys) = (sorted(&px.values), sorted(&py.values));
+            let mut cells = vec![None; xs.len() * ys.len()];
+            for r in records {
+                let (Some(&x), Some(&y)) = (r.values.first(), r.values.get(1)) else {
+                    continue;
+                };
+                let ix = xs.iter().position(|v| v.to_bits() == x.to_bits());
+                let iy = ys.iter().position(|v| v.to_bits() == y.to_bits());
+                if let (Some(ix), Some(iy)) = (ix, iy) {
+                    if let Some(c) = cells.get_mut(iy * xs.len() + ix) {
+                        *c = Some(motion_class(r));
+                    }
+                }
+            }
+            let data = MotionMapData {
+                title,
+                x_label: px.path.clone(),
+                y_label: py.path.clone(),
+                x_scale: scale_of(&xs),
+                y_scale: scale_of(&ys),
+                x_values: xs,
+                y_values: ys,
+                cells,
+            };
+            let stem = dir.join("motion-map");
+            rotordyn_plot::motion_map(&data, &stem, format)
+                .map_err(|e| plot_err("motion map", e))?;
+            written.push(stem);
+        }
+        _ => {}
+    }
+    Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scales() {
+        // 1, 10, 100: ratio 10 everywhere, differences 9 and 90 → log.
+        assert_eq!(scale_of(&[1.0, 10.0, 100.0]), AxisScale::Log);
+        assert_eq!(scale_of(&[500.0, 1000.0, 1500.0]), AxisScale::Linear);
+        assert_eq!(scale_of(&[-1.0, 1.0, 3.0]), AxisScale::Linear);
+    }
+
+    #[test]
+    fn classes() {
+        let mut r = PointRecord::failed(0, vec![1.0], PointStatus::Ok, String::new());
+        r.verdict = "period-3".into();
+        assert_eq!(motion_class(&r), MotionClass::Period(3));
+        r.status = PointStatus::Diverged;
+        assert_eq!(motion_class(&r), MotionClass::Diverged);
+    }
+}

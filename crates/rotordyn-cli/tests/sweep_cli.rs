@@ -1,0 +1,225 @@
+//! `rotordyn sweep` / `rotordyn merge` end to end through the binary, on the
+//! paper preset made cheap (80 revolutions, 10 discarded, 64 steps/rev: about
+//! 0.2 s per point in the dev profile).
+//!
+//! The reference for every byte comparison is an independent, uninterrupted,
+//! unsharded run of the same command: equality must be exact (the tables are a
+//! pure function of the points, see `sweep::output`).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_rotordyn");
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("rotordyn-sweep-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// The cheap sweep: 7 speeds from 3000 to 4500 rpm (below and into rub contact).
+fn cheap(out: &Path, extra: &[&str]) -> Command {
+    let mut c = Command::new(BIN);
+    c.args([
+        "sweep",
+        "paper",
+        "--param",
+        "speed=3000:4500:250",
+        "--observe",
+        "node4.y",
+        "--revs",
+        "80",
+        "--discard",
+        "10",
+        "--steps-per-rev",
+        "64",
+        "--figures",
+        "none",
+        "--quiet",
+        "--out",
+    ])
+    .arg(out)
+    .args(extra);
+    c
+}
+
+fn ok(mut c: Command) -> Output {
+    let o = c.output().expect("run rotordyn");
+    assert!(
+        o.status.success(),
+        "rotordyn failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    o
+}
+
+fn bytes(p: &Path) -> Vec<u8> {
+    std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+fn journal_indices(dir: &Path) -> Vec<u64> {
+    let text = std::fs::read_to_string(dir.join("journal.jsonl")).unwrap_or_default();
+    text.lines()
+        .filter_map(|l| serde_json::from_str::<serde_json::Value>(l).ok())
+        .filter_map(|v| v["record"]["index"].as_u64())
+        .collect()
+}
+
+#[test]
+fn thread_count_does_not_change_a_byte() {
+    let base = scratch("threads");
+    let (a, b) = (base.join("t1"), base.join("t2"));
+    ok(cheap(&a, &["--threads", "1"]));
+    ok(cheap(&b, &["--threads", "2"]));
+    for f in ["sweep.parquet", "poincare.parquet", "sweep.json"] {
+        assert_eq!(bytes(&a.join(f)), bytes(&b.join(f)), "{f} differs");
+    }
+    // Sanity: the sweep really holds 7 points, each journaled once.
+    let mut idx = journal_indices(&a);
+    idx.sort();
+    assert_eq!(idx, (0..7).collect::<Vec<u64>>());
+    std::fs::remove_dir_all(&base).ok();
+}
+
+#[test]
+fn shards_merge_to_the_unsharded_file() {
+    let base = scratch("shards");
+    // A 2-D grid under continuation: 2 chains of 3 points, 3 shards (one empty).
+    let two_d = |out: &Path, extra: &[&str]| {
+        let mut c = Command::new(BIN);
+        c.args([
+            "sweep",
+            "paper",
+            "--param",
+            "speed=3500:4500:500",
+            "--param",
+            "rub.k_r=1e6,5e6",
+            "--ic",
+            "continue",
+            "--direction",
+            "down",
+            "--revs",
+            "80",
+            "--discard",
+            "10",
+            "--steps-per-rev",
+            "64",
+            "--figures",
+            "none",
+            "--quiet",
+            "--out",
+        ])
+        .arg(out)
+        .args(extra);
+        c
+    };
+    let whole = base.join("whole");
+    ok(two_d(&whole, &[]));
+    let shards: Vec<PathBuf> = (0..3).map(|k| base.join(format!("s{k}"))).collect();
+    for (k, d) in shards.iter().enumerate() {
+        ok(two_d(d, &["--shard", &format!("{k}/3"), "--threads", "1"]));
+    }
+    let merged = base.join("merged");
+    let mut m = Command::new(BIN);
+    m.arg("merge")
+        .args(&shards)
+        .args(["--figures", "none", "--out"])
+        .arg(&merged);
+    ok(m);
+    for f in ["sweep.parquet", "poincare.parquet", "sweep.json"] {
+        assert_eq!(bytes(&whole.join(f)), bytes(&merged.join(f)), "{f} differs");
+    }
+    // Merging an incomplete set is refused (exit 2) and names the gap.
+    let mut bad = Command::new(BIN);
+    bad.args(["merge"])
+        .arg(&shards[0])
+        .args(["--figures", "none", "--out"])
+        .arg(base.join("bad"));
+    let o = bad.output().expect("run rotordyn");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("missing"));
+    std::fs::remove_dir_all(&base).ok();
+}
+
+#[test]
+fn killed_and_resumed_equals_uninterrupted() {
+    let base = scratch("resume");
+    let (full, cut) = (base.join("full"), base.join("cut"));
+    // 13 points, one thread: ≈ 3 s, so the kill lands mid-way.
+    let sweep = |out: &Path| {
+        let mut c = Command::new(BIN);
+        c.args([
+            "sweep",
+            "paper",
+            "--param",
+            "speed=3000:4500:125",
+            "--revs",
+            "80",
+            "--discard",
+            "10",
+            "--steps-per-rev",
+            "64",
+            "--figures",
+            "none",
+            "--quiet",
+            "--threads",
+            "1",
+            "--out",
+        ])
+        .arg(out);
+        c
+    };
+    ok(sweep(&full));
+    let mut child = sweep(&cut).spawn().expect("spawn rotordyn");
+    let t0 = std::time::Instant::now();
+    loop {
+        let n = journal_indices(&cut).len();
+        if n >= 3 {
+            break;
+        }
+        if let Ok(Some(_)) = child.try_wait() {
+            panic!("sweep finished before it could be killed");
+        }
+        assert!(t0.elapsed().as_secs() < 120, "no journal progress");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().expect("SIGKILL"); // Child::kill sends SIGKILL on Unix.
+    child.wait().ok();
+    let before = journal_indices(&cut).len();
+    assert!(before < 13, "killed too late: {before} points done");
+    assert!(!cut.join("sweep.parquet").exists());
+    ok(sweep(&cut));
+    for f in ["sweep.parquet", "poincare.parquet"] {
+        assert_eq!(bytes(&full.join(f)), bytes(&cut.join(f)), "{f} differs");
+    }
+    let mut idx = journal_indices(&cut);
+    idx.sort();
+    assert_eq!(
+        idx,
+        (0..13).collect::<Vec<u64>>(),
+        "lost or duplicated points"
+    );
+    std::fs::remove_dir_all(&base).ok();
+}
+
+#[test]
+fn bad_path_and_negative_step_are_input_errors() {
+    let base = scratch("bad");
+    let run = |param: &str| {
+        let mut c = Command::new(BIN);
+        c.args(["sweep", "paper", "--param", param, "--quiet", "--out"])
+            .arg(base.join("x"));
+        c.output().expect("run rotordyn")
+    };
+    let o = run("rub.no_such_field=1:2:1");
+    assert_eq!(o.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&o.stderr);
+    assert!(msg.contains("no_such_field"), "message: {msg}");
+    let o = run("speed=8000:500:-10");
+    assert_eq!(o.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&o.stderr);
+    assert!(msg.contains("step must be > 0"), "message: {msg}");
+    // Nothing was run: no journal written.
+    assert!(!base.join("x").join("journal.jsonl").exists());
+    std::fs::remove_dir_all(&base).ok();
+}
