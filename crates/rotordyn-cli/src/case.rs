@@ -237,11 +237,15 @@ pub fn analyse(
     }
     let rev_hz = speed_rpm / 60.0;
     let fs = rev_hz * spr as f64;
-    // Use whole revolutions only, for a coherent rectangular-window record.
-    let whole = (y.len() / spr) * spr;
-    let rec = &y[..whole];
+    // The last multiple of 12 whole revolutions: a coherent record on which
+    // 1X, 2X, 3X, ½X, ⅓X and ¼X all fall on exact bins (rectangular window).
+    let revs = (y.len() / spr / 12 * 12).max((y.len() / spr).min(12));
+    let rec = &y[y.len() - revs * spr..];
     let spectrum = amplitude_spectrum(rec, fs, rev_hz, Window::Rectangular).ok();
     let orders = order_table(rec, fs, rev_hz, &standard_orders(), Window::Rectangular).ok();
+    // The classifier judges discreteness on a Hann spectrum (no leakage floor
+    // for incommensurate lines).
+    let hann = amplitude_spectrum(rec, fs, rev_hz, Window::Hann).ok();
     // Tolerances are relative to the attractor's size (the whole recorded
     // waveform), not to the spread of the section itself.
     let span = |v: &[f64]| {
@@ -255,7 +259,7 @@ pub fn analyse(
     let classification = Some(classify(
         &ClassifyInput {
             section: &section,
-            spectrum: spectrum.as_ref(),
+            spectrum: hann.as_ref(),
             lyapunov: None,
             rev_hz,
             attractor_span: Some([span(&y), span(&vy)]),

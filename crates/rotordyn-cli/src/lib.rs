@@ -4,5 +4,6 @@ pub mod case;
 pub mod commands;
 pub mod error;
 pub mod range;
+pub mod report;
 pub mod sanity;
 pub mod sweep;

@@ -163,6 +163,8 @@ enum Command {
     },
     /// Parameter sweep (speed, fault parameters…): bifurcation data, motion maps; resumable, shardable.
     Sweep(commands::sweep::SweepArgs),
+    /// The seed paper's whole study on the built-in model, as a report (index.html + report.md).
+    Paper(commands::paper::PaperArgs),
     /// Merge sweep shards into the file an unsharded run writes.
     Merge(commands::sweep::MergeArgs),
 }
@@ -243,6 +245,7 @@ fn run(cli: Cli) -> CliResult<()> {
             };
             commands::bands::run(&signal, &o)
         }
+        Command::Paper(args) => commands::paper::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
         Command::Merge(args) => commands::sweep::merge(&args),
     }

@@ -5,6 +5,7 @@ pub mod common;
 pub mod figures;
 pub mod linear;
 pub mod matrices;
+pub mod paper;
 pub mod preset;
 pub mod run;
 pub mod sweep;

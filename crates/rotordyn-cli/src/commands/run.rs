@@ -74,7 +74,8 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
     let probes: Vec<String> = lm.model.output.probes.clone();
     let probe_refs: Vec<&str> = probes.iter().map(String::as_str).collect();
     add_probes(&mut settings, &sys, &probe_refs)?;
-    let observe = match (&o.figure, probes.first()) {
+    let first_y = probes.iter().find(|p| p.ends_with(".y")).or(probes.first());
+    let observe = match (&o.figure, first_y) {
         (Some(f), _) => Observe::parse(&sys, f)?,
         (None, Some(p)) => Observe::parse(&sys, p)?,
         (None, None) => Observe::node(&sys, 1)?,

@@ -1,0 +1,182 @@
+//! Builds the `--quick` paper report and checks its structure: every stage's
+//! section, every figure referenced exists (SVG and PNG, non-empty), every
+//! table has its rows, the provenance block is there. Then, when Chromium is
+//! available, renders `index.html` to a PNG screenshot for a person to look at
+//! (skipped with a message otherwise).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn bin() -> PathBuf {
+    PathBuf::from(env!("CARGO_BIN_EXE_rotordyn"))
+}
+
+fn out_dir() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("rotordyn-paper-test-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// Figure stems referenced by the Markdown report (`![..](figures/x.svg)`).
+fn figure_refs(md: &str) -> Vec<String> {
+    md.lines()
+        .filter_map(|l| l.strip_prefix("!["))
+        .filter_map(|l| l.split("](").nth(1))
+        .filter_map(|l| l.strip_suffix(".svg)"))
+        .map(str::to_string)
+        .collect()
+}
+
+/// Data rows of the Markdown table that follows the line containing `header`.
+fn table_rows(md: &str, header: &str) -> usize {
+    let lines: Vec<&str> = md.lines().collect();
+    let Some(start) = lines
+        .iter()
+        .position(|l| l.starts_with('|') && l.contains(header))
+    else {
+        return 0;
+    };
+    lines[start + 2..]
+        .iter()
+        .take_while(|l| l.starts_with('|'))
+        .count()
+}
+
+fn screenshot(index: &Path, png: &Path) {
+    let chromium = ["chromium", "chromium-browser", "google-chrome"]
+        .iter()
+        .find(|c| {
+            Command::new(c)
+                .arg("--version")
+                .output()
+                .is_ok_and(|o| o.status.success())
+        });
+    let Some(chromium) = chromium else {
+        eprintln!("SKIP screenshot: no chromium on this machine (the CI script installs Debian's `chromium`)");
+        return;
+    };
+    let profile = std::env::temp_dir().join(format!("rotordyn-chromium-{}", std::process::id()));
+    let status = Command::new(chromium)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--hide-scrollbars",
+            "--window-size=1300,4000",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg(format!("--screenshot={}", png.display()))
+        .arg(format!("file://{}", index.display()))
+        .output();
+    match status {
+        Ok(o) if o.status.success() && png.exists() => {
+            let bytes = std::fs::read(png).unwrap();
+            assert!(
+                bytes.starts_with(b"\x89PNG\r\n\x1a\n"),
+                "screenshot is not a PNG"
+            );
+            eprintln!("screenshot of the report: {}", png.display());
+        }
+        Ok(o) => eprintln!(
+            "SKIP screenshot: chromium failed: {}",
+            String::from_utf8_lossy(&o.stderr)
+                .lines()
+                .last()
+                .unwrap_or("")
+        ),
+        Err(e) => eprintln!("SKIP screenshot: cannot start chromium: {e}"),
+    }
+    let _ = std::fs::remove_dir_all(&profile);
+}
+
+#[test]
+fn quick_report_has_every_section_figure_and_table() {
+    let out = out_dir();
+    let o = Command::new(bin())
+        .args(["paper", "--quick", "--quiet", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "paper --quick failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    for section in [
+        "## 1. The model",
+        "## 2. Linear analysis",
+        "## 3.1 Influence of the rub stiffness",
+        "## 3.2 Influence of the looseness stiffness",
+        "## 3.3 Influence of the rotational speed",
+        "## 4. Waterfall",
+        "## 5. Wavelet packet band energies",
+        "## 6. Bifurcation diagrams",
+        "## 7. Comparison with the paper",
+        "## How this report was produced",
+    ] {
+        assert!(md.contains(section), "report.md lacks `{section}`");
+        let title = section.trim_start_matches("## ");
+        assert!(html.contains(title), "index.html lacks `{title}`");
+    }
+    let figs = figure_refs(&md);
+    // Rotor, Campbell, Bode, 9 cases, 2 waterfalls, bands, 4 bifurcations.
+    assert!(
+        figs.len() >= 19,
+        "only {} figures referenced: {figs:?}",
+        figs.len()
+    );
+    for f in &figs {
+        for ext in ["svg", "png"] {
+            let p = out.join(format!("{f}.{ext}"));
+            let len = std::fs::metadata(&p).map(|m| m.len()).unwrap_or(0);
+            assert!(
+                len > 1000,
+                "{} missing or nearly empty ({len} bytes)",
+                p.display()
+            );
+        }
+        assert!(
+            html.contains(&format!("{f}.svg")),
+            "index.html does not show {f}"
+        );
+    }
+    for (header, rows) in [
+        ("| item | value | source |", 10),
+        ("bearings / linearisation", 3),
+        ("| case | looseness law |", 6),
+        ("| band |", 16),
+        ("| case | paper |", 9),
+    ] {
+        let n = table_rows(&md, header);
+        assert!(
+            n >= rows,
+            "table `{header}` has {n} rows, expected ≥ {rows}"
+        );
+    }
+    // Three case tables of 6 rows each (3 cases × 2 looseness laws).
+    assert_eq!(md.matches("| case | looseness law |").count(), 3);
+    for data in [
+        "data/campbell.csv",
+        "data/bands.csv",
+        "data/comparison.csv",
+        "data/rub-5e6.parquet",
+    ] {
+        assert!(out.join(data).exists(), "{data} missing");
+    }
+    assert!(
+        md.contains("model hash") || md.contains("hash `"),
+        "provenance lacks the model hash"
+    );
+    screenshot(
+        &out.join("index.html"),
+        &std::env::temp_dir().join("rotordyn-report-screenshot.png"),
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
