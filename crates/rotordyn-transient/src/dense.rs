@@ -7,6 +7,31 @@
 //! magnitude in the pivot column). Solving `A x = b` is then `L y = P b`,
 //! `U x = y`. Cost ≈ n³/3 multiply–adds; nothing allocates, so event
 //! sub-steps with a different Δt can refactorise inside the step loop.
+//!
+//! Every kernel is plain scalar code run through `pulp`'s runtime CPU
+//! dispatch, so the compiler may vectorise it with the widest instruction set
+//! present (AVX2 on x86-64) without `unsafe`. The kernels never use fused
+//! multiply–add and vectorise only across independent rows, so every path
+//! performs the same IEEE operations in the same order: same bits on every
+//! CPU.
+
+use pulp::{Arch, Simd, WithSimd};
+
+/// Runs `f` under the best instruction set found at run time. `f` must be
+/// an `#[inline(always)]` closure so its body is compiled inside the
+/// dispatched, feature-enabled function.
+#[inline(always)]
+fn dispatch<R>(f: impl FnOnce() -> R) -> R {
+    struct Op<F>(F);
+    impl<R, F: FnOnce() -> R> WithSimd for Op<F> {
+        type Output = R;
+        #[inline(always)]
+        fn with_simd<S: Simd>(self, _simd: S) -> R {
+            (self.0)()
+        }
+    }
+    Arch::new().dispatch(Op(f))
+}
 
 /// `y = A x` for a column-major `rows × cols` matrix `a`.
 #[inline]
@@ -19,6 +44,14 @@ pub(crate) fn matvec(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
 /// Four columns per pass, so `y` is loaded and stored once per four columns.
 #[inline]
 pub(crate) fn matvec_acc(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
+    dispatch(
+        #[inline(always)]
+        || matvec_acc_kernel(a, rows, x, y),
+    )
+}
+
+#[inline(always)]
+fn matvec_acc_kernel(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
     let y = &mut y[..rows];
     let cols = x.len().min(a.len() / rows.max(1));
     let blocks = cols / 4;
@@ -47,6 +80,14 @@ pub(crate) fn matvec_acc(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
 /// `piv[k]` receives the row swapped with row `k` at stage `k`.
 /// Returns `false` when a pivot is exactly zero or not finite (singular).
 pub(crate) fn lu_in_place(a: &mut [f64], n: usize, piv: &mut [usize]) -> bool {
+    dispatch(
+        #[inline(always)]
+        || lu_in_place_kernel(a, n, piv),
+    )
+}
+
+#[inline(always)]
+fn lu_in_place_kernel(a: &mut [f64], n: usize, piv: &mut [usize]) -> bool {
     for k in 0..n {
         // pivot search in column k
         let mut p = k;
@@ -86,6 +127,14 @@ pub(crate) fn lu_in_place(a: &mut [f64], n: usize, piv: &mut [usize]) -> bool {
 /// Solves `A x = b` in place (`b` becomes `x`) with the factors from
 /// [`lu_in_place`].
 pub(crate) fn lu_solve(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
+    dispatch(
+        #[inline(always)]
+        || lu_solve_kernel(lu, n, piv, b),
+    )
+}
+
+#[inline(always)]
+fn lu_solve_kernel(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
     for k in 0..n {
         let p = piv[k];
         if p != k {
@@ -117,6 +166,14 @@ pub(crate) fn lu_solve(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
 /// the column-major `lu` (unit L below, U on and above the diagonal) with
 /// the forward row permutation `fwd` ((P b)ᵢ = b[fwd[i]]); `tmp` has length n.
 pub(crate) fn perm_lu_solve(lu: &[f64], n: usize, fwd: &[usize], b: &mut [f64], tmp: &mut [f64]) {
+    dispatch(
+        #[inline(always)]
+        || perm_lu_solve_kernel(lu, n, fwd, b, tmp),
+    )
+}
+
+#[inline(always)]
+fn perm_lu_solve_kernel(lu: &[f64], n: usize, fwd: &[usize], b: &mut [f64], tmp: &mut [f64]) {
     for i in 0..n {
         tmp[i] = b[fwd[i]];
     }

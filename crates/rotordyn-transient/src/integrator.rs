@@ -115,6 +115,9 @@ pub struct Integrator<'e> {
     trace: Vec<f64>,
     /// M⁻¹ P (n × m, column-major): acceleration change per unit force jump.
     minv_p: Vec<f64>,
+    /// Cache of (t, sin Ωt, cos Ωt) for the last two times ([`Self::sincos`]).
+    trig: [(f64, f64, f64); 2],
+    trig_next: usize,
 }
 
 impl<'e> Integrator<'e> {
@@ -226,6 +229,8 @@ impl<'e> Integrator<'e> {
             length_scale,
             trace: Vec::with_capacity(settings.newton.max_iterations + 2),
             minv_p: vec![0.0; n * m],
+            trig: [(f64::NAN, 0.0, 0.0); 2],
+            trig_next: 0,
         };
         me.set_start(start)?;
         Ok(me)
@@ -359,6 +364,21 @@ impl<'e> Integrator<'e> {
         }
     }
 
+    /// (sin Ωt, cos Ωt), remembered for the last two distinct times: a step
+    /// starts where the previous one ended, so most calls are hits (the same
+    /// `t` bits give the same values, so results do not depend on the cache).
+    fn sincos(&mut self, t: f64) -> (f64, f64) {
+        for &(tc, s, c) in &self.trig {
+            if tc.to_bits() == t.to_bits() {
+                return (s, c);
+            }
+        }
+        let (s, c) = (self.model.omega * t).sin_cos();
+        self.trig[self.trig_next] = (t, s, c);
+        self.trig_next ^= 1;
+        (s, c)
+    }
+
     /// Switching functions of every element at the state `x` ([q; v; …]).
     fn switching_at(&mut self, x: &[f64], out: &mut [f64]) {
         let n = self.model.n;
@@ -378,9 +398,13 @@ impl<'e> Integrator<'e> {
 
     /// Newton solve of one sub-step with `use_base` (else scratch) operator.
     /// On success the candidate end state is in `xb`, its forces in `fb`.
-    fn solve_substep(&mut self, use_base: bool) -> Result<u32, NewtonFail> {
+    /// `t1` is the end time of the sub-step (the grid time when it reaches
+    /// the grid point, so consecutive steps share the forcing phase bits).
+    fn solve_substep(&mut self, use_base: bool, t1: f64) -> Result<u32, NewtonFail> {
         let n = self.model.n;
         let m = self.model.nl_dofs.len();
+        let sc0 = self.sincos(self.t);
+        let sc1 = self.sincos(t1);
         let op = if use_base {
             &mut self.base
         } else {
@@ -389,7 +413,8 @@ impl<'e> Integrator<'e> {
         op.predict(
             &self.model,
             &self.x,
-            self.t,
+            sc0,
+            sc1,
             &self.f0,
             &mut self.q_lin,
             &mut self.q_t,
@@ -397,7 +422,6 @@ impl<'e> Integrator<'e> {
         );
         let c = op.coef;
         let w = 1.0 + c.alpha;
-        let t1 = self.t + c.h;
         let mut iters: u32 = 0;
         self.trace.clear();
         if m > 0 {
@@ -636,12 +660,12 @@ impl<'e> Integrator<'e> {
     }
 
     /// Bookkeeping for an accepted sub-step of length `len` (x → xb).
-    fn accept(&mut self, len: f64) {
+    fn accept(&mut self, len: f64, t_end: f64) {
         let n = self.model.n;
         let m = self.model.nl_dofs.len();
         if self.energy_check {
-            let (s0, c0) = (self.model.omega * self.t).sin_cos();
-            let (s1, c1) = (self.model.omega * (self.t + len)).sin_cos();
+            let (s0, c0) = self.sincos(self.t);
+            let (s1, c1) = self.sincos(t_end);
             let mut wu = 0.0;
             for &i in &self.model.unb_nz {
                 let f0 = c0 * self.model.fc[i] + s0 * self.model.fs[i];
@@ -662,7 +686,6 @@ impl<'e> Integrator<'e> {
         }
         // state times at the midpoint, output extrema at the end
         let omega = self.model.omega;
-        let t_end = self.t + len;
         for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
             let k = map.len();
             for (a, &ia) in map.iter().enumerate() {
@@ -740,7 +763,12 @@ impl<'e> Integrator<'e> {
                 self.drift_substep(try_len);
                 Ok(0)
             } else {
-                self.solve_substep(use_base)
+                let t1 = if try_len == rem {
+                    t_end
+                } else {
+                    self.t + try_len
+                };
+                self.solve_substep(use_base, t1)
             };
             match result {
                 Err(fail) => {
@@ -819,7 +847,12 @@ impl<'e> Integrator<'e> {
                         self.stats.substeps += 1;
                     }
                     let done = try_len;
-                    self.accept(done);
+                    let t_done = if done == t_end - self.t {
+                        t_end
+                    } else {
+                        self.t + done
+                    };
+                    self.accept(done, t_done);
                     start_reinit = false;
                     if at_event {
                         self.reinit_after_event(10.0 * ev_tol);

@@ -26,12 +26,16 @@
 //! dense LU and forms the predictor from M, C_Ω, K products; it caches the
 //! last length.
 
-use crate::dense::{matvec, matvec_acc, perm_lu_solve};
+use crate::dense::{lu_in_place, lu_solve, matvec, matvec_acc, perm_lu_solve};
 use crate::error::TransientError;
 use crate::model::LinearModel;
 use dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::solvers::Solve;
 use faer::{Mat, MatMut, Par};
+
+/// Largest size refactorised with the unblocked LU of `dense` (below faer's
+/// blocking pays off; its dispatch overhead dominates at the paper's 21 DOF).
+const SMALL_N: usize = 64;
 
 /// Newmark/HHT coefficients for one step length.
 #[derive(Clone, Copy, Debug)]
@@ -67,8 +71,11 @@ enum Kind {
         wg: Vec<f64>,
     },
     Scratch {
-        /// P K_eff = L U (faer, column-major n × n, no padding).
+        /// P K_eff = L U (column-major n × n, no padding): faer's blocked
+        /// LU for n > [`SMALL_N`], `dense::lu_in_place` up to it.
         lu: Vec<f64>,
+        /// Row interchanges of the small-n kernel ([`lu_in_place`]).
+        piv: Vec<usize>,
         /// Row permutation: (P b)ᵢ = b[fwd[i]].
         fwd: Vec<usize>,
         bwd: Vec<usize>,
@@ -212,6 +219,7 @@ impl StepOperator {
             s: vec![0.0; m * m],
             kind: Kind::Scratch {
                 lu: vec![0.0; n * n],
+                piv: vec![0; n],
                 fwd: vec![0; n],
                 bwd: vec![0; n],
                 mem: MemBuffer::new(
@@ -241,6 +249,7 @@ impl StepOperator {
         let c = Coef::new(h, self.gamma, self.beta, self.coef.alpha);
         let Kind::Scratch {
             lu,
+            piv,
             fwd,
             bwd,
             mem,
@@ -251,14 +260,22 @@ impl StepOperator {
             return true;
         };
         fill_keff(model, &c, lu);
-        faer::linalg::lu::partial_pivoting::factor::lu_in_place(
-            MatMut::from_column_major_slice_mut(lu, n, n),
-            fwd,
-            bwd,
-            Par::Seq,
-            MemStack::new(mem),
-            Default::default(),
-        );
+        let small = n <= SMALL_N;
+        if small {
+            if !lu_in_place(lu, n, piv) {
+                self.coef.h = f64::NAN;
+                return false;
+            }
+        } else {
+            faer::linalg::lu::partial_pivoting::factor::lu_in_place(
+                MatMut::from_column_major_slice_mut(lu, n, n),
+                fwd,
+                bwd,
+                Par::Seq,
+                MemStack::new(mem),
+                Default::default(),
+            );
+        }
         if (0..n).any(|i| {
             let d = lu[i + i * n];
             d == 0.0 || !d.is_finite()
@@ -270,7 +287,11 @@ impl StepOperator {
             let col = &mut self.z[b * n..(b + 1) * n];
             col.fill(0.0);
             col[model.nl_dofs[b]] = 1.0;
-            perm_lu_solve(lu, n, fwd, col, tmp);
+            if small {
+                lu_solve(lu, n, piv, col);
+            } else {
+                perm_lu_solve(lu, n, fwd, col, tmp);
+            }
         }
         for b in 0..m {
             for a in 0..m {
@@ -282,12 +303,15 @@ impl StepOperator {
     }
 
     /// Linear predictor q_lin (see module docs) for a step from (x = [q₀; v₀; a₀], t₀)
-    /// with nonlinear start forces `f0`. Also writes q̃ and ṽ.
+    /// with nonlinear start forces `f0`; `sc0`, `sc1` are (sin, cos) of Ωt₀
+    /// and Ω(t₀ + h). Also writes q̃ and ṽ.
+    #[allow(clippy::too_many_arguments)]
     pub fn predict(
         &mut self,
         model: &LinearModel,
         x: &[f64],
-        t0: f64,
+        (s0, c0): (f64, f64),
+        (s1, c1): (f64, f64),
         f0: &[f64],
         q_lin: &mut [f64],
         q_t: &mut [f64],
@@ -302,9 +326,6 @@ impl StepOperator {
             v_t[i] = v0[i] + c.va * a0[i];
         }
         let w = 1.0 + c.alpha;
-        let om = model.omega;
-        let (s0, c0) = (om * t0).sin_cos();
-        let (s1, c1) = (om * (t0 + c.h)).sin_cos();
         let cc = w * c1 - c.alpha * c0;
         let cs = w * s1 - c.alpha * s0;
         match &mut self.kind {
@@ -315,7 +336,12 @@ impl StepOperator {
                 }
             }
             Kind::Scratch {
-                lu, fwd, rhs, tmp, ..
+                lu,
+                piv,
+                fwd,
+                rhs,
+                tmp,
+                ..
             } => {
                 for i in 0..n {
                     tmp[i] = c.a0c * q_t[i];
@@ -334,7 +360,11 @@ impl StepOperator {
                 for i in 0..n {
                     rhs[i] += cc * model.fc[i] + cs * model.fs[i] + model.fg[i];
                 }
-                perm_lu_solve(lu, n, fwd, rhs, tmp);
+                if n <= SMALL_N {
+                    lu_solve(lu, n, piv, rhs);
+                } else {
+                    perm_lu_solve(lu, n, fwd, rhs, tmp);
+                }
                 q_lin[..n].copy_from_slice(&rhs[..n]);
             }
         }
