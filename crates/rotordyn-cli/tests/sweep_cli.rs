@@ -223,3 +223,64 @@ fn bad_path_and_negative_step_are_input_errors() {
     assert!(!base.join("x").join("journal.jsonl").exists());
     std::fs::remove_dir_all(&base).ok();
 }
+
+#[test]
+fn a_diverging_point_is_recorded_and_the_sweep_goes_on() {
+    // Paper preset with the paper-literal Eq. 8 friction sign: at 8000 rpm the
+    // rub drives dry whip (backward whirl, orbit growing without bound), which
+    // the transient's runaway check stops; at 4500 rpm the run completes.
+    let base = scratch("diverge");
+    std::fs::create_dir_all(&base).unwrap();
+    let preset = Command::new(BIN)
+        .args(["preset", "paper"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&preset.stdout)
+        .replace("\nfriction = \"slip\"", "\nfriction = \"eq8\"");
+    assert!(text.contains("friction = \"eq8\""));
+    let model = base.join("eq8.toml");
+    std::fs::write(&model, text).unwrap();
+    let out = base.join("out");
+    let mut c = Command::new(BIN);
+    c.arg("sweep")
+        .arg(&model)
+        .args([
+            "--param",
+            "speed=4500,8000",
+            "--revs",
+            "80",
+            "--discard",
+            "10",
+            "--steps-per-rev",
+            "128",
+            "--verify-dt",
+            "--figures",
+            "none",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&out);
+    let o = ok(c);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("1 diverged"));
+    let text = std::fs::read_to_string(out.join("journal.jsonl")).unwrap();
+    let recs: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()["record"].clone())
+        .collect();
+    assert_eq!(recs.len(), 2);
+    let at = |rpm: f64| {
+        recs.iter()
+            .find(|r| r["values"][0].as_f64() == Some(rpm))
+            .unwrap()
+    };
+    assert_eq!(at(4500.0)["status"], "ok");
+    // --verify-dt ran the Δt/2 twin of the completed point.
+    assert!(!at(4500.0)["verdict_half_dt"].as_str().unwrap().is_empty());
+    assert_eq!(at(8000.0)["status"], "diverged");
+    assert!(at(8000.0)["diagnosis"]
+        .as_str()
+        .unwrap()
+        .contains("dry whip"));
+    assert!(out.join("sweep.parquet").exists());
+    std::fs::remove_dir_all(&base).ok();
+}

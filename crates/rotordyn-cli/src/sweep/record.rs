@@ -46,9 +46,13 @@ pub struct PointRecord {
     pub lyapunov: f64,
     /// Amplitudes (m) at 1X, 2X, 3X, ½X, ⅓X, ¼X of the observed DOF.
     pub orders: [f64; 6],
-    /// Maximum rub penetration (m).
+    /// Largest rub penetration over the run (m): the rub element's
+    /// `penetration` output (radial displacement minus clearance), so a
+    /// negative value is the smallest clearance left when contact never
+    /// happened; NaN for a model without a rub.
     pub max_penetration_m: f64,
-    /// Fraction of the recorded time in rub contact.
+    /// Share of the simulated time (discarded revolutions included) a rub
+    /// element spent in contact (largest over rub elements; NaN without one).
     pub contact_fraction: f64,
     /// Poincaré section of the observed DOF (m), once per revolution.
     pub poincare: Vec<f64>,
