@@ -42,6 +42,12 @@ const KNOWN_FAILURES: &[(&str, &str)] = &[
          `x` column; an ambiguous column name should be bad input naming \
          both columns",
     ),
+    (
+        "closed_stdout/preset paper",
+        "main.rs prints with println!, which panics with `failed printing to \
+         stdout: Broken pipe` when the reader has gone (e.g. `rotordyn preset \
+         paper | head -3`); expected: exit quietly",
+    ),
 ];
 
 fn tests_dir() -> PathBuf {
@@ -246,4 +252,64 @@ fn bad_signal_files_give_one_line_errors() {
 fn missing_signal_file_is_bad_input() {
     let out = rotordyn(&["bands", "no/such/signal.csv", "--fs", "1024"]);
     verdict(&out, 2, "signal.csv", "no/such/signal.csv").unwrap();
+}
+
+/// Arguments after FILE in expect.tsv that `analyze` shares with `bands`.
+const ANALYZE_SHARED_ARGS: &str = "--fs 1024";
+
+/// When the program has an `analyze` command: every bad signal file whose
+/// `bands` arguments are just `--fs 1024` also fails
+/// `analyze FILE --fs 1024 --rpm 3000` with exit code 2 and one `error:` line
+/// naming the file, without a panic (the fragment is not asserted: analyze
+/// may check the record in another order).
+#[test]
+fn bad_signal_files_fail_analyze_too() {
+    let probe = rotordyn(&["analyze", "--help"]);
+    if probe.status.code() != Some(0) {
+        println!("SKIP: this rotordyn has no `analyze` command");
+        return;
+    }
+    let dir = tests_dir().join("bad_signals");
+    let mut results = Vec::new();
+    for c in signal_cases()
+        .iter()
+        .filter(|c| c.code == 2 && c.args.join(" ") == ANALYZE_SHARED_ARGS)
+    {
+        let p = dir.join(&c.file).to_string_lossy().into_owned();
+        let out = rotordyn(&["analyze", &p, "--fs", "1024", "--rpm", "3000"]);
+        results.push((format!("analyze/{}", c.file), out, 2, String::new()));
+    }
+    judge(results);
+}
+
+/// Output piped into a reader that has gone (`rotordyn preset paper | head
+/// -1`): the program must not panic. The read end is closed right after the
+/// start, before the program has written (the preset text is printed after
+/// start-up), so the first write meets a closed pipe.
+#[test]
+fn closed_stdout_is_not_a_panic() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rotordyn"))
+        .args(["preset", "paper"])
+        .env("RUST_BACKTRACE", "0")
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("starts");
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("waits");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let rel = "closed_stdout/preset paper";
+    let verdict = if stderr.contains("panicked") {
+        Err(format!(
+            "panicked: {}",
+            stderr.lines().take(3).collect::<Vec<_>>().join(" | ")
+        ))
+    } else {
+        Ok(())
+    };
+    match (KNOWN_FAILURES.iter().find(|(k, _)| *k == rel), verdict) {
+        (Some(_), Ok(())) => println!("KNOWN FAILURE NOW PASSES (remove it from the list): {rel}"),
+        (Some((_, why)), Err(e)) => println!("known failure {rel}: {why}\n    now: {e}"),
+        (None, v) => v.unwrap(),
+    }
 }
