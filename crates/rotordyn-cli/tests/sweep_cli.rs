@@ -78,6 +78,22 @@ fn thread_count_does_not_change_a_byte() {
     let mut idx = journal_indices(&a);
     idx.sort();
     assert_eq!(idx, (0..7).collect::<Vec<u64>>());
+    // Merging the single folder reproduces its tables and draws the 1-D
+    // speed-sweep figures (bifurcation diagram, waterfall).
+    let merged = base.join("merged");
+    let mut m = Command::new(BIN);
+    m.arg("merge")
+        .arg(&a)
+        .args(["--figures", "svg", "--out"])
+        .arg(&merged);
+    ok(m);
+    assert_eq!(
+        bytes(&a.join("sweep.parquet")),
+        bytes(&merged.join("sweep.parquet"))
+    );
+    for f in ["bifurcation.svg", "waterfall.svg"] {
+        assert!(merged.join(f).exists(), "{f} missing");
+    }
     std::fs::remove_dir_all(&base).ok();
 }
 
@@ -123,9 +139,11 @@ fn shards_merge_to_the_unsharded_file() {
     let mut m = Command::new(BIN);
     m.arg("merge")
         .args(&shards)
-        .args(["--figures", "none", "--out"])
+        .args(["--figures", "svg", "--out"])
         .arg(&merged);
     ok(m);
+    // A 2-D sweep gets the motion-type map.
+    assert!(merged.join("motion-map.svg").exists());
     for f in ["sweep.parquet", "poincare.parquet", "sweep.json"] {
         assert_eq!(bytes(&whole.join(f)), bytes(&merged.join(f)), "{f} differs");
     }

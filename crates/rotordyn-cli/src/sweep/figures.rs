@@ -57,6 +57,15 @@ fn is_speed(path: &str) -> bool {
     matches!(path, "speed" | "speed_rpm" | "operating.speed_rpm")
 }
 
+/// Axis label of a parameter: the path, with the unit for the speed aliases.
+fn label_of(path: &str) -> String {
+    if is_speed(path) {
+        "shaft speed (rpm)".to_string()
+    } else {
+        format!("{path} (model-file units)")
+    }
+}
+
 fn plot_err(what: &str, e: rotordyn_plot::PlotError) -> CliError {
     CliError::runtime(format!("{what}: {e}"))
 }
@@ -76,7 +85,7 @@ pub fn draw(
         [p] => {
             let mut data = BifurcationData {
                 title: title.clone(),
-                parameter_label: p.path.clone(),
+                parameter_label: label_of(&p.path),
                 coordinate_label: format!(
                     "{} at once-per-revolution samples (µm)",
                     manifest.observe
@@ -168,8 +177,8 @@ pub fn draw(
             }
             let data = MotionMapData {
                 title,
-                x_label: px.path.clone(),
-                y_label: py.path.clone(),
+                x_label: label_of(&px.path),
+                y_label: label_of(&py.path),
                 x_scale: scale_of(&xs),
                 y_scale: scale_of(&ys),
                 x_values: xs,
