@@ -48,6 +48,29 @@ const KNOWN_FAILURES: &[(&str, &str)] = &[
          stdout: Broken pipe` when the reader has gone (e.g. `rotordyn preset \
          paper | head -3`); expected: exit quietly",
     ),
+    (
+        "run/huge_steps_per_rev.toml",
+        "integrator.steps_per_rev = 2^62 passes validation; `run` then panics \
+         with `attempt to multiply with overflow` (rotordyn-transient \
+         simulate.rs:74, steps x revs); expected: bad input naming the field \
+         and a bound on total steps",
+    ),
+    (
+        "run/huge_revs.toml",
+        "integrator.revs = 2^64 - 1: same overflow panic in simulate.rs:74",
+    ),
+    (
+        "run/--steps-per-rev 18446744073709551615",
+        "CLI flag: same overflow panic in simulate.rs:74",
+    ),
+    (
+        "run/--steps-per-rev 4611686018427387904",
+        "CLI flag: `capacity overflow` panic allocating the output arrays",
+    ),
+    (
+        "run/--revs 18446744073709551615",
+        "CLI flag: same overflow panic in simulate.rs:74",
+    ),
 ];
 
 fn tests_dir() -> PathBuf {
@@ -312,4 +335,68 @@ fn closed_stdout_is_not_a_panic() {
         (Some((_, why)), Err(e)) => println!("known failure {rel}: {why}\n    now: {e}"),
         (None, v) => v.unwrap(),
     }
+}
+
+/// Runs `args` with a 20 s guard (a step count that is accepted would start
+/// an endless run): killed runs report as exit code None.
+fn rotordyn_guarded(args: &[&str]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rotordyn"))
+        .args(args)
+        .env("RUST_BACKTRACE", "0")
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("starts");
+    let start = std::time::Instant::now();
+    while child.try_wait().ok().flatten().is_none() {
+        if start.elapsed() > std::time::Duration::from_secs(20) {
+            let _ = child.kill();
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.wait_with_output().expect("waits")
+}
+
+/// Step counts whose product overflows (model file `integrator` values and
+/// the `run` flags) must be bad input, not a panic or an endless run. Model
+/// files under `bad_models/run/` are valid for `modal` and fail only `run`.
+#[test]
+fn huge_step_counts_are_bad_input() {
+    let out_dir = std::env::temp_dir().join(format!("rotordyn-bad-run-{}", std::process::id()));
+    let out = out_dir.to_string_lossy().into_owned();
+    let mut results = Vec::new();
+    for f in sorted_files(&tests_dir().join("bad_models").join("run"), "toml") {
+        let text = std::fs::read_to_string(&f).expect("readable");
+        let fragment = text
+            .lines()
+            .next()
+            .and_then(|l| l.strip_prefix("# expect: "))
+            .unwrap_or_else(|| panic!("{}: first line must be `# expect: …`", f.display()))
+            .trim()
+            .to_string();
+        let name = f
+            .file_name()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .into_owned();
+        let o = rotordyn_guarded(&["run", &f.to_string_lossy(), "--out", &out]);
+        results.push((format!("run/{name}"), o, 2, fragment));
+    }
+    for (flag, value) in [
+        ("--steps-per-rev", "18446744073709551615"),
+        ("--steps-per-rev", "4611686018427387904"),
+        ("--revs", "18446744073709551615"),
+    ] {
+        let o = rotordyn_guarded(&["run", "paper", "--out", &out, flag, value, "--discard", "1"]);
+        // the message names the preset; the fragment is the flag's field
+        results.push((
+            format!("run/{flag} {value}"),
+            o,
+            2,
+            "preset:paper".to_string(),
+        ));
+    }
+    let _ = std::fs::remove_dir_all(&out_dir);
+    judge(results);
 }
