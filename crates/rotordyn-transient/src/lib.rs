@@ -46,6 +46,7 @@
 //! Element names: `looseness@node6.y`, `rub@node4`; probe names `node4.x`,
 //! `node4.x.vel`, `rub@node4.normal_force`, `rub@node4.state`.
 
+pub(crate) mod band;
 pub(crate) mod dense;
 pub mod elements;
 mod error;

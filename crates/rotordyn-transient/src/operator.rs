@@ -26,15 +26,16 @@
 //! dense LU and forms the predictor from M, C_Ω, K products; it caches the
 //! last length.
 
-use crate::dense::{lu_in_place, lu_solve, matvec, matvec_acc, perm_lu_solve};
+use crate::band::{band_lu_in_place, band_lu_solve, band_matvec_acc, rcm, BandOrder};
+use crate::dense::{matvec, matvec_acc, perm_lu_solve};
 use crate::error::TransientError;
 use crate::model::LinearModel;
 use dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::solvers::Solve;
 use faer::{Mat, MatMut, Par};
 
-/// Largest size refactorised with the unblocked LU of `dense` (below faer's
-/// blocking pays off; its dispatch overhead dominates at the paper's 21 DOF).
+/// Largest size always refactorised with the banded kernel of `band` (below
+/// it faer's blocking does not pay off; its overhead dominates at 21 DOF).
 const SMALL_N: usize = 64;
 
 /// Newmark/HHT coefficients for one step length.
@@ -71,11 +72,12 @@ enum Kind {
         wg: Vec<f64>,
     },
     Scratch {
-        /// P K_eff = L U (column-major n × n, no padding): faer's blocked
-        /// LU for n > [`SMALL_N`], `dense::lu_in_place` up to it.
+        /// P K_eff = L U (column-major n × n, no padding) with faer's
+        /// blocked LU: used when K_eff is neither small nor banded.
         lu: Vec<f64>,
-        /// Row interchanges of the small-n kernel ([`lu_in_place`]).
-        piv: Vec<usize>,
+        /// Banded LU in a bandwidth-reducing order (see `band`), used when
+        /// n ≤ [`SMALL_N`] or kl + ku ≤ n/2.
+        band: Option<Box<Banded>>,
         /// Row permutation: (P b)ᵢ = b[fwd[i]].
         fwd: Vec<usize>,
         bwd: Vec<usize>,
@@ -83,6 +85,82 @@ enum Kind {
         rhs: Vec<f64>,
         tmp: Vec<f64>,
     },
+}
+
+/// Banded form of the scratch operator: M, C_Ω, K in the RCM order and the
+/// factors of K_eff in that order.
+struct Banded {
+    order: BandOrder,
+    mass: Vec<f64>,
+    damp_gyro: Vec<f64>,
+    stiff: Vec<f64>,
+    lu: Vec<f64>,
+    piv: Vec<usize>,
+    /// Work vectors in the permuted order.
+    xp: Vec<f64>,
+    rp: Vec<f64>,
+}
+
+impl Banded {
+    fn new(model: &LinearModel) -> Self {
+        let n = model.n;
+        let order = rcm(n, |i, j| {
+            let idx = i + j * n;
+            model.mass[idx] != 0.0 || model.damp_gyro[idx] != 0.0 || model.stiff[idx] != 0.0
+        });
+        let permute = |a: &[f64]| -> Vec<f64> {
+            let mut out = vec![0.0; n * n];
+            for j in 0..n {
+                for i in 0..n {
+                    out[i + j * n] = a[order.perm[i] + order.perm[j] * n];
+                }
+            }
+            out
+        };
+        Self {
+            mass: permute(&model.mass),
+            damp_gyro: permute(&model.damp_gyro),
+            stiff: permute(&model.stiff),
+            order,
+            lu: vec![0.0; n * n],
+            piv: vec![0; n],
+            xp: vec![0.0; n],
+            rp: vec![0.0; n],
+        }
+    }
+
+    /// Fills the extended band (rows j−kl−ku … j+kl of column j, the only
+    /// entries the banded LU touches) with K_eff and factorises.
+    fn factor(&mut self, n: usize, c: &Coef) -> bool {
+        let (kl, ku) = (self.order.kl, self.order.ku);
+        let w = 1.0 + c.alpha;
+        for j in 0..n {
+            let r0 = j.saturating_sub(kl + ku);
+            let r1 = (j + kl + 1).min(n);
+            for idx in j * n + r0..j * n + r1 {
+                self.lu[idx] =
+                    c.a0c * self.mass[idx] + w * (c.a1c * self.damp_gyro[idx] + self.stiff[idx]);
+            }
+        }
+        band_lu_in_place(&mut self.lu, n, kl, ku, &mut self.piv)
+    }
+
+    /// Solves K_eff x = `rp` (permuted order) in place.
+    fn solve_permuted(&mut self, n: usize) {
+        let (kl, ku) = (self.order.kl, self.order.ku);
+        band_lu_solve(&self.lu, n, kl, ku, &self.piv, &mut self.rp);
+    }
+
+    /// `rp += A xp` for a permuted band matrix `which` (0 M, 1 C_Ω, 2 K).
+    fn matvec_acc(&mut self, n: usize, which: usize) {
+        let (kl, ku) = (self.order.kl, self.order.ku);
+        let a = match which {
+            0 => &self.mass,
+            1 => &self.damp_gyro,
+            _ => &self.stiff,
+        };
+        band_matvec_acc(a, n, kl, ku, &self.xp, &mut self.rp);
+    }
 }
 
 /// One step operator (see module docs).
@@ -213,13 +291,20 @@ impl StepOperator {
     pub fn scratch(model: &LinearModel, gamma: f64, beta: f64, alpha: f64) -> Self {
         let n = model.n;
         let m = model.nl_dofs.len();
+        let banded = Banded::new(model);
+        let use_band = n <= SMALL_N || banded.order.kl + banded.order.ku <= n / 2;
+        let (band, lu) = if use_band {
+            (Some(Box::new(banded)), Vec::new())
+        } else {
+            (None, vec![0.0; n * n])
+        };
         Self {
             coef: Coef::new(f64::NAN, gamma, beta, alpha),
             z: vec![0.0; n * m],
             s: vec![0.0; m * m],
             kind: Kind::Scratch {
-                lu: vec![0.0; n * n],
-                piv: vec![0; n],
+                lu,
+                band,
                 fwd: vec![0; n],
                 bwd: vec![0; n],
                 mem: MemBuffer::new(
@@ -249,7 +334,7 @@ impl StepOperator {
         let c = Coef::new(h, self.gamma, self.beta, self.coef.alpha);
         let Kind::Scratch {
             lu,
-            piv,
+            band,
             fwd,
             bwd,
             mem,
@@ -259,14 +344,22 @@ impl StepOperator {
         else {
             return true;
         };
-        fill_keff(model, &c, lu);
-        let small = n <= SMALL_N;
-        if small {
-            if !lu_in_place(lu, n, piv) {
+        if let Some(bd) = band {
+            if !bd.factor(n, &c) {
                 self.coef.h = f64::NAN;
                 return false;
             }
+            for b in 0..m {
+                bd.rp.fill(0.0);
+                bd.rp[bd.order.inv[model.nl_dofs[b]]] = 1.0;
+                bd.solve_permuted(n);
+                let col = &mut self.z[b * n..(b + 1) * n];
+                for (zi, &p) in col.iter_mut().zip(&bd.order.inv) {
+                    *zi = bd.rp[p];
+                }
+            }
         } else {
+            fill_keff(model, &c, lu);
             faer::linalg::lu::partial_pivoting::factor::lu_in_place(
                 MatMut::from_column_major_slice_mut(lu, n, n),
                 fwd,
@@ -275,21 +368,17 @@ impl StepOperator {
                 MemStack::new(mem),
                 Default::default(),
             );
-        }
-        if (0..n).any(|i| {
-            let d = lu[i + i * n];
-            d == 0.0 || !d.is_finite()
-        }) {
-            self.coef.h = f64::NAN;
-            return false;
-        }
-        for b in 0..m {
-            let col = &mut self.z[b * n..(b + 1) * n];
-            col.fill(0.0);
-            col[model.nl_dofs[b]] = 1.0;
-            if small {
-                lu_solve(lu, n, piv, col);
-            } else {
+            if (0..n).any(|i| {
+                let d = lu[i + i * n];
+                d == 0.0 || !d.is_finite()
+            }) {
+                self.coef.h = f64::NAN;
+                return false;
+            }
+            for b in 0..m {
+                let col = &mut self.z[b * n..(b + 1) * n];
+                col.fill(0.0);
+                col[model.nl_dofs[b]] = 1.0;
                 perm_lu_solve(lu, n, fwd, col, tmp);
             }
         }
@@ -335,13 +424,33 @@ impl StepOperator {
                     q_lin[i] += cc * wc[i] + cs * ws[i] + wg[i];
                 }
             }
+            Kind::Scratch { band: Some(bd), .. } => {
+                let perm = &bd.order.perm;
+                for (x, &i) in bd.xp.iter_mut().zip(perm) {
+                    *x = c.a0c * q_t[i];
+                }
+                bd.rp.fill(0.0);
+                bd.matvec_acc(n, 0);
+                for (x, &i) in bd.xp.iter_mut().zip(&bd.order.perm) {
+                    *x = w * (c.a1c * q_t[i] - v_t[i]) + c.alpha * v0[i];
+                }
+                bd.matvec_acc(n, 1);
+                if c.alpha != 0.0 {
+                    for (x, &i) in bd.xp.iter_mut().zip(&bd.order.perm) {
+                        *x = c.alpha * q0[i];
+                    }
+                    bd.matvec_acc(n, 2);
+                }
+                for (r, &i) in bd.rp.iter_mut().zip(&bd.order.perm) {
+                    *r += cc * model.fc[i] + cs * model.fs[i] + model.fg[i];
+                }
+                bd.solve_permuted(n);
+                for (ql, &p) in q_lin[..n].iter_mut().zip(&bd.order.inv) {
+                    *ql = bd.rp[p];
+                }
+            }
             Kind::Scratch {
-                lu,
-                piv,
-                fwd,
-                rhs,
-                tmp,
-                ..
+                lu, fwd, rhs, tmp, ..
             } => {
                 for i in 0..n {
                     tmp[i] = c.a0c * q_t[i];
@@ -360,11 +469,7 @@ impl StepOperator {
                 for i in 0..n {
                     rhs[i] += cc * model.fc[i] + cs * model.fs[i] + model.fg[i];
                 }
-                if n <= SMALL_N {
-                    lu_solve(lu, n, piv, rhs);
-                } else {
-                    perm_lu_solve(lu, n, fwd, rhs, tmp);
-                }
+                perm_lu_solve(lu, n, fwd, rhs, tmp);
                 q_lin[..n].copy_from_slice(&rhs[..n]);
             }
         }
