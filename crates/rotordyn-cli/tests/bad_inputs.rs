@@ -400,3 +400,57 @@ fn huge_step_counts_are_bad_input() {
     let _ = std::fs::remove_dir_all(&out_dir);
     judge(results);
 }
+
+/// Out-of-range `bands` flags on a valid signal: exit 2, one `error:` line
+/// naming the file (or the flag) and the rule, no panic.
+#[test]
+fn bands_flag_values_are_bad_input() {
+    let f = tests_dir().join("bad_signals").join("ok_plain.csv");
+    let p = f.to_string_lossy().into_owned();
+    let cases: &[(&[&str], &str, &str)] = &[
+        (&["--fs", "1e-300"], "ok_plain.csv", "rate ratio"),
+        (&["--fs", "1e300"], "ok_plain.csv", "rate ratio"),
+        (
+            &["--fs", "1024", "--resample", "1e-300"],
+            "ok_plain.csv",
+            "rate ratio",
+        ),
+        (
+            &["--fs", "1024", "--level", "0"],
+            "ok_plain.csv",
+            "level must be >= 1",
+        ),
+        (
+            &["--fs", "1024", "--level", "100"],
+            "ok_plain.csv",
+            "maximum level is 11",
+        ),
+        (
+            &["--fs", "1024", "--wavelet", "db0"],
+            "ok_plain.csv",
+            "unknown wavelet `db0`",
+        ),
+        (
+            &["--fs", "1024", "--mode", "foo"],
+            "--mode",
+            "unknown extension mode `foo`",
+        ),
+        (&["--fs", "1024", "--order", "foo"], "--order", "foo"),
+        (&["--fs", "1024", "--rpm", "1e300"], "--rpm", "speed_rpm"),
+    ];
+    let mut results = Vec::new();
+    for (args, name, fragment) in cases {
+        let mut a = vec!["bands", p.as_str()];
+        a.extend_from_slice(args);
+        let out = rotordyn(&a);
+        // `judge` names the case by its last path component: use the flag
+        let rel = format!("bands-flags/{}", args.join(" "));
+        let file_named = verdict(&out, 2, name, fragment);
+        results.push((rel, out, file_named));
+    }
+    let failures: Vec<String> = results
+        .into_iter()
+        .filter_map(|(rel, _, v)| v.err().map(|e| format!("{rel}: {e}")))
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
