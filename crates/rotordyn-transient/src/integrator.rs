@@ -148,7 +148,7 @@ impl<'e> Integrator<'e> {
         };
         let h = period / settings.steps_per_period as f64;
         let (gamma, beta, alpha) = settings.scheme.coefficients();
-        let base = StepOperator::base(&model, h, gamma, beta, alpha)?;
+        let base = StepOperator::grid(&model, h, gamma, beta, alpha)?;
         let scratch = StepOperator::scratch(&model, gamma, beta, alpha);
         let n = model.n;
         let m = model.nl_dofs.len();

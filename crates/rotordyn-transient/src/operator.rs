@@ -21,7 +21,10 @@
 //! complement on the nonlinear DOFs).
 //!
 //! The *base* operator (the grid step) is factorised once with faer's LU and
-//! stores `T`: a step costs one dense n × 3n product. The *scratch* operator
+//! stores `T`: a step costs one dense n × 3n product. When K_eff is banded
+//! (after a reverse Cuthill–McKee reordering, see `band`) and the band is
+//! narrow, the grid step uses the banded factors instead: three band
+//! products and one band solve, O(n·bandwidth) instead of O(n²). The *scratch* operator
 //! (event and cut sub-steps of any length) refactorises in place with a small
 //! dense LU and forms the predictor from M, C_Ω, K products; it caches the
 //! last length.
@@ -285,6 +288,39 @@ impl StepOperator {
             gamma,
             beta,
         })
+    }
+
+    /// Operator for the grid step `h`: the banded form when it is cheaper
+    /// than the dense step-transition map (a step then costs three band
+    /// products and one band solve, ≈ n·(4kl + 4ku + 4) multiply–adds,
+    /// instead of 3n²), else [`Self::base`].
+    pub fn grid(
+        model: &LinearModel,
+        h: f64,
+        gamma: f64,
+        beta: f64,
+        alpha: f64,
+    ) -> Result<Self, TransientError> {
+        let n = model.n;
+        let mut op = Self::scratch(model, gamma, beta, alpha);
+        let band_cost = match &op.kind {
+            Kind::Scratch { band: Some(bd), .. } => n * (4 * (bd.order.kl + bd.order.ku) + 4),
+            _ => usize::MAX,
+        };
+        // Measured crossover (AVX2, paper model): the dense map's blocked
+        // product runs ~3× more flops per second than the short band
+        // columns, so the band wins below ~0.3 of the dense flop count
+        // (it does at 133 DOF, bandwidth 14; it does not at 69 DOF).
+        if 10 * band_cost < 3 * (3 * n * n) {
+            if !op.refactor(model, h) {
+                return Err(TransientError::Singular {
+                    what: format!("effective matrix K_eff at dt = {h:e} s"),
+                });
+            }
+            Ok(op)
+        } else {
+            Self::base(model, h, gamma, beta, alpha)
+        }
     }
 
     /// Scratch operator: buffers only; call [`Self::refactor`] before use.

@@ -38,3 +38,40 @@ fn paper_preset_runs_and_balances_energy() {
             .all(|x| x.is_finite() && x.abs() < 1e-2));
     }
 }
+
+/// The 32-element mesh (133 DOF) takes the banded paths: the grid step and
+/// the event sub-steps factorise K_eff as a band in reverse Cuthill–McKee
+/// order (bandwidth 14 ≪ n). The discrete energy balance is accumulated from
+/// M, C, K and the forces directly, independently of how K_eff is solved, so
+/// a wrong band solve cannot close it: same tolerances as above (1e-9 without
+/// event location; 1e-5 with, from the O(1e-6 Δt) re-initialisations).
+#[test]
+fn paper_preset_fine_mesh_banded_paths_balance_energy() {
+    let text = rotordyn_model::presets::toml("paper")
+        .expect("paper preset")
+        .replace("elements = 4", "elements = 32");
+    let model = rotordyn_model::Model::from_toml_str(&text, "paper").expect("parses");
+    let sys = rotordyn_fe::assemble(&model).expect("assembles");
+    assert_eq!(sys.dofs.len(), 133);
+    let omega = model.operating.speed_rpm * std::f64::consts::PI / 30.0;
+    for (events, tol) in [(false, 1e-9), (true, 1e-5)] {
+        let settings = TransientSettings {
+            steps_per_period: 256,
+            periods: 6,
+            discard_periods: 5,
+            event_location: events,
+            ..Default::default()
+        };
+        let r = simulate(&sys, omega, &settings, &Start::Rest).unwrap();
+        assert!(r.diverged.is_none(), "{:?}", r.diverged);
+        let e = r.summary.energy.clone().unwrap();
+        println!("paper 133 DOF, events {events}: {:?}", r.summary);
+        assert!(e.relative_residual < tol, "{e:?}");
+        if events {
+            assert!(
+                r.summary.events > 0,
+                "the run must exercise event sub-steps"
+            );
+        }
+    }
+}
