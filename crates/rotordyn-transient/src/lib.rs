@@ -28,18 +28,30 @@
 //! The linear effective matrix is factorised once per run; a step costs one
 //! dense n × 3n product (the step-transition map) plus Newton on the m
 //! nonlinear DOFs only (Woodbury/Schur correction). No allocation in the step
-//! loop; event sub-steps refactorise K_eff in place (faer LU, preallocated).
+//! loop. Event sub-steps refactorise K_eff in place as a band: the FE
+//! matrices are reordered once by reverse Cuthill–McKee (bandwidth 14 for the
+//! paper shaft line with its pedestal border), so a refactorisation costs
+//! O(n·b²) instead of O(n³). When the band is narrow enough (≈ 130 DOF and
+//! up) the grid step also uses the banded factors (O(n·b) per step instead
+//! of the dense 3n² map). Dense kernels are dispatched at run time to AVX2
+//! without fused multiply–add: the same bits on every CPU.
 //!
-//! Measured (`benches/newmark.rs`, paper preset at 4500 rpm, k_r = 5e6,
-//! 256 steps/rev, one shared core, release): without event location and
-//! energy balance ≈ 0.55–0.67 M steps/s at 21 DOF, 0.17 M at 69 DOF,
-//! 0.037 M at 133 DOF; with the defaults (event location on: the pedestal
-//! chatters across y = 0 and y = δ ≈ 140 times per revolution, each event
-//! refactorising twice or three times) 0.15 M, 0.022 M and 0.0056 M steps/s.
-//! The 3 M steps/s target is not met: at 21 DOF the step is dominated by
-//! per-step overhead (Newton bookkeeping, element calls, output extrema),
-//! not by the n × 3n product.
+//! Measured (paper preset at 4500 rpm, k_r = 5e6, 256 steps/rev, 20
+//! revolutions from a warm contact state, one core of a loaded 2-core VM,
+//! CPU time, best of 3; before → after this revision's kernels):
 //!
+//! | DOF | no event location | event location (default) |
+//! |-----|-------------------|--------------------------|
+//! | 21  | 0.72 M → 0.75 M steps/s | 0.155 M → 0.175 M steps/s |
+//! | 69  | 0.24 M → 0.26 M | 23 k → 47 k |
+//! | 133 | 78 k → 100 k | 6.4 k → 23 k |
+//!
+//! The 3 M steps/s target is not met. At 21 DOF the plain step (≈ 1.3 µs)
+//! is dominated by per-step overhead (Newton bookkeeping on m = 3, virtual
+//! element calls, output extrema), not by the n × 3n product; with events
+//! the pedestal crosses y = 0 and y = δ ≈ 140 times per revolution and each
+//! crossing costs two or three small refactorisations (≈ 8 µs per event).
+
 //! ## Conventions
 //!
 //! SI units, Ω in rad/s positive from x to y; forces positive along the DOF.
