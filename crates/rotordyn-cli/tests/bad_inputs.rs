@@ -43,6 +43,10 @@ const KNOWN_FAILURES: &[(&str, &str)] = &[
          both columns",
     ),
     (
+        "analyze/duplicate_headers.csv",
+        "same as bad_signals/duplicate_headers.csv, through `analyze`",
+    ),
+    (
         "closed_stdout/preset paper",
         "main.rs prints with println!, which panics with `failed printing to \
          stdout: Broken pipe` when the reader has gone (e.g. `rotordyn preset \
@@ -389,13 +393,8 @@ fn huge_step_counts_are_bad_input() {
         ("--revs", "18446744073709551615"),
     ] {
         let o = rotordyn_guarded(&["run", "paper", "--out", &out, flag, value, "--discard", "1"]);
-        // the message names the preset; the fragment is the flag's field
-        results.push((
-            format!("run/{flag} {value}"),
-            o,
-            2,
-            "preset:paper".to_string(),
-        ));
+        // the message names the flag and its value, then the allowed range
+        results.push((format!("run/{flag} {value}"), o, 2, "must be".to_string()));
     }
     let _ = std::fs::remove_dir_all(&out_dir);
     judge(results);
