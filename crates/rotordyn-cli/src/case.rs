@@ -110,6 +110,33 @@ pub fn settings_from_model(model: &Model) -> TransientSettings {
     }
 }
 
+/// Checks a run's size given on the command line (the model file's values
+/// are checked by the model validation with the same bounds).
+pub fn check_run_size(steps_per_rev: usize, revs: usize, discard: usize) -> CliResult<()> {
+    use rotordyn_model::validate::{MAX_REVS, MAX_STEPS_PER_REV, MAX_TOTAL_STEPS};
+    if !(1..=MAX_STEPS_PER_REV).contains(&steps_per_rev) {
+        return Err(CliError::input(format!(
+            "--steps-per-rev {steps_per_rev}: must be in [1, {MAX_STEPS_PER_REV}]"
+        )));
+    }
+    if !(1..=MAX_REVS).contains(&revs) {
+        return Err(CliError::input(format!(
+            "--revs {revs}: must be in [1, {MAX_REVS}]"
+        )));
+    }
+    if steps_per_rev.saturating_mul(revs) > MAX_TOTAL_STEPS {
+        return Err(CliError::input(format!(
+            "--revs {revs} × --steps-per-rev {steps_per_rev}: more than {MAX_TOTAL_STEPS} time steps in one run"
+        )));
+    }
+    if discard >= revs {
+        return Err(CliError::input(format!(
+            "--discard {discard}: must be < revs = {revs}"
+        )));
+    }
+    Ok(())
+}
+
 /// Adds displacement and velocity probes for the named DOFs (no duplicates).
 pub fn add_probes(
     settings: &mut TransientSettings,

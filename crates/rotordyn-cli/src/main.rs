@@ -126,6 +126,32 @@ enum Command {
         #[arg(long)]
         verify_dt: bool,
     },
+    /// Spectrum, orbit, Poincaré section and motion type of a measured signal (CSV with a header).
+    Analyze {
+        /// CSV file with a header row.
+        signal: PathBuf,
+        /// Sampling rate (Hz); needed without a `time` column.
+        #[arg(long)]
+        fs: Option<f64>,
+        /// Running speed (rpm); needed without a key-phasor column.
+        #[arg(long)]
+        rpm: Option<f64>,
+        /// x column (default: `x`, else the first numeric column after `time`).
+        #[arg(long)]
+        x: Option<String>,
+        /// y column (default: `y`, else the second numeric column).
+        #[arg(long)]
+        y: Option<String>,
+        /// Tachometer / key-phasor column (one pulse per revolution).
+        #[arg(long)]
+        tach: Option<String>,
+        /// Period-test tolerance as a fraction of the attractor span (measured data: noise, interpolation).
+        #[arg(long, default_value_t = 1e-2)]
+        tol: f64,
+        /// Print the result as JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// Wavelet-packet band energies of a signal (paper §3.4: db44, 4 levels, 1024 Hz).
     Bands {
         /// CSV file with a header, or a `rotordyn run` output folder.
@@ -218,6 +244,27 @@ fn run(cli: Cli) -> CliResult<()> {
             };
             commands::run::run(&model, &out, &o)
         }
+        Command::Analyze {
+            signal,
+            fs,
+            rpm,
+            x,
+            y,
+            tach,
+            tol,
+            json,
+        } => {
+            let a = commands::analyze::AnalyzeArgs {
+                fs_hz: fs,
+                rpm,
+                x,
+                y,
+                tach,
+                tol,
+                json,
+            };
+            commands::analyze::run(&signal, &a)
+        }
         Command::Bands {
             signal,
             fs,
@@ -252,6 +299,21 @@ fn run(cli: Cli) -> CliResult<()> {
 }
 
 fn main() {
+    // A reader that goes away (`rotordyn preset paper | head`) makes println!
+    // panic with a broken pipe: end quietly instead, like other Unix tools.
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let text = info
+            .payload()
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| info.payload().downcast_ref::<&str>().copied())
+            .unwrap_or("");
+        if text.contains("failed printing to stdout") {
+            std::process::exit(0);
+        }
+        default_hook(info);
+    }));
     let cli = Cli::parse();
     if let Err(e) = run(cli) {
         eprintln!("error: {e}");

@@ -4,6 +4,13 @@
 //! naming the field path, the rule with its unit, the value and, when the
 //! model came from text, the `line:column` of the value.
 
+/// Largest accepted `integrator.steps_per_rev`.
+pub const MAX_STEPS_PER_REV: usize = 1 << 20;
+/// Largest accepted `integrator.revs`.
+pub const MAX_REVS: usize = 10_000_000;
+/// Largest accepted number of time steps of one run (steps_per_rev × revs).
+pub const MAX_TOTAL_STEPS: usize = 10_000_000_000;
+
 use crate::derived::{disk_properties, Mesh};
 use crate::error::{Location, ModelError};
 use crate::schema::*;
@@ -676,15 +683,29 @@ fn integrator(it: &Integrator, ck: &Checker<'_>) -> R {
             return Err(ck.invalid("integrator.beta", b, "must be finite with 0 < beta <= 0.5"));
         }
     }
-    if it.steps_per_rev < 1 {
+    if !(1..=MAX_STEPS_PER_REV).contains(&it.steps_per_rev) {
         return Err(ck.invalid(
             "integrator.steps_per_rev",
             it.steps_per_rev,
-            "must be an integer >= 1",
+            format!("must be an integer in [1, {MAX_STEPS_PER_REV}]"),
         ));
     }
-    if it.revs < 1 {
-        return Err(ck.invalid("integrator.revs", it.revs, "must be an integer >= 1"));
+    if !(1..=MAX_REVS).contains(&it.revs) {
+        return Err(ck.invalid(
+            "integrator.revs",
+            it.revs,
+            format!("must be an integer in [1, {MAX_REVS}]"),
+        ));
+    }
+    if it.steps_per_rev.saturating_mul(it.revs) > MAX_TOTAL_STEPS {
+        return Err(ck.invalid(
+            "integrator.revs",
+            it.revs,
+            format!(
+                "steps_per_rev × revs = {} exceeds the bound of {MAX_TOTAL_STEPS} time steps per run",
+                it.steps_per_rev.saturating_mul(it.revs)
+            ),
+        ));
     }
     if it.discard_revs >= it.revs {
         return Err(ck.invalid(

@@ -166,6 +166,18 @@ pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTa
             detail: "no header line",
         });
     }
+    for (j, h) in headers.iter().enumerate() {
+        if let Some(i) = headers[..j]
+            .iter()
+            .position(|g| !h.is_empty() && g.trim().eq_ignore_ascii_case(h.trim()))
+        {
+            return Err(SignalError::CsvDuplicateColumn {
+                name: h.clone(),
+                first: i + 1,
+                second: j + 1,
+            });
+        }
+    }
     let mut rows: Vec<(u64, csv::StringRecord)> = Vec::new();
     for rec in rdr.records() {
         let rec = rec.map_err(io_err)?;

@@ -93,6 +93,17 @@ pub enum SignalError {
         /// Comma-separated list of header names.
         available: String,
     },
+    /// Two header cells carry the same name (case-insensitive): a column
+    /// chosen by name would be ambiguous.
+    #[error("CSV: line 1, columns {first} and {second}: duplicate column name '{name}'")]
+    CsvDuplicateColumn {
+        /// The repeated name.
+        name: String,
+        /// 1-based column of the first occurrence.
+        first: usize,
+        /// 1-based column of the repetition.
+        second: usize,
+    },
     /// The CSV has no usable signal column.
     #[error("CSV: {detail}")]
     CsvNoSignal {

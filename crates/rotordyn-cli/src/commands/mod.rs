@@ -1,5 +1,6 @@
 //! One module per subcommand (linear analyses share one).
 
+pub mod analyze;
 pub mod bands;
 pub mod common;
 pub mod figures;

@@ -68,6 +68,11 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         }
         settings.steps_per_period = s;
     }
+    crate::case::check_run_size(
+        settings.steps_per_period,
+        settings.periods,
+        settings.discard_periods,
+    )?;
     settings
         .validate()
         .map_err(|e| CliError::input(format!("{}: {e}", lm.name)))?;

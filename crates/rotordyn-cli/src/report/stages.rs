@@ -974,7 +974,7 @@ fn comparison_section(doc: &mut Doc, results: &Results, out: &Path) -> CliResult
             match results.get(&format!("{}/{}", case.id, v.tag())) {
                 Some(r) => {
                     let (a, b, stable) = verdict_of(r);
-                    if b.is_empty() || stable {
+                    if b.is_empty() || b == "—" || stable {
                         a
                     } else {
                         format!("{a} (Δt/2: {b})")

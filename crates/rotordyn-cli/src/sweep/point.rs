@@ -46,6 +46,11 @@ impl RunOverrides {
             }
             settings.steps_per_period = s;
         }
+        crate::case::check_run_size(
+            settings.steps_per_period,
+            settings.periods,
+            settings.discard_periods,
+        )?;
         settings
             .validate()
             .map_err(|e| CliError::input(format!("{source}: {e}")))
