@@ -36,45 +36,6 @@ const KNOWN_FAILURES: &[(&str, &str)] = &[
         "same as unknown_form: path `pedestals[0].support`, not \
          `pedestals[0].support.pieces`",
     ),
-    (
-        "bad_signals/duplicate_headers.csv",
-        "rotordyn-signals accepts a header `x,x` and silently takes the first \
-         `x` column; an ambiguous column name should be bad input naming \
-         both columns",
-    ),
-    (
-        "analyze/duplicate_headers.csv",
-        "same as bad_signals/duplicate_headers.csv, through `analyze`",
-    ),
-    (
-        "closed_stdout/preset paper",
-        "main.rs prints with println!, which panics with `failed printing to \
-         stdout: Broken pipe` when the reader has gone (e.g. `rotordyn preset \
-         paper | head -3`); expected: exit quietly",
-    ),
-    (
-        "run/huge_steps_per_rev.toml",
-        "integrator.steps_per_rev = 2^62 passes validation; `run` then panics \
-         with `attempt to multiply with overflow` (rotordyn-transient \
-         simulate.rs:74, steps x revs); expected: bad input naming the field \
-         and a bound on total steps",
-    ),
-    (
-        "run/huge_revs.toml",
-        "integrator.revs = 2^64 - 1: same overflow panic in simulate.rs:74",
-    ),
-    (
-        "run/--steps-per-rev 18446744073709551615",
-        "CLI flag: same overflow panic in simulate.rs:74",
-    ),
-    (
-        "run/--steps-per-rev 4611686018427387904",
-        "CLI flag: `capacity overflow` panic allocating the output arrays",
-    ),
-    (
-        "run/--revs 18446744073709551615",
-        "CLI flag: same overflow panic in simulate.rs:74",
-    ),
 ];
 
 fn tests_dir() -> PathBuf {

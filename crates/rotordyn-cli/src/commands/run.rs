@@ -86,6 +86,9 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         (None, None) => Observe::node(&sys, 1)?,
     };
     let speed = o.speed_rpm.unwrap_or(lm.model.operating.speed_rpm);
+    for w in crate::sanity::check(&lm.model, &sys, speed, settings.steps_per_period) {
+        eprintln!("warning [{}]: {}", w.code, w.message);
+    }
     let case = run_case(
         &lm.model,
         &sys,
