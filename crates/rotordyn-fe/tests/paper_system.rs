@@ -87,7 +87,8 @@ fn faults_and_loads() {
         (4, idx(&s, "node4.x"), idx(&s, "node4.y"))
     );
     assert_eq!(rub.normal, NormalLaw::Linear { k_r: 5e6 });
-    assert_eq!(rub.friction, FrictionLaw::Slip { v_reg_m_s: 0.0 });
+    // The paper preset regularises the friction sign at 0.01 m/s (preset comment).
+    assert_eq!(rub.friction, FrictionLaw::Slip { v_reg_m_s: 0.01 });
     assert_eq!(
         (
             rub.clearance_m,
