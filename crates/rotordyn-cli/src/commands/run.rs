@@ -54,28 +54,12 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
     let lm = load_model(model_arg)?;
     let sys = assemble(&lm.model, &lm.name)?;
     let mut settings = settings_from_model(&lm.model);
-    if let Some(r) = o.revs {
-        settings.periods = r;
+    crate::sweep::point::RunOverrides {
+        revs: o.revs,
+        discard: o.discard,
+        steps_per_rev: o.steps_per_rev,
     }
-    if let Some(d) = o.discard {
-        settings.discard_periods = d;
-    }
-    if let Some(s) = o.steps_per_rev {
-        if s == 0 {
-            return Err(CliError::input(
-                "--steps-per-rev 0: must be ≥ 1 (e.g. 1024)",
-            ));
-        }
-        settings.steps_per_period = s;
-    }
-    crate::case::check_run_size(
-        settings.steps_per_period,
-        settings.periods,
-        settings.discard_periods,
-    )?;
-    settings
-        .validate()
-        .map_err(|e| CliError::input(format!("{}: {e}", lm.name)))?;
+    .apply(&mut settings, &lm.name)?;
     let probes: Vec<String> = lm.model.output.probes.clone();
     let probe_refs: Vec<&str> = probes.iter().map(String::as_str).collect();
     add_probes(&mut settings, &sys, &probe_refs)?;
