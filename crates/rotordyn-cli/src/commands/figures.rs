@@ -116,3 +116,23 @@ pub fn band_bars(
     };
     plot::band_bars(&data, stem, plot::Format::Both).map_err(|e| CliError::runtime(e.to_string()))
 }
+
+/// The Campbell tracks as plot curves: a track is drawn as forward whirl when
+/// its mean forward share over the speeds is at least ½.
+pub fn campbell_modes(r: &rotordyn_linear::CampbellResult) -> Vec<plot::CampbellMode> {
+    r.tracks
+        .iter()
+        .map(|t| {
+            let fwd = t.forward_share.iter().sum::<f64>() / t.forward_share.len().max(1) as f64;
+            plot::CampbellMode {
+                label: format!("mode {}", t.id),
+                whirl: if fwd >= 0.5 {
+                    plot::Whirl::Forward
+                } else {
+                    plot::Whirl::Backward
+                },
+                freq_hz: t.frequencies_hz.clone(),
+            }
+        })
+        .collect()
+}

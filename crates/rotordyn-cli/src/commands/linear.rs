@@ -107,22 +107,7 @@ pub fn campbell(
     let data = rotordyn_plot::CampbellData {
         title: format!("Campbell diagram — {}", lm.name),
         speed_rpm: r.speeds_rpm.clone(),
-        modes: r
-            .tracks
-            .iter()
-            .map(|t| {
-                let fwd = t.forward_share.iter().sum::<f64>() / t.forward_share.len().max(1) as f64;
-                rotordyn_plot::CampbellMode {
-                    label: format!("mode {}", t.id),
-                    whirl: if fwd >= 0.5 {
-                        rotordyn_plot::Whirl::Forward
-                    } else {
-                        rotordyn_plot::Whirl::Backward
-                    },
-                    freq_hz: t.frequencies_hz.clone(),
-                }
-            })
-            .collect(),
+        modes: super::figures::campbell_modes(&r),
         excitation_orders: vec![1.0, 2.0],
         criticals: crit
             .as_ref()

@@ -364,20 +364,7 @@ fn linear_section(doc: &mut Doc, m: &Model, res: &Resolution, out: &Path) -> Cli
     let data = plot::CampbellData {
         title: "Campbell diagram (looseness support closed, kf3)".into(),
         speed_rpm: camp.speeds_rpm.clone(),
-        modes: camp
-            .tracks
-            .iter()
-            .map(|t| plot::CampbellMode {
-                label: format!("mode {}", t.id),
-                whirl: if t.forward_share.iter().sum::<f64>() >= 0.5 * t.forward_share.len() as f64
-                {
-                    plot::Whirl::Forward
-                } else {
-                    plot::Whirl::Backward
-                },
-                freq_hz: t.frequencies_hz.clone(),
-            })
-            .collect(),
+        modes: figures::campbell_modes(&camp),
         excitation_orders: vec![1.0, 2.0],
         criticals: crit
             .damped
