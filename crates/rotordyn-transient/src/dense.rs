@@ -33,6 +33,11 @@ fn dispatch<R>(f: impl FnOnce() -> R) -> R {
     Arch::new().dispatch(Op(f))
 }
 
+/// Below this size the LU kernels run without the SIMD dispatch (the Newton
+/// systems on a few nonlinear DOFs: the call costs more than the work). The
+/// kernels use no fused multiply–add, so both paths give the same bits.
+const SMALL: usize = 8;
+
 /// `y = A x` for a column-major `rows × cols` matrix `a`.
 #[inline]
 pub(crate) fn matvec(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
@@ -76,10 +81,26 @@ fn matvec_acc_kernel(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
     }
 }
 
+/// `y += α x` (same length).
+#[inline]
+pub(crate) fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
+    dispatch(
+        #[inline(always)]
+        || {
+            for (yi, &xi) in y.iter_mut().zip(x) {
+                *yi += xi * alpha;
+            }
+        },
+    )
+}
+
 /// In-place LU with partial pivoting of the column-major `n × n` matrix `a`.
 /// `piv[k]` receives the row swapped with row `k` at stage `k`.
 /// Returns `false` when a pivot is exactly zero or not finite (singular).
 pub(crate) fn lu_in_place(a: &mut [f64], n: usize, piv: &mut [usize]) -> bool {
+    if n <= SMALL {
+        return lu_in_place_kernel(a, n, piv);
+    }
     dispatch(
         #[inline(always)]
         || lu_in_place_kernel(a, n, piv),
@@ -127,6 +148,9 @@ fn lu_in_place_kernel(a: &mut [f64], n: usize, piv: &mut [usize]) -> bool {
 /// Solves `A x = b` in place (`b` becomes `x`) with the factors from
 /// [`lu_in_place`].
 pub(crate) fn lu_solve(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
+    if n <= SMALL {
+        return lu_solve_kernel(lu, n, piv, b);
+    }
     dispatch(
         #[inline(always)]
         || lu_solve_kernel(lu, n, piv, b),

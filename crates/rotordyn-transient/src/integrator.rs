@@ -19,7 +19,7 @@
 //!
 //! Nothing allocates inside [`Integrator::step`].
 
-use crate::dense::{lu_in_place, lu_solve};
+use crate::dense::{axpy, lu_in_place, lu_solve, matvec_acc};
 use crate::elements::NonlinearElement;
 use crate::error::TransientError;
 use crate::events::{hermite, illinois};
@@ -28,6 +28,24 @@ use crate::operator::StepOperator;
 use crate::response::EnergyBalance;
 use crate::settings::{NewtonSettings, Start, TransientSettings};
 use rotordyn_fe::RotorSystem;
+
+/// Lattice cells per grid step (a power of two, so the step cuts Δt/2 …
+/// Δt/16 fall on the lattice too). An event sub-step runs from lattice
+/// point to lattice point with a pre-factorised operator of that length; only
+/// the final approach to a switching surface inside one cell (≤ Δt/16) is an
+/// explicit central-difference drift, so locating an event costs no
+/// refactorisation.
+const CELLS: u32 = 16;
+/// The lattice path is used only when `ρ(A)·Δt/CELLS ≤ DRIFT_LIMIT` for the
+/// fastest eigenvalue of the linear state matrix `A = [0 I; −M⁻¹K −M⁻¹C_Ω]`:
+/// the central-difference drift is then stable (its limit is 2) with margin
+/// and accurate. Otherwise (fine meshes, coarse steps) every event sub-step
+/// refactorises K_eff.
+const DRIFT_LIMIT: f64 = 0.5;
+/// Index of the grid-step operator in `Integrator::ops`.
+const BASE: usize = 0;
+/// Index of the refactorised any-length operator in `Integrator::ops`.
+const SCRATCH: usize = 1;
 
 /// Counters kept by the integrator.
 #[derive(Clone, Debug, Default)]
@@ -39,6 +57,8 @@ pub(crate) struct Stats {
     pub newton_iterations: u64,
     pub newton_solves: u64,
     pub newton_max: u32,
+    /// Accepted sub-steps whose end lies across a switching surface.
+    pub crossings: u64,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -49,6 +69,42 @@ struct EnergyAcc {
     t0: f64,
     v0: f64,
     q_start: Vec<f64>,
+}
+
+/// Operators of the explicit central-difference drift (column-major):
+/// `a = M⁻¹F(t) − M⁻¹K q − M⁻¹C_Ω q̇ + M⁻¹P f`.
+struct DriftOps {
+    /// [−M⁻¹K | −M⁻¹C_Ω] (n × 2n), applied to [q; q̇].
+    neg_mkc: Vec<f64>,
+    /// M⁻¹Fc, M⁻¹Fs, M⁻¹F_g (n each).
+    mfc: Vec<f64>,
+    mfs: Vec<f64>,
+    mfg: Vec<f64>,
+}
+
+/// Matrices of the affine-branch solve (m × m, column-major), valid for
+/// the (operator index, step length bits, tangent generation) in `key`.
+struct AffineSolve {
+    key: Option<(usize, u64, u64)>,
+    /// T = F_q + γ/(βh) F_v.
+    t: Vec<f64>,
+    /// LU of J = I − (1+α) S T.
+    lu: Vec<f64>,
+    piv: Vec<usize>,
+    /// J⁻¹ and J⁻¹ (1+α) S.
+    jinv: Vec<f64>,
+    jinv_ws: Vec<f64>,
+}
+
+/// Tangents of a candidate end state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Tangents {
+    /// Not evaluated (drifts): the next sub-step evaluates the elements.
+    None,
+    /// In `fq`, `fv` (the last Newton evaluation was at the end state).
+    Buffers,
+    /// Those of the current state (affine branch, not left).
+    Unchanged,
 }
 
 struct NewtonFail {
@@ -62,10 +118,15 @@ struct NewtonFail {
 pub struct Integrator<'e> {
     pub(crate) model: LinearModel,
     pub(crate) elements: &'e [Box<dyn NonlinearElement>],
-    base: StepOperator,
-    scratch: StepOperator,
+    /// Step operators: `ops[BASE]` the grid step Δt, `ops[SCRATCH]` any
+    /// length (refactorised on demand), then the lattice operators of
+    /// ℓ·Δt/[`CELLS`] built on first use (`lattice_idx[ℓ]`, 0 = not built).
+    ops: Vec<StepOperator>,
+    lattice_idx: [usize; CELLS as usize],
+    scheme: (f64, f64, f64),
     newton: NewtonSettings,
     event_location: bool,
+    event_drift: bool,
     max_events: usize,
     event_tol: f64,
     max_cuts: usize,
@@ -94,6 +155,8 @@ pub struct Integrator<'e> {
     du: Vec<f64>,
     fq: Vec<f64>,
     fv: Vec<f64>,
+    /// (1+α)·f₁ (m).
+    fw: Vec<f64>,
     jac: Vec<f64>,
     piv: Vec<usize>,
     eq: Vec<f64>,
@@ -115,6 +178,24 @@ pub struct Integrator<'e> {
     trace: Vec<f64>,
     /// M⁻¹ P (n × m, column-major): acceleration change per unit force jump.
     minv_p: Vec<f64>,
+    /// Explicit drift operators, when the lattice path is stable.
+    drift: Option<DriftOps>,
+    /// Tangents ∂f/∂q, ∂f/∂q̇ (m × m) at the current state, valid when
+    /// `tangents_ok`; `tangent_gen` changes whenever they change.
+    fq0: Vec<f64>,
+    fv0: Vec<f64>,
+    tangents_ok: bool,
+    tangent_gen: u64,
+    /// Every element is affine on the current state's branch
+    /// ([`NonlinearElement::affine_on_state`]): sub-steps are linear solves.
+    branch_affine: bool,
+    /// Where the tangents of the candidate end state `xb` are.
+    xb_tangents: Tangents,
+    /// `sw1` already holds the switching functions of `xb`.
+    sw1_ready: bool,
+    /// Matrices of the affine-branch solve ([`Self::affine_solve`]).
+    affine: AffineSolve,
+    u_guess: Vec<f64>,
     /// Cache of (t, sin Ωt, cos Ωt) for the last two times ([`Self::sincos`]).
     trig: [(f64, f64, f64); 2],
     trig_next: usize,
@@ -178,10 +259,12 @@ impl<'e> Integrator<'e> {
         let mut me = Self {
             model,
             elements,
-            base,
-            scratch,
+            ops: vec![base, scratch],
+            lattice_idx: [0; CELLS as usize],
+            scheme: (gamma, beta, alpha),
             newton: settings.newton,
             event_location: settings.event_location,
+            event_drift: settings.event_location && settings.event_drift,
             max_events: settings.max_events_per_step,
             event_tol: settings.event_tolerance,
             max_cuts: settings.max_step_cuts,
@@ -206,6 +289,7 @@ impl<'e> Integrator<'e> {
             du: vec![0.0; m],
             fq: vec![0.0; m * m],
             fv: vec![0.0; m * m],
+            fw: vec![0.0; m],
             jac: vec![0.0; m * m],
             piv: vec![0; m.max(n)],
             eq: vec![0.0; kmax],
@@ -229,6 +313,23 @@ impl<'e> Integrator<'e> {
             length_scale,
             trace: Vec::with_capacity(settings.newton.max_iterations + 2),
             minv_p: vec![0.0; n * m],
+            drift: None,
+            fq0: vec![0.0; m * m],
+            fv0: vec![0.0; m * m],
+            tangents_ok: false,
+            tangent_gen: 0,
+            branch_affine: false,
+            xb_tangents: Tangents::None,
+            sw1_ready: false,
+            affine: AffineSolve {
+                key: None,
+                t: vec![0.0; m * m],
+                lu: vec![0.0; m * m],
+                piv: vec![0; m],
+                jinv: vec![0.0; m * m],
+                jinv_ws: vec![0.0; m * m],
+            },
+            u_guess: vec![0.0; m],
             trig: [(f64::NAN, 0.0, 0.0); 2],
             trig_next: 0,
         };
@@ -237,6 +338,8 @@ impl<'e> Integrator<'e> {
     }
 
     fn set_start(&mut self, start: &Start) -> Result<(), TransientError> {
+        self.tangents_ok = false;
+        self.branch_affine = false;
         let n = self.model.n;
         match start {
             Start::Rest => {
@@ -302,6 +405,34 @@ impl<'e> Integrator<'e> {
             col.fill(0.0);
             col[self.model.nl_dofs[b]] = 1.0;
             lu_solve(&lu, n, &piv, col);
+        }
+        self.drift = None;
+        if self.event_drift && m > 0 {
+            let mut neg_mkc = vec![0.0; 2 * n * n];
+            for j in 0..n {
+                for (blk, src) in [(0, &self.model.stiff), (n, &self.model.damp_gyro)] {
+                    let col = &mut neg_mkc[(blk + j) * n..(blk + j + 1) * n];
+                    for i in 0..n {
+                        col[i] = -src[i + j * n];
+                    }
+                    lu_solve(&lu, n, &piv, col);
+                }
+            }
+            let solve = |f: &[f64]| {
+                let mut v = f.to_vec();
+                lu_solve(&lu, n, &piv, &mut v);
+                v
+            };
+            let ops = DriftOps {
+                mfc: solve(&self.model.fc),
+                mfs: solve(&self.model.fs),
+                mfg: solve(&self.model.fg),
+                neg_mkc,
+            };
+            let rho = spectral_radius(&ops.neg_mkc, n);
+            if rho.is_finite() && rho * self.h / CELLS as f64 <= DRIFT_LIMIT {
+                self.drift = Some(ops);
+            }
         }
         let x = std::mem::take(&mut self.x);
         let mut sw = std::mem::take(&mut self.sw0);
@@ -396,20 +527,16 @@ impl<'e> Integrator<'e> {
         }
     }
 
-    /// Newton solve of one sub-step with `use_base` (else scratch) operator.
+    /// Newton solve of one sub-step with the operator `ops[op_idx]`.
     /// On success the candidate end state is in `xb`, its forces in `fb`.
     /// `t1` is the end time of the sub-step (the grid time when it reaches
     /// the grid point, so consecutive steps share the forcing phase bits).
-    fn solve_substep(&mut self, use_base: bool, t1: f64) -> Result<u32, NewtonFail> {
-        let n = self.model.n;
+    fn solve_substep(&mut self, op_idx: usize, t1: f64) -> Result<u32, NewtonFail> {
         let m = self.model.nl_dofs.len();
+        self.sw1_ready = false;
         let sc0 = self.sincos(self.t);
         let sc1 = self.sincos(t1);
-        let op = if use_base {
-            &mut self.base
-        } else {
-            &mut self.scratch
-        };
+        let op = &mut self.ops[op_idx];
         op.predict(
             &self.model,
             &self.x,
@@ -429,13 +556,29 @@ impl<'e> Integrator<'e> {
             for (b, &d) in self.model.nl_dofs.iter().enumerate() {
                 self.u_lin[b] = self.q_lin[d];
             }
-            let op = if use_base { &self.base } else { &self.scratch };
+            let op = &self.ops[op_idx];
             for a in 0..m {
                 let mut acc = self.u_lin[a];
                 for b in 0..m {
                     acc += w * op.s[a + b * m] * self.f0[b];
                 }
                 self.u[a] = acc;
+            }
+            if self.branch_affine && self.tangents_ok {
+                self.u_guess[..m].copy_from_slice(&self.u[..m]);
+                if self.affine_solve(op_idx) {
+                    self.finish_substep(op_idx);
+                    self.end_switching();
+                    let crossed = self.sw0.iter().zip(&self.sw1).any(|(a, b)| a * b < 0.0);
+                    if !crossed {
+                        self.sw1_ready = true;
+                        self.xb_tangents = Tangents::Unchanged;
+                        self.trace.clear();
+                        return Ok(1);
+                    }
+                }
+                // the step leaves the branch: full Newton from the usual guess
+                self.u[..m].copy_from_slice(&self.u_guess[..m]);
             }
             // Tolerances relative to the step increment of the nonlinear DOFs
             // (an error R in q₁ is an acceleration error R/(βh²): relative to
@@ -460,7 +603,7 @@ impl<'e> Integrator<'e> {
                     self.vu[b] = self.v_t[d] + c.a1c * (self.u[b] - self.q_t[d]);
                 }
                 self.eval_forces(t1, true);
-                let op = if use_base { &self.base } else { &self.scratch };
+                let op = &self.ops[op_idx];
                 let mut rn: f64 = 0.0;
                 for a in 0..m {
                     let mut sf = 0.0;
@@ -536,30 +679,121 @@ impl<'e> Integrator<'e> {
                 });
             }
         }
-        // q₁ = q_lin + (1+α) Z f₁; a₁, v₁
-        let op = if use_base { &self.base } else { &self.scratch };
+        self.finish_substep(op_idx);
+        self.xb_tangents = Tangents::Buffers;
+        Ok(iters)
+    }
+
+    /// End state of a solved sub-step: `q₁ = q_lin + (1+α) Z f₁`, then
+    /// `a₁ = (q₁ − q̃)/(βh²)`, `v₁ = ṽ + γh a₁` in one pass (the nonlinear
+    /// DOFs are then set to the Newton solution `u`).
+    fn finish_substep(&mut self, op_idx: usize) {
+        let n = self.model.n;
+        let m = self.model.nl_dofs.len();
+        let c = self.ops[op_idx].coef;
+        let w = 1.0 + c.alpha;
+        let op = &self.ops[op_idx];
         let (qb, rest) = self.xb.split_at_mut(n);
         let (vb, ab) = rest.split_at_mut(n);
-        qb.copy_from_slice(&self.q_lin);
         for b in 0..m {
-            let fbw = w * self.fb[b];
+            self.fw[b] = w * self.fb[b];
+        }
+        let gh = c.a1c / c.a0c; // γ h
+        let (q_lin, q_t, v_t) = (&self.q_lin[..n], &self.q_t[..n], &self.v_t[..n]);
+        let z = &op.z[..n * m];
+        qb.copy_from_slice(q_lin);
+        for (b, &fbw) in self.fw[..m].iter().enumerate() {
             if fbw != 0.0 {
-                for (qi, &zz) in qb.iter_mut().zip(&op.z[b * n..(b + 1) * n]) {
-                    *qi += zz * fbw;
-                }
+                axpy(fbw, &z[b * n..(b + 1) * n], qb);
             }
         }
         // nonlinear DOFs exactly at the Newton solution
         for (b, &d) in self.model.nl_dofs.iter().enumerate() {
             qb[d] = self.u[b];
         }
-        let gh = c.a1c / c.a0c; // γ h
         for i in 0..n {
-            let a1 = c.a0c * (qb[i] - self.q_t[i]);
+            let a1 = c.a0c * (qb[i] - q_t[i]);
             ab[i] = a1;
-            vb[i] = self.v_t[i] + gh * a1;
+            vb[i] = v_t[i] + gh * a1;
         }
-        Ok(iters)
+    }
+
+    /// One sub-step on an affine branch: with every element affine on the
+    /// current state's branch, `f(u) = f₀ + F_q (u − u₀) + F_v (v(u) − v₀)`
+    /// exactly (tangents of the current state) with `v(u) = ṽ + a₁ (u − q̃)`
+    /// on the nonlinear DOFs, i.e. `f(u) = g + T u`, `T = F_q + a₁ F_v`.
+    /// The step equation `u − u_lin − (1+α) S f(u) = 0` is then linear:
+    /// `u = J⁻¹ u_lin + J⁻¹(1+α)S g` with `J = I − (1+α) S T`, whose inverse
+    /// products are kept while the operator and the tangents stay the same.
+    /// Leaves `u` and `fb`; returns false when J is singular.
+    fn affine_solve(&mut self, op_idx: usize) -> bool {
+        let n = self.model.n;
+        let m = self.model.nl_dofs.len();
+        let op = &self.ops[op_idx];
+        let c = op.coef;
+        let w = 1.0 + c.alpha;
+        let key = (op_idx, c.h.to_bits(), self.tangent_gen);
+        let lin = &mut self.affine;
+        if lin.key != Some(key) {
+            lin.key = None;
+            for b in 0..m {
+                for a in 0..m {
+                    lin.t[a + b * m] = self.fq0[a + b * m] + c.a1c * self.fv0[a + b * m];
+                }
+            }
+            for b in 0..m {
+                for a in 0..m {
+                    let mut acc = 0.0;
+                    for l in 0..m {
+                        acc += op.s[a + l * m] * lin.t[l + b * m];
+                    }
+                    lin.lu[a + b * m] = if a == b { 1.0 } else { 0.0 } - w * acc;
+                }
+            }
+            if !lu_in_place(&mut lin.lu, m, &mut lin.piv) {
+                return false;
+            }
+            // J⁻¹ and J⁻¹(1+α)S, column by column
+            for b in 0..m {
+                let col = &mut lin.jinv[b * m..(b + 1) * m];
+                col.fill(0.0);
+                col[b] = 1.0;
+                lu_solve(&lin.lu, m, &lin.piv, col);
+                let col = &mut lin.jinv_ws[b * m..(b + 1) * m];
+                for a in 0..m {
+                    col[a] = w * op.s[a + b * m];
+                }
+                lu_solve(&lin.lu, m, &lin.piv, col);
+            }
+            lin.key = Some(key);
+        }
+        // g = f₀ − F_q u₀ + F_v (ṽ − a₁ q̃ − v₀) on the nonlinear DOFs
+        let nl = &self.model.nl_dofs;
+        for (b, &d) in nl.iter().enumerate() {
+            self.du[b] = self.v_t[d] - c.a1c * self.q_t[d] - self.x[n + d];
+        }
+        for a in 0..m {
+            let mut g = self.f0[a];
+            for (b, &d) in nl.iter().enumerate() {
+                g += self.fv0[a + b * m] * self.du[b] - self.fq0[a + b * m] * self.x[d];
+            }
+            self.res[a] = g;
+        }
+        for a in 0..m {
+            let mut u = 0.0;
+            for b in 0..m {
+                u += lin.jinv[a + b * m] * self.u_lin[b] + lin.jinv_ws[a + b * m] * self.res[b];
+            }
+            self.u[a] = u;
+        }
+        for a in 0..m {
+            let mut f = self.res[a];
+            for b in 0..m {
+                f += lin.t[a + b * m] * self.u[b];
+            }
+            self.fb[a] = f;
+        }
+        true
     }
 
     /// Earliest switching crossing fraction θ ∈ (0, 1) over a candidate
@@ -607,6 +841,8 @@ impl<'e> Integrator<'e> {
     /// O(τ³)): q₁ = q + q̇τ + ½q̈τ², q̇₁ = q̇ + q̈τ, q̈₁ = q̈; forces at the end.
     fn drift_substep(&mut self, tau: f64) {
         let n = self.model.n;
+        self.sw1_ready = false;
+        self.xb_tangents = Tangents::None;
         for i in 0..n {
             let (q, v, a) = (self.x[i], self.x[n + i], self.x[2 * n + i]);
             self.xb[i] = q + v * tau + 0.5 * a * tau * tau;
@@ -618,6 +854,52 @@ impl<'e> Integrator<'e> {
             self.vu[b] = self.xb[n + d];
         }
         self.eval_forces(self.t + tau, false);
+        self.trace.clear();
+    }
+
+    /// Explicit central-difference (Newmark β = 0, γ = ½) drift over τ
+    /// ending at `t1`: `q₁ = q + τq̇ + ½τ²q̈`, `q̈₁` from equilibrium at
+    /// (q₁, q̇ + τq̈), `q̇₁ = q̇ + ½τ(q̈ + q̈₁)`; forces at the end state.
+    /// Second order, and stable while ρ(A)·τ < 2 (checked at set-up).
+    fn explicit_drift(&mut self, tau: f64, t1: f64) {
+        let n = self.model.n;
+        self.sw1_ready = false;
+        self.xb_tangents = Tangents::None;
+        let m = self.model.nl_dofs.len();
+        for i in 0..n {
+            let (q, v, a) = (self.x[i], self.x[n + i], self.x[2 * n + i]);
+            self.xb[i] = q + v * tau + 0.5 * a * tau * tau;
+            self.xb[n + i] = v + a * tau;
+        }
+        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+            self.u[b] = self.xb[d];
+            self.vu[b] = self.xb[n + d];
+        }
+        self.eval_forces(t1, false);
+        let (s1, c1) = self.sincos(t1);
+        let Some(ops) = self.drift.as_ref() else {
+            return;
+        };
+        let (qv, acc) = self.xb.split_at_mut(2 * n);
+        for i in 0..n {
+            acc[i] = c1 * ops.mfc[i] + s1 * ops.mfs[i] + ops.mfg[i];
+        }
+        matvec_acc(&ops.neg_mkc, n, qv, acc);
+        for b in 0..m {
+            let f = self.fb[b];
+            if f != 0.0 {
+                for (ai, &mp) in acc.iter_mut().zip(&self.minv_p[b * n..(b + 1) * n]) {
+                    *ai += mp * f;
+                }
+            }
+        }
+        for i in 0..n {
+            qv[n + i] = self.x[n + i] + 0.5 * tau * (self.x[2 * n + i] + acc[i]);
+        }
+        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+            self.vu[b] = self.xb[n + d];
+        }
+        self.eval_forces(t1, false);
         self.trace.clear();
     }
 
@@ -684,32 +966,49 @@ impl<'e> Integrator<'e> {
             self.energy.dissipated += d;
             self.energy.work_nl += wn;
         }
-        // state times at the midpoint, output extrema at the end
+        let mut affine = true;
+        // Output extrema at the end; the state over the sub-step is the
+        // end state's unless a switching function changed sign in it (then
+        // the state at its midpoint).
         let omega = self.model.omega;
         for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
             let k = map.len();
-            for (a, &ia) in map.iter().enumerate() {
-                let d = self.model.nl_dofs[ia];
-                let (q, v) = hermite(
-                    0.5,
-                    len,
-                    self.x[d],
-                    self.x[n + d],
-                    self.xb[d],
-                    self.xb[n + d],
-                );
-                self.eq[a] = q;
-                self.ev[a] = v;
-            }
-            let code = e.state_code(&self.eq[..k], &self.ev[..k]);
-            if let Some(slot) = self.state_time[ei].get_mut(code) {
-                *slot += len;
+            let (o0, o1) = (self.sw_off[ei], self.sw_off[ei + 1]);
+            let switched = self.sw0[o0..o1]
+                .iter()
+                .zip(&self.sw1[o0..o1])
+                .any(|(a, b)| a * b < 0.0);
+            if switched {
+                for (a, &ia) in map.iter().enumerate() {
+                    let d = self.model.nl_dofs[ia];
+                    let (q, v) = hermite(
+                        0.5,
+                        len,
+                        self.x[d],
+                        self.x[n + d],
+                        self.xb[d],
+                        self.xb[n + d],
+                    );
+                    self.eq[a] = q;
+                    self.ev[a] = v;
+                }
+                let code = e.state_code(&self.eq[..k], &self.ev[..k]);
+                if let Some(slot) = self.state_time[ei].get_mut(code) {
+                    *slot += len;
+                }
             }
             for (a, &ia) in map.iter().enumerate() {
                 let d = self.model.nl_dofs[ia];
                 self.eq[a] = self.xb[d];
                 self.ev[a] = self.xb[n + d];
             }
+            let code = e.state_code(&self.eq[..k], &self.ev[..k]);
+            if !switched {
+                if let Some(slot) = self.state_time[ei].get_mut(code) {
+                    *slot += len;
+                }
+            }
+            affine &= e.affine_on_state(code);
             let no = e.output_specs().len();
             e.outputs(
                 t_end,
@@ -723,6 +1022,22 @@ impl<'e> Integrator<'e> {
                 slot.1 = slot.1.max(val);
             }
         }
+        if self.sw0.iter().zip(&self.sw1).any(|(a, b)| a * b < 0.0) {
+            self.stats.crossings += 1;
+        }
+        match self.xb_tangents {
+            Tangents::None => self.tangents_ok = false,
+            Tangents::Buffers => {
+                if !(self.tangents_ok && self.fq0 == self.fq && self.fv0 == self.fv) {
+                    self.fq0.copy_from_slice(&self.fq);
+                    self.fv0.copy_from_slice(&self.fv);
+                    self.tangent_gen += 1;
+                }
+                self.tangents_ok = true;
+            }
+            Tangents::Unchanged => {}
+        }
+        self.branch_affine = affine;
         std::mem::swap(&mut self.x, &mut self.xb);
         std::mem::swap(&mut self.sw0, &mut self.sw1);
         self.f0[..m].copy_from_slice(&self.fb[..m]);
@@ -730,27 +1045,281 @@ impl<'e> Integrator<'e> {
     }
 
     /// Advances one grid step Δt (with event splits and cuts inside).
+    ///
+    /// When the explicit drift is stable for the model (see
+    /// [`DRIFT_LIMIT`]), sub-steps run between points of a lattice of [`CELLS`] cells per grid
+    /// step, each with an operator factorised once for its length. A
+    /// switching crossing located inside a candidate sub-step shortens it to
+    /// the lattice point below the crossing; inside the crossing's cell
+    /// (≤ Δt/[`CELLS`]) the state drifts on its Taylor expansion to the
+    /// switching surface, ending just before it so the end force is the old
+    /// side's limit; the start force then switches to the new side
+    /// ([`Self::reinit_after_event`]) and the drift goes on to the next
+    /// lattice point. The kink or jump thus never lies inside an implicit
+    /// step and the drift's local error is O((Δt/[`CELLS`])³), so the method
+    /// stays second order without refactorising K_eff per event. A Newton
+    /// failure that no predicted crossing explains falls back to halving
+    /// the sub-step with the refactorised scratch operator
+    /// ([`Self::walk`]) for the rest of the grid step.
     pub fn step(&mut self) -> Result<(), TransientError> {
         let t_end = self.t_origin + (self.k + 1) as f64 * self.h;
+        if self.drift.is_some() {
+            self.walk_lattice(t_end)?;
+        } else {
+            self.walk(t_end, self.h, 0, true, 0)?;
+        }
+        self.k += 1;
+        self.t = t_end;
+        self.stats.steps += 1;
+        Ok(())
+    }
+
+    /// One grid step on the lattice (see [`Self::step`]); needs the drift
+    /// operators.
+    fn walk_lattice(&mut self, t_end: f64) -> Result<(), TransientError> {
+        let t_k = self.t;
+        let cell = self.h / CELLS as f64;
+        let lattice_t = |i: u32| {
+            if i >= CELLS {
+                t_end
+            } else {
+                t_k + i as f64 * cell
+            }
+        };
         let tiny = 1e-10 * self.h;
         let ev_tol = self.event_tol * self.h;
         let mut events_here = 0;
+        let mut start_reinit = false;
+        // lattice point at or before `t`, and whether `t` is on it
+        let mut pos: u32 = 0;
+        let mut on_lattice = true;
+        // lattice point the next implicit sub-step aims at
+        let mut target = CELLS;
+        // the crossing lies in the current cell: drift through it
+        let mut in_cell = false;
+        // the crossing lies in the cell after the current sub-step
+        let mut cell_next = false;
+        let mut fallback: Option<f64> = None;
+        while t_end - self.t > tiny {
+            if in_cell || !on_lattice {
+                let i_next = pos + 1;
+                let t_next = lattice_t(i_next);
+                let len = t_next - self.t;
+                if self.event_location && events_here < self.max_events && len > ev_tol {
+                    if let Some(theta) = self.predicted_crossing(len) {
+                        let split = theta * len;
+                        if split > ev_tol {
+                            let tau = split - 0.5 * ev_tol;
+                            let t1 = self.t + tau;
+                            self.explicit_drift(tau, t1);
+                            self.end_switching();
+                            self.accept(tau, t1);
+                            self.reinit_after_event(10.0 * ev_tol);
+                            events_here += 1;
+                            self.stats.events += 1;
+                            self.stats.substeps += 1;
+                            on_lattice = false;
+                            in_cell = true;
+                            continue;
+                        }
+                    }
+                }
+                if len > tiny {
+                    self.explicit_drift(len, t_next);
+                    self.end_switching();
+                    self.accept(len, t_next);
+                    self.stats.substeps += 1;
+                } else {
+                    self.t = t_next;
+                }
+                pos = i_next;
+                on_lattice = true;
+                in_cell = false;
+                start_reinit = false;
+                continue;
+            }
+            let op_idx = if pos == 0 && target == CELLS {
+                BASE
+            } else {
+                self.lattice_op(target - pos)?
+            };
+            let t1 = lattice_t(target);
+            let len = t1 - self.t;
+            // lattice cell of a crossing at t_c, within this sub-step
+            let cell_of = |t_c: f64| -> u32 {
+                let j = ((t_c - t_k) / cell).floor();
+                if j.is_finite() && j > pos as f64 {
+                    (j as u32).min(target - 1)
+                } else {
+                    pos
+                }
+            };
+            match self.solve_substep(op_idx, t1) {
+                Err(fail) => {
+                    // A force jump inside the step can leave the implicit
+                    // equation without a root: predict the crossing on the
+                    // old-side Taylor trajectory and stop short of it.
+                    if self.event_location && events_here < self.max_events {
+                        if let Some(theta) = self.predicted_crossing(len) {
+                            let split = theta * len;
+                            if split > ev_tol {
+                                let j = cell_of(self.t + split);
+                                if j > pos {
+                                    target = j;
+                                    cell_next = true;
+                                } else {
+                                    in_cell = true;
+                                    cell_next = false;
+                                    target = CELLS;
+                                }
+                                continue;
+                            }
+                        }
+                    }
+                    self.stats.cuts += 1;
+                    if self.max_cuts == 0 {
+                        return Err(self.newton_failed(&fail, len, 0));
+                    }
+                    fallback = Some(0.5 * len);
+                    break;
+                }
+                Ok(iters) => {
+                    self.stats.newton_iterations += iters as u64;
+                    self.stats.newton_solves += 1;
+                    self.stats.newton_max = self.stats.newton_max.max(iters);
+                    if !self.sw1.is_empty() {
+                        self.end_switching();
+                        if self.event_location && events_here < self.max_events {
+                            if let Some(theta) = self.earliest_crossing(len) {
+                                let split = theta * len;
+                                if split > ev_tol {
+                                    let j = cell_of(self.t + split);
+                                    if j > pos {
+                                        target = j;
+                                        cell_next = true;
+                                    } else {
+                                        in_cell = true;
+                                        cell_next = false;
+                                        target = CELLS;
+                                    }
+                                    continue;
+                                } else if !start_reinit {
+                                    // the crossing is at the start: switch the start
+                                    // force to the new side and redo the sub-step
+                                    self.reinit_after_event(10.0 * ev_tol);
+                                    start_reinit = true;
+                                    continue;
+                                }
+                            }
+                        }
+                    }
+                    if op_idx != BASE {
+                        self.stats.substeps += 1;
+                    }
+                    self.accept(len, t1);
+                    start_reinit = false;
+                    pos = target;
+                    target = CELLS;
+                    if cell_next {
+                        in_cell = true;
+                        cell_next = false;
+                    }
+                }
+            }
+        }
+        if let Some(try_len) = fallback {
+            self.walk(t_end, try_len, 1, false, events_here)?;
+        }
+        Ok(())
+    }
+
+    /// Switching functions at the candidate end state `xb` into `sw1`.
+    fn end_switching(&mut self) {
+        if self.sw1_ready {
+            self.sw1_ready = false;
+            return;
+        }
+        if self.sw1.is_empty() {
+            return;
+        }
+        let xb = std::mem::take(&mut self.xb);
+        let mut sw1 = std::mem::take(&mut self.sw1);
+        self.switching_at(&xb, &mut sw1);
+        self.xb = xb;
+        self.sw1 = sw1;
+    }
+
+    /// Index in `ops` of the lattice operator for `cells`·Δt/[`CELLS`]
+    /// (1 ≤ cells < [`CELLS`]), factorised on first use.
+    fn lattice_op(&mut self, cells: u32) -> Result<usize, TransientError> {
+        let slot = self.lattice_idx[cells as usize];
+        if slot != 0 {
+            return Ok(slot);
+        }
+        let (gamma, beta, alpha) = self.scheme;
+        let len = self.h * cells as f64 / CELLS as f64;
+        let op = StepOperator::grid(&self.model, len, gamma, beta, alpha)?;
+        self.ops.push(op);
+        let idx = self.ops.len() - 1;
+        self.lattice_idx[cells as usize] = idx;
+        Ok(idx)
+    }
+
+    /// The error for a Newton failure that step cutting could not cure.
+    fn newton_failed(&self, fail: &NewtonFail, dt: f64, cuts: usize) -> TransientError {
+        let ei = self
+            .model
+            .elem_map
+            .iter()
+            .position(|map| map.contains(&fail.nl_index))
+            .unwrap_or(0);
+        TransientError::NewtonFailed {
+            t: self.t,
+            dt,
+            cuts,
+            residual: fail.residual,
+            iterations: fail.iterations,
+            element: self
+                .elements
+                .get(ei)
+                .map(|e| e.name().to_string())
+                .unwrap_or_default(),
+        }
+    }
+
+    /// Steps from `t` to `t_end` with sub-steps of `try_len` (the grid
+    /// operator when `first` and `try_len` = Δt, else the refactorised
+    /// scratch operator): a crossing shortens the sub-step to end on the
+    /// switching surface; a Newton failure halves it (up to
+    /// `max_step_cuts`, `depth` halvings so far) for the rest of the step.
+    /// Used for every step when the explicit drift of the lattice path is
+    /// not stable for the model's fastest eigenvalue, and after a Newton
+    /// failure on the lattice.
+    fn walk(
+        &mut self,
+        t_end: f64,
+        mut try_len: f64,
+        mut depth: usize,
+        mut first: bool,
+        mut events_here: usize,
+    ) -> Result<(), TransientError> {
+        let tiny = 1e-10 * self.h;
+        let ev_tol = self.event_tol * self.h;
         let mut at_event = false;
         let mut start_reinit = false;
-        let mut depth = 0usize;
-        let mut first = true;
-        let mut try_len = t_end - self.t;
         loop {
             let rem = t_end - self.t;
             if rem <= tiny {
-                break;
+                return Ok(());
             }
             if try_len > rem - tiny {
                 try_len = rem;
             }
             let use_base = first && (try_len - self.h).abs() <= tiny;
             first = false;
-            if !use_base && try_len >= 1e-3 * self.h && !self.scratch.refactor(&self.model, try_len)
+            if !use_base
+                && try_len >= 1e-3 * self.h
+                && !self.ops[SCRATCH].refactor(&self.model, try_len)
             {
                 return Err(TransientError::Singular {
                     what: format!("effective matrix K_eff at dt = {try_len:e} s"),
@@ -759,22 +1328,19 @@ impl<'e> Integrator<'e> {
             // Sub-steps much shorter than Δt lose the acceleration to
             // cancellation in (q₁ − q̃)/(βh²): drift them with Taylor instead.
             let drift = !use_base && try_len < 1e-3 * self.h;
+            let t1 = if try_len == rem {
+                t_end
+            } else {
+                self.t + try_len
+            };
             let result = if drift {
                 self.drift_substep(try_len);
                 Ok(0)
             } else {
-                let t1 = if try_len == rem {
-                    t_end
-                } else {
-                    self.t + try_len
-                };
-                self.solve_substep(use_base, t1)
+                self.solve_substep(if use_base { BASE } else { SCRATCH }, t1)
             };
             match result {
                 Err(fail) => {
-                    // A force jump inside the step can leave the implicit
-                    // equation without a root: predict the crossing on the
-                    // old-side Taylor trajectory and end the step just before it.
                     if self.event_location && events_here < self.max_events {
                         if let Some(theta) = self.predicted_crossing(try_len) {
                             let split = theta * try_len;
@@ -790,24 +1356,7 @@ impl<'e> Integrator<'e> {
                     depth += 1;
                     self.stats.cuts += 1;
                     if depth > self.max_cuts {
-                        let ei = self
-                            .model
-                            .elem_map
-                            .iter()
-                            .position(|map| map.contains(&fail.nl_index))
-                            .unwrap_or(0);
-                        return Err(TransientError::NewtonFailed {
-                            t: self.t,
-                            dt: try_len,
-                            cuts: depth - 1,
-                            residual: fail.residual,
-                            iterations: fail.iterations,
-                            element: self
-                                .elements
-                                .get(ei)
-                                .map(|e| e.name().to_string())
-                                .unwrap_or_default(),
-                        });
+                        return Err(self.newton_failed(&fail, try_len, depth - 1));
                     }
                     try_len *= 0.5;
                     continue;
@@ -817,11 +1366,7 @@ impl<'e> Integrator<'e> {
                     self.stats.newton_solves += 1;
                     self.stats.newton_max = self.stats.newton_max.max(iters);
                     if !self.sw1.is_empty() {
-                        let xb = std::mem::take(&mut self.xb);
-                        let mut sw1 = std::mem::take(&mut self.sw1);
-                        self.switching_at(&xb, &mut sw1);
-                        self.xb = xb;
-                        self.sw1 = sw1;
+                        self.end_switching();
                         if self.event_location && events_here < self.max_events {
                             if let Some(theta) = self.earliest_crossing(try_len) {
                                 let split = theta * try_len;
@@ -834,8 +1379,6 @@ impl<'e> Integrator<'e> {
                                     at_event = true;
                                     continue;
                                 } else if !start_reinit {
-                                    // the crossing is at the start: switch the start
-                                    // force to the new side and redo the sub-step
                                     self.reinit_after_event(10.0 * ev_tol);
                                     start_reinit = true;
                                     continue;
@@ -867,10 +1410,6 @@ impl<'e> Integrator<'e> {
                 }
             }
         }
-        self.k += 1;
-        self.t = t_end;
-        self.stats.steps += 1;
-        Ok(())
     }
 
     /// At a located switching point the force may jump (secant looseness,
@@ -880,6 +1419,7 @@ impl<'e> Integrator<'e> {
     /// acceleration consistently, a ← a + M⁻¹P (f⁺ − f⁻). For a continuous
     /// law the change is O(dt) ≈ 1e-5 Δt (rounding-level in practice).
     fn reinit_after_event(&mut self, dt: f64) {
+        self.tangents_ok = false;
         let n = self.model.n;
         let m = self.model.nl_dofs.len();
         for (b, &d) in self.model.nl_dofs.iter().enumerate() {
@@ -898,6 +1438,11 @@ impl<'e> Integrator<'e> {
                 self.f0[b] = self.fb[b];
             }
         }
+    }
+
+    /// Whether events are approached on the lattice with explicit drifts.
+    pub fn uses_lattice(&self) -> bool {
+        self.drift.is_some()
     }
 
     /// Current time (s).
@@ -934,6 +1479,8 @@ impl<'e> Integrator<'e> {
     /// Replaces the state difference to a reference: `x ← x_ref + s (x − x_ref)`
     /// on [q; v; a], then re-evaluates forces and switching functions.
     pub(crate) fn rescale_towards(&mut self, x_ref: &[f64], s: f64) {
+        self.tangents_ok = false;
+        self.branch_affine = false;
         for (xi, &ri) in self.x.iter_mut().zip(x_ref) {
             *xi = ri + s * (*xi - ri);
         }
@@ -979,5 +1526,25 @@ impl<'e> Integrator<'e> {
                 0.0
             },
         })
+    }
+}
+
+/// Spectral radius of the state matrix `A = [0 I; B]` with `B = [−M⁻¹K | −M⁻¹C_Ω]`
+/// (n × 2n, column-major) from faer's eigenvalues; NaN if they fail.
+fn spectral_radius(neg_mkc: &[f64], n: usize) -> f64 {
+    let a = faer::Mat::<f64>::from_fn(2 * n, 2 * n, |i, j| {
+        if i < n {
+            if j == n + i {
+                1.0
+            } else {
+                0.0
+            }
+        } else {
+            neg_mkc[(i - n) + j * n]
+        }
+    });
+    match a.eigenvalues() {
+        Ok(ev) => ev.iter().fold(0.0_f64, |r, l| r.max(l.norm())),
+        Err(_) => f64::NAN,
     }
 }

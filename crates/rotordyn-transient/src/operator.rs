@@ -455,10 +455,10 @@ impl StepOperator {
         let cs = w * s1 - c.alpha * s0;
         match &mut self.kind {
             Kind::Base { t_map, wc, ws, wg } => {
-                matvec(t_map, n, x, q_lin);
                 for i in 0..n {
-                    q_lin[i] += cc * wc[i] + cs * ws[i] + wg[i];
+                    q_lin[i] = cc * wc[i] + cs * ws[i] + wg[i];
                 }
+                matvec_acc(t_map, n, x, q_lin);
             }
             Kind::Scratch { band: Some(bd), .. } => {
                 let perm = &bd.order.perm;

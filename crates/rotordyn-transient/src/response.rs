@@ -86,6 +86,13 @@ pub struct Summary {
     pub step_cuts: u64,
     /// Switching events located (steps split at a crossing).
     pub events: u64,
+    /// Accepted sub-steps that ended across a switching surface (every
+    /// branch change, located or not).
+    pub crossings: u64,
+    /// Events were approached on the pre-factorised Δt/16 lattice with
+    /// explicit drifts (`TransientSettings::event_drift` and a stable
+    /// drift); `false`: every event sub-step refactorised K_eff.
+    pub lattice_events: bool,
     /// Newton iterations in total.
     pub newton_iterations: u64,
     /// Largest number of Newton iterations in one (sub-)step.

@@ -139,6 +139,12 @@ pub struct TransientSettings {
     pub newton: NewtonSettings,
     /// Locate switching-function zero crossings and split steps there.
     pub event_location: bool,
+    /// Approach switching surfaces on a lattice of pre-factorised sub-steps
+    /// (Δt/16 cells) with an explicit central-difference drift inside the
+    /// crossing's cell, when that drift is stable for the model (fastest
+    /// eigenvalue × Δt/16 ≤ 0.5); `false`, or an unstable drift, refactorises
+    /// K_eff for every event sub-step instead. Both are second order.
+    pub event_drift: bool,
     /// Maximum event splits inside one grid step.
     pub max_events_per_step: usize,
     /// A crossing closer than `event_tolerance`·Δt to a sub-step end is not
@@ -166,6 +172,7 @@ impl Default for TransientSettings {
             record_elements: true,
             newton: NewtonSettings::default(),
             event_location: true,
+            event_drift: true,
             max_events_per_step: 8,
             event_tolerance: 1e-6,
             max_step_cuts: 8,

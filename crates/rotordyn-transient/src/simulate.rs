@@ -220,24 +220,30 @@ pub fn simulate_with_elements(
         integ.step()?;
         k += 1;
 
-        // divergence watch
+        // divergence watch: one branch-free pass in the common case, the
+        // details when something is off (NaN fails `<=`) and once per
+        // period for the energy check's diagnosis
         let q = integ.q();
+        let suspect = !q.iter().fold(true, |ok, &x| ok & (x.abs() <= bound))
+            || !integ.v().iter().fold(true, |ok, &x| ok & x.is_finite());
         let mut worst = 0usize;
         let mut worst_val: f64 = 0.0;
         let mut nonfinite = false;
-        for (i, &qi) in q.iter().enumerate() {
-            if !qi.is_finite() {
-                nonfinite = true;
-                worst = i;
-                worst_val = qi;
-                break;
+        if suspect || k % spp == 0 {
+            for (i, &qi) in q.iter().enumerate() {
+                if !qi.is_finite() {
+                    nonfinite = true;
+                    worst = i;
+                    worst_val = qi;
+                    break;
+                }
+                if qi.abs() > worst_val.abs() {
+                    worst_val = qi;
+                    worst = i;
+                }
             }
-            if qi.abs() > worst_val.abs() {
-                worst_val = qi;
-                worst = i;
-            }
+            nonfinite |= integ.v().iter().any(|x| !x.is_finite());
         }
-        nonfinite |= integ.v().iter().any(|x| !x.is_finite());
         let mut trigger: Option<String> = None;
         if nonfinite {
             trigger = Some("non-finite state".into());
@@ -278,6 +284,8 @@ pub fn simulate_with_elements(
         substeps: st.substeps,
         step_cuts: st.cuts,
         events: st.events,
+        crossings: st.crossings,
+        lattice_events: integ.uses_lattice(),
         newton_iterations: st.newton_iterations,
         newton_max: st.newton_max,
         newton_mean: if st.newton_solves > 0 {

@@ -139,6 +139,11 @@ impl NonlinearElement for LoosenessElement {
         }
     }
 
+    /// Piecewise linear in y on every branch (both forms).
+    fn affine_on_state(&self, _code: usize) -> bool {
+        true
+    }
+
     fn state_labels(&self) -> &'static [&'static str] {
         &["on_foundation", "in_gap", "above_gap"]
     }

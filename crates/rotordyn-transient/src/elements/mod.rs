@@ -95,6 +95,16 @@ pub trait NonlinearElement: Debug + Send + Sync {
     /// scale Newton tolerances and the runaway bound.
     fn length_scale(&self) -> f64;
 
+    /// Whether the force is an affine function of (q, v), independent of t,
+    /// on the whole branch with state code `code` (the region between
+    /// switching surfaces where [`state_code`](Self::state_code) returns
+    /// `code`). On such a branch the solver reuses the tangents of the
+    /// current state and solves the step's equation in one linear solve,
+    /// without evaluating the element. Default `false` (always evaluate).
+    fn affine_on_state(&self, _code: usize) -> bool {
+        false
+    }
+
     /// Local indices (x, y) of a lateral pair whose whirl direction is
     /// meaningful for divergence diagnosis, if any.
     fn whirl_pair(&self) -> Option<(usize, usize)> {

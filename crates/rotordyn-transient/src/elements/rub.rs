@@ -226,6 +226,11 @@ impl NonlinearElement for RubElement {
         usize::from(q[0] * q[0] + q[1] * q[1] > self.clearance * self.clearance)
     }
 
+    /// No force while free; the contact force is nonlinear (r = |q|).
+    fn affine_on_state(&self, code: usize) -> bool {
+        code == 0
+    }
+
     fn state_labels(&self) -> &'static [&'static str] {
         &["free", "contact"]
     }
