@@ -199,6 +199,8 @@ pub struct Integrator<'e> {
     /// Cache of (t, sin Ωt, cos Ωt) for the last two times ([`Self::sincos`]).
     trig: [(f64, f64, f64); 2],
     trig_next: usize,
+    /// (sin ΩΔt, cos ΩΔt).
+    trig_step: (f64, f64),
 }
 
 impl<'e> Integrator<'e> {
@@ -332,6 +334,7 @@ impl<'e> Integrator<'e> {
             u_guess: vec![0.0; m],
             trig: [(f64::NAN, 0.0, 0.0); 2],
             trig_next: 0,
+            trig_step: (omega * h).sin_cos(),
         };
         me.set_start(start)?;
         Ok(me)
@@ -1063,6 +1066,16 @@ impl<'e> Integrator<'e> {
     /// ([`Self::walk`]) for the rest of the grid step.
     pub fn step(&mut self) -> Result<(), TransientError> {
         let t_end = self.t_origin + (self.k + 1) as f64 * self.h;
+        // forcing phase at the grid point by rotating the step start's by
+        // ΩΔt (exact sin_cos every 64 steps bounds the rounding drift)
+        if (self.k + 1) % 64 != 0 {
+            let (s0, c0) = self.sincos(self.t);
+            let (sh, ch) = self.trig_step;
+            // keep the start's entry, replace the other
+            let slot = usize::from(self.trig[0].0.to_bits() == self.t.to_bits());
+            self.trig[slot] = (t_end, s0 * ch + c0 * sh, c0 * ch - s0 * sh);
+            self.trig_next = slot ^ 1;
+        }
         if self.drift.is_some() {
             self.walk_lattice(t_end)?;
         } else {
@@ -1086,7 +1099,8 @@ impl<'e> Integrator<'e> {
                 t_k + i as f64 * cell
             }
         };
-        let tiny = 1e-10 * self.h;
+        // rounding of t itself: long runs make ulp(t) exceed 1e-10 Δt
+        let tiny = 1e-10 * self.h + 8.0 * f64::EPSILON * t_end.abs();
         let ev_tol = self.event_tol * self.h;
         let mut events_here = 0;
         let mut start_reinit = false;
@@ -1303,7 +1317,8 @@ impl<'e> Integrator<'e> {
         mut first: bool,
         mut events_here: usize,
     ) -> Result<(), TransientError> {
-        let tiny = 1e-10 * self.h;
+        // rounding of t itself: long runs make ulp(t) exceed 1e-10 Δt
+        let tiny = 1e-10 * self.h + 8.0 * f64::EPSILON * t_end.abs();
         let ev_tol = self.event_tol * self.h;
         let mut at_event = false;
         let mut start_reinit = false;

@@ -69,7 +69,12 @@ impl Coef {
 
 enum Kind {
     Base {
-        t_map: Vec<f64>,
+        /// T with its columns padded to `ld` rows (a multiple of 4, zeros
+        /// below row n), so the product has no scalar remainder rows.
+        t_pad: Vec<f64>,
+        ld: usize,
+        /// Padded result of the product (length `ld`).
+        y_pad: Vec<f64>,
         wc: Vec<f64>,
         ws: Vec<f64>,
         wg: Vec<f64>,
@@ -284,7 +289,21 @@ impl StepOperator {
             coef: c,
             z,
             s,
-            kind: Kind::Base { t_map, wc, ws, wg },
+            kind: Kind::Base {
+                t_pad: {
+                    let ld = n.div_ceil(4) * 4;
+                    let mut p = vec![0.0; ld * 3 * n];
+                    for j in 0..3 * n {
+                        p[j * ld..j * ld + n].copy_from_slice(&t_map[j * n..(j + 1) * n]);
+                    }
+                    p
+                },
+                ld: n.div_ceil(4) * 4,
+                y_pad: vec![0.0; n.div_ceil(4) * 4],
+                wc,
+                ws,
+                wg,
+            },
             gamma,
             beta,
         })
@@ -454,11 +473,19 @@ impl StepOperator {
         let cc = w * c1 - c.alpha * c0;
         let cs = w * s1 - c.alpha * s0;
         match &mut self.kind {
-            Kind::Base { t_map, wc, ws, wg } => {
+            Kind::Base {
+                t_pad,
+                ld,
+                y_pad,
+                wc,
+                ws,
+                wg,
+            } => {
                 for i in 0..n {
-                    q_lin[i] = cc * wc[i] + cs * ws[i] + wg[i];
+                    y_pad[i] = cc * wc[i] + cs * ws[i] + wg[i];
                 }
-                matvec_acc(t_map, n, x, q_lin);
+                matvec_acc(t_pad, *ld, x, y_pad);
+                q_lin[..n].copy_from_slice(&y_pad[..n]);
             }
             Kind::Scratch { band: Some(bd), .. } => {
                 let perm = &bd.order.perm;
