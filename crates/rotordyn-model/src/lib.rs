@@ -25,6 +25,9 @@
 //!
 //! Every error is one line: `file:line:col: path = value: rule (unit)`, e.g.
 //! `paper.toml:14:5: bearings[1].k = -5: must be finite and >= 0 (N/m)`.
+//! Errors found in a text also carry the byte span of the offending key or
+//! value, a label and a hint ([`ModelError::span`], [`ModelError::label`],
+//! [`ModelError::help`]) for showing the source line under the message.
 
 #![warn(missing_docs)]
 pub mod derived;
@@ -98,13 +101,11 @@ impl Model {
 
 /// Converts a TOML/serde error into a one-line [`ModelError::Parse`].
 pub(crate) fn parse_error(e: &toml::de::Error, source_name: &str, spans: &SpanIndex) -> ModelError {
-    let (line_col, path) = match e.span() {
-        Some(s) => (
-            Some(spans.line_col(s.start)),
-            spans.path_at(s.start).unwrap_or_default(),
-        ),
-        None => (None, String::new()),
-    };
+    let mut span = e.span();
+    let mut path = span
+        .as_ref()
+        .and_then(|s| spans.path_at(s.start))
+        .unwrap_or_default();
     let mut message = e
         .message()
         .lines()
@@ -114,16 +115,22 @@ pub(crate) fn parse_error(e: &toml::de::Error, source_name: &str, spans: &SpanIn
         .join("; ");
     // an unknown key reported at its table (tagged enums lose the key's
     // span): point at the key itself
-    let (mut line_col, mut path) = (line_col, path);
-    if let Some(name) = message
-        .strip_prefix("unknown field `")
-        .and_then(|r| r.split('`').next())
-    {
+    if let Some(name) = quoted_after(&message, "unknown field `") {
         if !path.ends_with(&format!(".{name}")) && path != name {
-            if let Some((p, lc)) = spans.find_key_under(&path, name) {
+            if let Some((p, s)) = spans.find_key_under(&path, name) {
                 path = p;
-                line_col = Some(lc);
+                span = Some(s);
             }
+        }
+    }
+    // an unknown variant inside a tagged table (`[pedestals.support]`) is
+    // reported at the table too: point at the key whose value it is (the
+    // tag `law` first, then the other keys); an error already at the value
+    // has its key as path, with nothing under it
+    if let Some(name) = quoted_after(&message, "unknown variant `") {
+        if let Some((p, s)) = spans.find_string_under(&path, name, &["law"]) {
+            path = p;
+            span = Some(s);
         }
     }
     // serde's untagged-enum message names a Rust type: say what is allowed
@@ -133,11 +140,20 @@ pub(crate) fn parse_error(e: &toml::de::Error, source_name: &str, spans: &SpanIn
         message = "expected \"cowper\", \"hutchinson\" or a number 0 < kappa <= 1".into();
     }
     ModelError::Parse {
-        location: Location {
+        location: Box::new(Location {
             source_name: source_name.to_string(),
-            line_col,
-        },
+            line_col: span.as_ref().map(|s| spans.line_col(s.start)),
+            span,
+        }),
         path,
         message,
     }
+}
+
+/// The text between `prefix` (ending in a backquote) and the next backquote,
+/// when `message` starts with `prefix`.
+fn quoted_after<'m>(message: &'m str, prefix: &str) -> Option<&'m str> {
+    message
+        .strip_prefix(prefix)
+        .and_then(|r| r.split('`').next())
 }

@@ -104,7 +104,7 @@ fn strip_indices(p: &str) -> Vec<String> {
         .collect()
 }
 
-fn levenshtein(a: &str, b: &str) -> usize {
+pub(crate) fn levenshtein(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
     let mut prev: Vec<usize> = (0..=b.len()).collect();
     for (i, ca) in a.chars().enumerate() {
@@ -247,10 +247,7 @@ pub fn apply_overrides<S: AsRef<str>>(
     let model: Model = Value::Table(table)
         .try_into()
         .map_err(|e: toml::de::Error| ModelError::Parse {
-            location: crate::Location {
-                source_name: source_name.to_string(),
-                line_col: None,
-            },
+            location: Box::new(crate::Location::unknown(source_name)),
             path: String::new(),
             message: e.message().lines().next().unwrap_or("").to_string(),
         })?;

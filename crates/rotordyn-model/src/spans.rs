@@ -6,14 +6,17 @@
 //! Validation errors look a path up to get `line:column`; deserialisation
 //! errors, which carry only a span, are mapped back to the nearest path.
 
+use std::ops::Range;
 use toml::de::{DeTable, DeValue};
 
 /// One field path with the byte span of its key and of its value.
 #[derive(Clone, Debug)]
 struct Entry {
     path: String,
-    key_start: usize,
-    value: std::ops::Range<usize>,
+    key: Range<usize>,
+    value: Range<usize>,
+    /// The value, when it is a string.
+    string: Option<String>,
 }
 
 /// Field paths of one source text with their byte spans.
@@ -54,8 +57,9 @@ impl SpanIndex {
             };
             self.entries.push(Entry {
                 path: path.clone(),
-                key_start: k.span().start,
+                key: k.span(),
                 value: v.span(),
+                string: string_of(v.get_ref()),
             });
             self.walk_value(v.get_ref(), &path);
         }
@@ -70,8 +74,9 @@ impl SpanIndex {
                     let span = item.span();
                     self.entries.push(Entry {
                         path: p.clone(),
-                        key_start: span.start,
+                        key: span.clone(),
                         value: span,
+                        string: string_of(item.get_ref()),
                     });
                     self.walk_value(item.get_ref(), &p);
                 }
@@ -94,10 +99,16 @@ impl SpanIndex {
     /// Position (line, column) of the value at a field path, or of the
     /// closest enclosing table that exists in the text.
     pub fn locate(&self, path: &str) -> Option<(usize, usize)> {
+        self.locate_span(path).map(|s| self.line_col(s.start))
+    }
+
+    /// Byte span of the value at a field path, or of the closest enclosing
+    /// table that exists in the text (the span [`Self::locate`] starts at).
+    pub fn locate_span(&self, path: &str) -> Option<Range<usize>> {
         let mut p = path.to_string();
         loop {
             if let Some(e) = self.entries.iter().find(|e| e.path == p) {
-                return Some(self.line_col(e.value.start));
+                return Some(e.value.clone());
             }
             // strip the last segment: `.name` or `[i]`
             let cut = match (p.rfind('.'), p.rfind('[')) {
@@ -115,7 +126,7 @@ impl SpanIndex {
     /// (a table with a missing key), else the entry with the latest start
     /// before it.
     pub fn path_at(&self, offset: usize) -> Option<String> {
-        if let Some(e) = self.entries.iter().find(|e| e.key_start == offset) {
+        if let Some(e) = self.entries.iter().find(|e| e.key.start == offset) {
             return Some(e.path.clone());
         }
         let containing = self
@@ -128,27 +139,59 @@ impl SpanIndex {
         }
         self.entries
             .iter()
-            .filter(|e| e.key_start <= offset)
-            .max_by_key(|e| (e.key_start, e.path.len()))
+            .filter(|e| e.key.start <= offset)
+            .max_by_key(|e| (e.key.start, e.path.len()))
             .map(|e| e.path.clone())
     }
 
     /// A key named `name` inside the table at `prefix` (directly or in a
-    /// nested table): its path and 1-based (line, column).
-    pub fn find_key_under(&self, prefix: &str, name: &str) -> Option<(String, (usize, usize))> {
+    /// nested table): its path and the byte span of the key.
+    pub fn find_key_under(&self, prefix: &str, name: &str) -> Option<(String, Range<usize>)> {
         self.entries
             .iter()
-            .filter(|e| {
-                (prefix.is_empty() || e.path.starts_with(&format!("{prefix}.")))
-                    && e.path.rsplit('.').next() == Some(name)
-            })
+            .filter(|e| under(prefix, &e.path) && e.path.rsplit('.').next() == Some(name))
             .min_by_key(|e| e.path.len())
-            .map(|e| (e.path.clone(), self.line_col(e.key_start)))
+            .map(|e| (e.path.clone(), e.key.clone()))
+    }
+
+    /// A key inside the table at `prefix` (directly or nested) whose value
+    /// is the string `value`: its path and the byte span of the value. Keys
+    /// named in `prefer` (e.g. the tag of a tagged table) come first, then
+    /// the shallowest.
+    pub fn find_string_under(
+        &self,
+        prefix: &str,
+        value: &str,
+        prefer: &[&str],
+    ) -> Option<(String, Range<usize>)> {
+        self.entries
+            .iter()
+            .filter(|e| under(prefix, &e.path) && e.string.as_deref() == Some(value))
+            .min_by_key(|e| {
+                let last = e.path.rsplit('.').next().unwrap_or("");
+                (!prefer.contains(&last), e.path.len())
+            })
+            .map(|e| (e.path.clone(), e.value.clone()))
     }
 
     /// Every field path in the text (for suggestions).
     pub fn paths(&self) -> impl Iterator<Item = &str> {
         self.entries.iter().map(|e| e.path.as_str())
+    }
+}
+
+/// `path` lies inside the table at `prefix` (every path does for `""`).
+fn under(prefix: &str, path: &str) -> bool {
+    prefix.is_empty()
+        || path
+            .strip_prefix(prefix)
+            .is_some_and(|rest| rest.starts_with('.') || rest.starts_with('['))
+}
+
+fn string_of(v: &DeValue<'_>) -> Option<String> {
+    match v {
+        DeValue::String(s) => Some(s.to_string()),
+        _ => None,
     }
 }
 
@@ -170,5 +213,23 @@ mod tests {
             idx.path_at(text.find("-5").unwrap()).as_deref(),
             Some("b[1].k")
         );
+        let at = text.find("-5").unwrap();
+        assert_eq!(idx.locate_span("b[1].k"), Some(at..at + 2));
+    }
+
+    #[test]
+    fn keys_and_string_values_under_a_table() {
+        let text = "[p]\nname = \"x\"\n[p.s]\nlaw = \"a\"\nform = \"a\"\n[q]\nform = \"a\"\n";
+        let idx = SpanIndex::new(text);
+        let (path, span) = idx.find_string_under("p", "a", &["law"]).unwrap();
+        assert_eq!((path.as_str(), &text[span]), ("p.s.law", "\"a\""));
+        let (path, _) = idx.find_string_under("p", "a", &["form"]).unwrap();
+        assert_eq!(path, "p.s.form");
+        assert_eq!(idx.find_string_under("p.s.law", "a", &[]), None);
+        assert_eq!(idx.find_string_under("p", "zz", &[]), None);
+        let (path, span) = idx.find_key_under("q", "form").unwrap();
+        assert_eq!((path.as_str(), &text[span]), ("q.form", "form"));
+        // `p` is not a prefix of a sibling `pq`
+        assert!(!under("p", "pq.x") && under("p", "p.x") && under("p", "p[0]"));
     }
 }

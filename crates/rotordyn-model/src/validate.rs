@@ -34,9 +34,11 @@ impl<'a> Checker<'a> {
     }
 
     fn location(&self, path: &str) -> Location {
+        let span = self.spans.locate_span(path);
         Location {
             source_name: self.source.to_string(),
-            line_col: self.spans.locate(path),
+            line_col: span.as_ref().map(|s| self.spans.line_col(s.start)),
+            span,
         }
     }
 
@@ -48,7 +50,7 @@ impl<'a> Checker<'a> {
         rule: impl Into<String>,
     ) -> ModelError {
         ModelError::Invalid {
-            location: self.location(path),
+            location: Box::new(self.location(path)),
             path: path.to_string(),
             value: value.to_string(),
             rule: rule.into(),
@@ -58,7 +60,7 @@ impl<'a> Checker<'a> {
     /// A `Structure` error at a table path.
     pub(crate) fn structure(&self, path: &str, message: impl Into<String>) -> ModelError {
         ModelError::Structure {
-            location: self.location(path),
+            location: Box::new(self.location(path)),
             path: path.to_string(),
             message: message.into(),
         }
@@ -166,6 +168,7 @@ pub(crate) fn validate(model: &Model, ck: &Checker<'_>) -> R {
     }
     pedestals(model, ck)?;
     bearings(model, ck, &mesh)?;
+    pedestals_carried(model, ck)?;
     for (i, u) in model.unbalance.iter().enumerate() {
         let path = format!("unbalance[{i}]");
         ck.position(&path, u.z, u.node, &mesh)?;
@@ -550,12 +553,21 @@ fn pedestals(model: &Model, ck: &Checker<'_>) -> R {
                 }
             }
         }
+    }
+    Ok(())
+}
+
+/// Every pedestal carries a bearing. Checked after the bearings, so that a
+/// misspelled `bearings[i].pedestal` is reported as the bad reference it is,
+/// not as the pedestal it was meant for carrying nothing.
+fn pedestals_carried(model: &Model, ck: &Checker<'_>) -> R {
+    for (i, q) in model.pedestals.iter().enumerate() {
         if !model
             .bearings
             .iter()
             .any(|b| b.pedestal.as_deref() == Some(q.name.as_str()))
         {
-            return Err(ck.structure(&p, format!("pedestal \"{}\" carries no bearing (set `pedestal = \"{}\"` in a [[bearings]] entry)", q.name, q.name)));
+            return Err(ck.structure(&format!("pedestals[{i}]"), format!("pedestal \"{}\" carries no bearing (set `pedestal = \"{}\"` in a [[bearings]] entry)", q.name, q.name)));
         }
     }
     Ok(())
