@@ -4,6 +4,7 @@
 //! failure (divergence, Newton failure, I/O), 2 bad input (model file, flags,
 //! signal file).
 
+use crate::diagnostic::SourceSnippet;
 use std::fmt;
 
 /// Which exit code an error maps to.
@@ -15,13 +16,16 @@ pub enum ErrorKind {
     Runtime,
 }
 
-/// An error to show the user: one line (or a short block) and its exit class.
+/// An error to show the user: one line (or a short block) and its exit class,
+/// with the offending source line when the input had a position.
 #[derive(Debug)]
 pub struct CliError {
     /// Exit class.
     pub kind: ErrorKind,
     /// Human-readable message, already naming file/field/range.
     pub message: String,
+    /// Source snippet shown under the message (model files with a position).
+    pub snippet: Option<Box<SourceSnippet>>,
 }
 
 impl CliError {
@@ -30,6 +34,7 @@ impl CliError {
         CliError {
             kind: ErrorKind::Input,
             message: message.into(),
+            snippet: None,
         }
     }
 
@@ -38,7 +43,27 @@ impl CliError {
         CliError {
             kind: ErrorKind::Runtime,
             message: message.into(),
+            snippet: None,
         }
+    }
+
+    /// Bad input from a model text: the one-line message, and the snippet
+    /// of `text` when the error has a position in it.
+    pub fn model(e: &rotordyn_model::ModelError, text: &str) -> Self {
+        CliError {
+            snippet: SourceSnippet::of_model_error(e, text).map(Box::new),
+            ..CliError::input(e.to_string())
+        }
+    }
+
+    /// The whole report for stderr: `error: <message>` and, when there is
+    /// one, the source snippet below it (`color`: with ANSI styles).
+    pub fn report(&self, color: bool) -> String {
+        let mut out = format!("error: {}\n", self.message);
+        if let Some(s) = &self.snippet {
+            out.push_str(&crate::diagnostic::render(s, color));
+        }
+        out
     }
 
     /// Process exit code for this error.

@@ -2,6 +2,7 @@
 
 pub mod case;
 pub mod commands;
+pub mod diagnostic;
 pub mod error;
 pub mod range;
 pub mod report;

@@ -316,7 +316,9 @@ fn main() {
     }));
     let cli = Cli::parse();
     if let Err(e) = run(cli) {
-        eprintln!("error: {e}");
+        // the first line is `error: <message>`; a model-file error with a
+        // position adds the offending source line below it
+        eprint!("{}", e.report(rotordyn_cli::diagnostic::color_for_stderr()));
         std::process::exit(e.exit_code());
     }
 }

@@ -1,7 +1,10 @@
 //! Bad-input corpus: every malformed model file under `tests/bad_models/` and
 //! every malformed signal file under `tests/bad_signals/` is fed to the
-//! `rotordyn` program, which must answer with exit code 2 and one line
-//! `error: <file>…<expected fragment>` on stderr, and never panic.
+//! `rotordyn` program, which must answer with exit code 2 and a first line
+//! `error: <file>…<expected fragment>` on stderr, and never panic. When that
+//! line names a position `<file>:<line>:<col>:` (model-file errors), the
+//! offending source line follows as a snippet (gutter with that line number,
+//! caret at that column); otherwise the message is that one line.
 //!
 //! Model files carry their expected fragment in a first-line comment
 //! `# expect: <fragment>`; signal files are listed in
@@ -18,25 +21,7 @@ use std::process::{Command, Output};
 /// Corpus cases that currently fail, with the reason. These are reported on
 /// each run; fixing the parser should make them pass (and they should then be
 /// removed from this list).
-const KNOWN_FAILURES: &[(&str, &str)] = &[
-    (
-        "bad_models/pedestal_missing.toml",
-        "a misspelled `bearings[1].pedestal` is reported as the pedestal \
-         carrying no bearing (pedestals are validated before bearings), so the \
-         message never names the bad reference `bearings[1].pedestal`",
-    ),
-    (
-        "bad_models/unknown_form.toml",
-        "unknown variant inside the internally tagged `[pedestals.support]` \
-         table: the path stops at `pedestals[0].support` (line of the table \
-         header) instead of `pedestals[0].support.form`",
-    ),
-    (
-        "bad_models/unknown_pieces.toml",
-        "same as unknown_form: path `pedestals[0].support`, not \
-         `pedestals[0].support.pieces`",
-    ),
-];
+const KNOWN_FAILURES: &[(&str, &str)] = &[];
 
 fn tests_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests")
@@ -50,8 +35,10 @@ fn rotordyn(args: &[&str]) -> Output {
         .expect("the rotordyn binary built by cargo runs")
 }
 
-/// Checks one run: exit code, one `error:` line naming `file_name` and
-/// containing `fragment`, no panic. Returns a description of what is wrong.
+/// Checks one run: exit code, a first `error:` line naming `file_name` and
+/// containing `fragment`, no panic; below it the snippet when the first line
+/// names a position, else nothing (see [`check_snippet`]). Returns a
+/// description of what is wrong.
 fn verdict(out: &Output, expect_code: i32, file_name: &str, fragment: &str) -> Result<(), String> {
     let stderr = String::from_utf8_lossy(&out.stderr);
     let code = out.status.code();
@@ -67,13 +54,9 @@ fn verdict(out: &Output, expect_code: i32, file_name: &str, fragment: &str) -> R
         return Ok(());
     }
     let lines: Vec<&str> = stderr.lines().collect();
-    if lines.len() != 1 {
-        return Err(format!(
-            "stderr has {} lines, expected 1: {stderr}",
-            lines.len()
-        ));
-    }
-    let line = lines[0];
+    let Some(&line) = lines.first() else {
+        return Err("stderr is empty".to_string());
+    };
     if !line.starts_with("error: ") {
         return Err(format!("stderr does not start with `error: `: {line}"));
     }
@@ -84,6 +67,64 @@ fn verdict(out: &Output, expect_code: i32, file_name: &str, fragment: &str) -> R
     }
     if !line.contains(fragment) {
         return Err(format!("message lacks `{fragment}`: {line}"));
+    }
+    check_snippet(&lines, file_name).map_err(|e| format!("{e}:\n{stderr}"))
+}
+
+/// `line:col` of the first `<file_name>:<line>:<col>:` in `text`.
+fn position_after(text: &str, file_name: &str) -> Option<(usize, usize)> {
+    let key = format!("{file_name}:");
+    text.match_indices(&key).find_map(|(i, _)| {
+        let mut parts = text[i + key.len()..].splitn(3, ':');
+        let l = parts.next()?.parse().ok()?;
+        let c = parts.next()?.parse().ok()?;
+        parts.next()?;
+        Some((l, c))
+    })
+}
+
+/// The lines after the `error:` line. Without a position in the first line:
+/// none. With `file:L:C`: a snippet whose gutter shows line `L` and whose
+/// caret line (the next one) has its first `^` at column `C` of the shown
+/// source (checked when the source line is short, plain ASCII without tabs,
+/// so that columns are characters on screen); no ANSI escapes (stderr is a
+/// pipe here).
+fn check_snippet(lines: &[&str], file_name: &str) -> Result<(), String> {
+    let rest = &lines[1..];
+    if lines.iter().any(|l| l.contains('\x1b')) {
+        return Err("ANSI escape in stderr that is not a terminal".to_string());
+    }
+    let Some((l, c)) = position_after(lines[0], file_name) else {
+        return if rest.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "stderr has {} lines, expected 1 (no position, so no snippet)",
+                lines.len()
+            ))
+        };
+    };
+    let gutter = format!("{l} | ");
+    let Some(i) = rest
+        .iter()
+        .position(|r| r.trim_start().starts_with(&gutter))
+    else {
+        return Err(format!(
+            "no snippet line `{gutter}…` under a message at {l}:{c}"
+        ));
+    };
+    let shown = rest[i];
+    let caret = rest.get(i + 1).copied().unwrap_or("");
+    let Some(hat) = caret.find('^') else {
+        return Err(format!("no caret line under the snippet line `{shown}`"));
+    };
+    let start = shown.find(&gutter).unwrap_or(0) + gutter.len();
+    let source = &shown[start..];
+    if source.is_ascii() && !source.contains('\t') && source.len() < 100 && hat != start + c - 1 {
+        return Err(format!(
+            "caret at column {} of the shown line, message says column {c}",
+            hat as isize - start as isize + 1
+        ));
     }
     Ok(())
 }
@@ -130,8 +171,8 @@ fn sorted_files(dir: &Path, ext: &str) -> Vec<PathBuf> {
 }
 
 /// Every malformed model file: `rotordyn modal FILE` exits 2 with its
-/// expected one-line message. The corpus must hold at least 40 files
-/// (issue 8).
+/// expected first-line message (and the snippet when it has a position).
+/// The corpus must hold at least 40 files (issue 8).
 #[test]
 fn bad_model_files_give_one_line_errors() {
     let dir = tests_dir().join("bad_models");

@@ -23,7 +23,7 @@ pub fn load_model(arg: &str) -> CliResult<LoadedModel> {
     if path.exists() {
         let text = std::fs::read_to_string(path)
             .map_err(|e| CliError::input(format!("{arg}: cannot read model file: {e}")))?;
-        let model = Model::from_toml_str(&text, arg).map_err(|e| CliError::input(e.to_string()))?;
+        let model = Model::from_toml_str(&text, arg).map_err(|e| CliError::model(&e, &text))?;
         return Ok(LoadedModel {
             model,
             name: arg.to_string(),
@@ -33,7 +33,7 @@ pub fn load_model(arg: &str) -> CliResult<LoadedModel> {
     match presets::toml(arg) {
         Some(text) => {
             let model = Model::from_toml_str(text, &format!("preset:{arg}"))
-                .map_err(|e| CliError::input(e.to_string()))?;
+                .map_err(|e| CliError::model(&e, text))?;
             Ok(LoadedModel {
                 model,
                 name: format!("preset:{arg}"),
