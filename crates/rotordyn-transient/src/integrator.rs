@@ -42,6 +42,8 @@ const CELLS: u32 = 16;
 /// and accurate. Otherwise (fine meshes, coarse steps) every event sub-step
 /// refactorises K_eff.
 const DRIFT_LIMIT: f64 = 0.5;
+/// Halvings of one Newton step whose residual did not decrease.
+const MAX_BACKTRACKS: u32 = 6;
 /// Index of the grid-step operator in `Integrator::ops`.
 const BASE: usize = 0;
 /// Index of the refactorised any-length operator in `Integrator::ops`.
@@ -601,6 +603,9 @@ impl<'e> Integrator<'e> {
             let mut converged = false;
             let mut last_res = f64::INFINITY;
             let mut worst_idx = 0;
+            let mut prev_rn = f64::INFINITY;
+            let mut lambda = 1.0;
+            let mut backtracks = 0;
             for it in 0..=self.newton.max_iterations {
                 for (b, &d) in self.model.nl_dofs.iter().enumerate() {
                     self.vu[b] = self.v_t[d] + c.a1c * (self.u[b] - self.q_t[d]);
@@ -620,6 +625,25 @@ impl<'e> Integrator<'e> {
                         worst_idx = a;
                     }
                 }
+                // Backtracking: a full Newton step that did not reduce the
+                // residual (stiff regularised friction near rolling, a kink
+                // overshot) is halved along the same direction, up to
+                // MAX_BACKTRACKS times, before a new tangent is taken.
+                if it > 0
+                    && rn > tol_r
+                    && (rn >= prev_rn || rn.is_nan())
+                    && backtracks < MAX_BACKTRACKS
+                {
+                    backtracks += 1;
+                    lambda *= 0.5;
+                    for a in 0..m {
+                        self.u[a] = self.u_guess[a] + lambda * self.du[a];
+                    }
+                    continue;
+                }
+                backtracks = 0;
+                lambda = 1.0;
+                prev_rn = rn;
                 self.trace.push(rn);
                 last_res = rn;
                 // Converged residual: estimate the next increment with the
@@ -670,6 +694,7 @@ impl<'e> Integrator<'e> {
                 if !rn.is_finite() || !dn.is_finite() || it == self.newton.max_iterations {
                     break;
                 }
+                self.u_guess[..m].copy_from_slice(&self.u[..m]);
                 for a in 0..m {
                     self.u[a] += self.du[a];
                 }

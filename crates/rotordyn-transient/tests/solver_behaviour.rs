@@ -269,3 +269,46 @@ fn lyapunov_of_linear_system_is_modal_decay_rate() {
         "{l:?}"
     );
 }
+
+/// Full annular backward rub (paper preset at 6000 rpm): the regularised
+/// friction near rolling (slope f·F_n/v_reg ≈ 1e6 N·s/m) makes plain Newton
+/// overshoot; without backtracking nearly every step was cut (≈ 1 cut per
+/// step measured). With the residual-decrease backtracking, the steps
+/// converge without cuts.
+#[test]
+fn newton_backtracking_avoids_step_cuts_in_full_rub() {
+    let model = rotordyn_model::presets::get("paper").expect("paper preset");
+    let sys = rotordyn_fe::assemble(&model).expect("assembles");
+    let omega = 6000.0 * std::f64::consts::PI / 30.0;
+    let settings = TransientSettings {
+        steps_per_period: 512,
+        periods: 60,
+        discard_periods: 59,
+        record_elements: false,
+        ..Default::default()
+    };
+    let r = simulate(&sys, omega, &settings, &Start::Rest).unwrap();
+    assert!(r.diverged.is_none(), "{:?}", r.diverged);
+    let contact = r
+        .summary
+        .state_time
+        .iter()
+        .find(|s| s.element.starts_with("rub"))
+        .map(|s| s.time_s[1].1)
+        .unwrap();
+    println!(
+        "6000 rpm: cuts {} in {} steps, contact {:.1} %, Newton mean {:.2}",
+        r.summary.step_cuts,
+        r.summary.steps,
+        100.0 * contact / r.summary.duration_s,
+        r.summary.newton_mean
+    );
+    // the case is the hard one: in rub contact most of the time
+    assert!(contact > 0.5 * r.summary.duration_s);
+    assert!(
+        r.summary.step_cuts * 100 < r.summary.steps,
+        "{} cuts in {} steps",
+        r.summary.step_cuts,
+        r.summary.steps
+    );
+}
