@@ -29,19 +29,24 @@ use crate::response::EnergyBalance;
 use crate::settings::{NewtonSettings, Start, TransientSettings};
 use rotordyn_fe::RotorSystem;
 
-/// Lattice cells per grid step (a power of two, so the step cuts Δt/2 …
-/// Δt/16 fall on the lattice too). An event sub-step runs from lattice
-/// point to lattice point with a pre-factorised operator of that length; only
-/// the final approach to a switching surface inside one cell (≤ Δt/16) is an
-/// explicit central-difference drift, so locating an event costs no
+/// Fewest lattice cells per grid step (a power of two, so the step cuts
+/// Δt/2 … Δt/16 fall on the lattice too). An event sub-step runs from
+/// lattice point to lattice point with a pre-factorised operator of that
+/// length; only the final approach to a switching surface inside one cell is
+/// an explicit central-difference drift, so locating an event costs no
 /// refactorisation.
 const CELLS: u32 = 16;
-/// The lattice path is used only when `ρ(A)·Δt/CELLS ≤ DRIFT_LIMIT` for the
+/// Most lattice cells per grid step (finer lattices for long steps, see
+/// [`DRIFT_LIMIT`]).
+const MAX_CELLS: u32 = 128;
+/// The lattice has the fewest cells (a power of two from [`CELLS`] to
+/// [`MAX_CELLS`]) with `ρ(A)·Δt/cells ≤ DRIFT_LIMIT`; the lattice path is
+/// used only when such a count exists. ρ(A) is for the
 /// fastest eigenvalue of the linear state matrix `A = [0 I; −M⁻¹K −M⁻¹C_Ω]`:
 /// the central-difference drift is then stable (its limit is 2) with margin
 /// and accurate. Otherwise (fine meshes, coarse steps) every event sub-step
 /// refactorises K_eff.
-const DRIFT_LIMIT: f64 = 0.5;
+const DRIFT_LIMIT: f64 = 1.0;
 /// Halvings of one Newton step whose residual did not decrease.
 const MAX_BACKTRACKS: u32 = 6;
 /// Index of the grid-step operator in `Integrator::ops`.
@@ -122,9 +127,11 @@ pub struct Integrator<'e> {
     pub(crate) elements: &'e [Box<dyn NonlinearElement>],
     /// Step operators: `ops[BASE]` the grid step Δt, `ops[SCRATCH]` any
     /// length (refactorised on demand), then the lattice operators of
-    /// ℓ·Δt/[`CELLS`] built on first use (`lattice_idx[ℓ]`, 0 = not built).
+    /// ℓ·Δt/`cells` built on first use (`lattice_idx[ℓ]`, 0 = not built).
     ops: Vec<StepOperator>,
-    lattice_idx: [usize; CELLS as usize],
+    lattice_idx: Vec<usize>,
+    /// Lattice cells per grid step (0 until the drift check at set-up).
+    cells: u32,
     scheme: (f64, f64, f64),
     newton: NewtonSettings,
     event_location: bool,
@@ -198,6 +205,10 @@ pub struct Integrator<'e> {
     /// Matrices of the affine-branch solve ([`Self::affine_solve`]).
     affine: AffineSolve,
     u_guess: Vec<f64>,
+    /// Nonlinear forces at the previous accepted state and the length of
+    /// the sub-step since (NaN: none, e.g. after a force jump).
+    f_prev: Vec<f64>,
+    f_prev_len: f64,
     /// Cache of (t, sin Ωt, cos Ωt) for the last two times ([`Self::sincos`]).
     trig: [(f64, f64, f64); 2],
     trig_next: usize,
@@ -264,7 +275,8 @@ impl<'e> Integrator<'e> {
             model,
             elements,
             ops: vec![base, scratch],
-            lattice_idx: [0; CELLS as usize],
+            lattice_idx: Vec::new(),
+            cells: 0,
             scheme: (gamma, beta, alpha),
             newton: settings.newton,
             event_location: settings.event_location,
@@ -334,6 +346,8 @@ impl<'e> Integrator<'e> {
                 jinv_ws: vec![0.0; m * m],
             },
             u_guess: vec![0.0; m],
+            f_prev: vec![0.0; m],
+            f_prev_len: f64::NAN,
             trig: [(f64::NAN, 0.0, 0.0); 2],
             trig_next: 0,
             trig_step: (omega * h).sin_cos(),
@@ -343,6 +357,7 @@ impl<'e> Integrator<'e> {
     }
 
     fn set_start(&mut self, start: &Start) -> Result<(), TransientError> {
+        self.f_prev_len = f64::NAN;
         self.tangents_ok = false;
         self.branch_affine = false;
         let n = self.model.n;
@@ -435,8 +450,17 @@ impl<'e> Integrator<'e> {
                 neg_mkc,
             };
             let rho = spectral_radius(&ops.neg_mkc, n);
-            if rho.is_finite() && rho * self.h / CELLS as f64 <= DRIFT_LIMIT {
+            let mut cells = CELLS;
+            while cells < MAX_CELLS && (rho.is_nan() || rho * self.h / cells as f64 > DRIFT_LIMIT) {
+                cells *= 2;
+            }
+            if rho.is_finite() && rho * self.h / cells as f64 <= DRIFT_LIMIT {
                 self.drift = Some(ops);
+                if self.cells != cells {
+                    self.cells = cells;
+                    self.lattice_idx = vec![0; cells as usize];
+                    self.ops.truncate(2);
+                }
             }
         }
         let x = std::mem::take(&mut self.x);
@@ -584,6 +608,22 @@ impl<'e> Integrator<'e> {
                 }
                 // the step leaves the branch: full Newton from the usual guess
                 self.u[..m].copy_from_slice(&self.u_guess[..m]);
+            }
+            // Full Newton starts from the force extrapolated linearly in time
+            // from the last two accepted states, f₁ ≈ f₀ + (h/h₋)(f₀ − f₋)
+            // (O(h²) instead of O(h) for f₁ ≈ f₀: fewer iterations in
+            // sustained contact).
+            let ratio = c.h / self.f_prev_len;
+            if ratio.is_finite() && ratio > 0.0 && ratio <= 2.0 {
+                let op = &self.ops[op_idx];
+                for a in 0..m {
+                    let mut acc = self.u_lin[a];
+                    for b in 0..m {
+                        let fe = self.f0[b] + ratio * (self.f0[b] - self.f_prev[b]);
+                        acc += w * op.s[a + b * m] * fe;
+                    }
+                    self.u[a] = acc;
+                }
             }
             // Tolerances relative to the step increment of the nonlinear DOFs
             // (an error R in q₁ is an acceleration error R/(βh²): relative to
@@ -1068,6 +1108,8 @@ impl<'e> Integrator<'e> {
         self.branch_affine = affine;
         std::mem::swap(&mut self.x, &mut self.xb);
         std::mem::swap(&mut self.sw0, &mut self.sw1);
+        self.f_prev[..m].copy_from_slice(&self.f0[..m]);
+        self.f_prev_len = len;
         self.f0[..m].copy_from_slice(&self.fb[..m]);
         self.t = t_end;
     }
@@ -1075,16 +1117,16 @@ impl<'e> Integrator<'e> {
     /// Advances one grid step Δt (with event splits and cuts inside).
     ///
     /// When the explicit drift is stable for the model (see
-    /// [`DRIFT_LIMIT`]), sub-steps run between points of a lattice of [`CELLS`] cells per grid
-    /// step, each with an operator factorised once for its length. A
-    /// switching crossing located inside a candidate sub-step shortens it to
-    /// the lattice point below the crossing; inside the crossing's cell
-    /// (≤ Δt/[`CELLS`]) the state drifts on its Taylor expansion to the
-    /// switching surface, ending just before it so the end force is the old
+    /// [`DRIFT_LIMIT`]), sub-steps run between points of a lattice of
+    /// [`CELLS`]–[`MAX_CELLS`] cells per grid step, each with an operator
+    /// factorised once for its length. A switching crossing located inside a
+    /// candidate sub-step shortens it to the lattice point below the
+    /// crossing; inside the crossing's cell the state drifts (explicit
+    /// central difference) to the switching surface, ending just before it so the end force is the old
     /// side's limit; the start force then switches to the new side
     /// ([`Self::reinit_after_event`]) and the drift goes on to the next
     /// lattice point. The kink or jump thus never lies inside an implicit
-    /// step and the drift's local error is O((Δt/[`CELLS`])³), so the method
+    /// step and the drift's local error is O(cell³), so the method
     /// stays second order without refactorising K_eff per event. A Newton
     /// failure that no predicted crossing explains falls back to halving
     /// the sub-step with the refactorised scratch operator
@@ -1116,9 +1158,10 @@ impl<'e> Integrator<'e> {
     /// operators.
     fn walk_lattice(&mut self, t_end: f64) -> Result<(), TransientError> {
         let t_k = self.t;
-        let cell = self.h / CELLS as f64;
+        let cells_n = self.cells;
+        let cell = self.h / cells_n as f64;
         let lattice_t = |i: u32| {
-            if i >= CELLS {
+            if i >= cells_n {
                 t_end
             } else {
                 t_k + i as f64 * cell
@@ -1133,7 +1176,7 @@ impl<'e> Integrator<'e> {
         let mut pos: u32 = 0;
         let mut on_lattice = true;
         // lattice point the next implicit sub-step aims at
-        let mut target = CELLS;
+        let mut target = cells_n;
         // the crossing lies in the current cell: drift through it
         let mut in_cell = false;
         // the crossing lies in the cell after the current sub-step
@@ -1177,7 +1220,7 @@ impl<'e> Integrator<'e> {
                 start_reinit = false;
                 continue;
             }
-            let op_idx = if pos == 0 && target == CELLS {
+            let op_idx = if pos == 0 && target == cells_n {
                 BASE
             } else {
                 self.lattice_op(target - pos)?
@@ -1209,7 +1252,7 @@ impl<'e> Integrator<'e> {
                                 } else {
                                     in_cell = true;
                                     cell_next = false;
-                                    target = CELLS;
+                                    target = cells_n;
                                 }
                                 continue;
                             }
@@ -1239,7 +1282,7 @@ impl<'e> Integrator<'e> {
                                     } else {
                                         in_cell = true;
                                         cell_next = false;
-                                        target = CELLS;
+                                        target = cells_n;
                                     }
                                     continue;
                                 } else if !start_reinit {
@@ -1258,7 +1301,7 @@ impl<'e> Integrator<'e> {
                     self.accept(len, t1);
                     start_reinit = false;
                     pos = target;
-                    target = CELLS;
+                    target = cells_n;
                     if cell_next {
                         in_cell = true;
                         cell_next = false;
@@ -1288,15 +1331,15 @@ impl<'e> Integrator<'e> {
         self.sw1 = sw1;
     }
 
-    /// Index in `ops` of the lattice operator for `cells`·Δt/[`CELLS`]
-    /// (1 ≤ cells < [`CELLS`]), factorised on first use.
+    /// Index in `ops` of the lattice operator for `cells`·Δt/`self.cells`
+    /// (1 ≤ cells < `self.cells`), factorised on first use.
     fn lattice_op(&mut self, cells: u32) -> Result<usize, TransientError> {
         let slot = self.lattice_idx[cells as usize];
         if slot != 0 {
             return Ok(slot);
         }
         let (gamma, beta, alpha) = self.scheme;
-        let len = self.h * cells as f64 / CELLS as f64;
+        let len = self.h * cells as f64 / self.cells as f64;
         let op = StepOperator::grid(&self.model, len, gamma, beta, alpha)?;
         self.ops.push(op);
         let idx = self.ops.len() - 1;
@@ -1459,6 +1502,7 @@ impl<'e> Integrator<'e> {
     /// acceleration consistently, a ← a + M⁻¹P (f⁺ − f⁻). For a continuous
     /// law the change is O(dt) ≈ 1e-5 Δt (rounding-level in practice).
     fn reinit_after_event(&mut self, dt: f64) {
+        self.f_prev_len = f64::NAN;
         self.tangents_ok = false;
         let n = self.model.n;
         let m = self.model.nl_dofs.len();
@@ -1519,6 +1563,7 @@ impl<'e> Integrator<'e> {
     /// Replaces the state difference to a reference: `x ← x_ref + s (x − x_ref)`
     /// on [q; v; a], then re-evaluates forces and switching functions.
     pub(crate) fn rescale_towards(&mut self, x_ref: &[f64], s: f64) {
+        self.f_prev_len = f64::NAN;
         self.tangents_ok = false;
         self.branch_affine = false;
         for (xi, &ri) in self.x.iter_mut().zip(x_ref) {
