@@ -330,7 +330,7 @@ impl StepOperator {
         // product runs ~3× more flops per second than the short band
         // columns, so the band wins below ~0.3 of the dense flop count
         // (it does at 133 DOF, bandwidth 14; it does not at 69 DOF).
-        if 10 * band_cost < 3 * (3 * n * n) {
+        if band_cost.saturating_mul(10) < 3 * (3 * n * n) {
             if !op.refactor(model, h) {
                 return Err(TransientError::Singular {
                     what: format!("effective matrix K_eff at dt = {h:e} s"),
