@@ -228,7 +228,8 @@ impl<'e> Integrator<'e> {
         start: &Start,
     ) -> Result<Self, TransientError> {
         settings.validate()?;
-        let model = LinearModel::new(sys, omega, elements)?;
+        let model = LinearModel::prepare(sys, omega, elements, settings.reduction)?;
+        let start = &model.start_in_model(start)?;
         let period = match settings.period_s {
             Some(p) => p,
             None => {
@@ -475,6 +476,7 @@ impl<'e> Integrator<'e> {
             q_start: self.x[..n].to_vec(),
             ..Default::default()
         };
+        self.model.sync_physical(&self.x);
         Ok(())
     }
 
@@ -1151,6 +1153,7 @@ impl<'e> Integrator<'e> {
         self.k += 1;
         self.t = t_end;
         self.stats.steps += 1;
+        self.model.sync_physical(&self.x);
         Ok(())
     }
 
@@ -1539,19 +1542,22 @@ impl<'e> Integrator<'e> {
         self.h
     }
 
-    /// Current displacements q (length n).
+    /// Current displacements q (length n, physical DOFs also when reduced).
     pub fn q(&self) -> &[f64] {
-        &self.x[..self.model.n]
+        let n = self.model.physical_n();
+        &self.model.physical_state(&self.x)[..n]
     }
 
-    /// Current velocities q̇ (length n).
+    /// Current velocities q̇ (length n, physical DOFs also when reduced).
     pub fn v(&self) -> &[f64] {
-        &self.x[self.model.n..2 * self.model.n]
+        let n = self.model.physical_n();
+        &self.model.physical_state(&self.x)[n..2 * n]
     }
 
-    /// Current accelerations q̈ (length n).
+    /// Current accelerations q̈ (length n, physical DOFs also when reduced).
     pub fn a(&self) -> &[f64] {
-        &self.x[2 * self.model.n..]
+        let n = self.model.physical_n();
+        &self.model.physical_state(&self.x)[2 * n..3 * n]
     }
 
     /// Scaled residual norms ‖R‖∞/L of every Newton iteration of the last
@@ -1578,6 +1584,7 @@ impl<'e> Integrator<'e> {
         self.switching_at(&x, &mut sw);
         self.x = x;
         self.sw0 = sw;
+        self.model.sync_physical(&self.x);
     }
 
     /// Energy balance from the start to the current state.

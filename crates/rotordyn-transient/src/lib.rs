@@ -67,6 +67,7 @@ mod integrator;
 mod lyapunov;
 pub(crate) mod model;
 pub(crate) mod operator;
+pub mod reduction;
 mod response;
 mod settings;
 mod simulate;
@@ -77,6 +78,7 @@ pub use elements::{
 pub use error::TransientError;
 pub use integrator::Integrator;
 pub use lyapunov::{lyapunov_two_trajectory, LyapunovResult, LyapunovSettings};
+pub use reduction::{CraigBampton, ReductionSummary};
 pub use response::{
     Divergence, EnergyBalance, OutputExtremum, PoincareSection, ProbeSeries, StateTime,
     StateVector, Summary, TimeResponse,

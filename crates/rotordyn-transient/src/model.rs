@@ -13,6 +13,8 @@
 
 use crate::elements::NonlinearElement;
 use crate::error::TransientError;
+use crate::reduction::{CraigBampton, Physical};
+use crate::settings::Start;
 use faer::Mat;
 use rotordyn_fe::RotorSystem;
 
@@ -53,6 +55,10 @@ pub(crate) struct LinearModel {
     pub nl_dofs: Vec<usize>,
     /// Per element: its local DOFs as indices into `nl_dofs`.
     pub elem_map: Vec<Vec<usize>>,
+    /// `Some` for a Craig–Bampton reduced model (the coordinates are then
+    /// η = [q_b; p], see `reduction`): the basis and the recovered physical
+    /// state. `None`: the coordinates are the physical DOFs.
+    pub physical: Option<Box<Physical>>,
 }
 
 impl LinearModel {
@@ -166,7 +172,138 @@ impl LinearModel {
             unb_nz,
             nl_dofs,
             elem_map,
+            physical: None,
         })
+    }
+
+    /// The model a run integrates: the full one (`modes = None`) or its
+    /// Craig–Bampton reduction with `modes` fixed-interface modes (boundary =
+    /// the nonlinear DOFs, basis from M and K(Ω) at `omega`).
+    pub fn prepare(
+        sys: &RotorSystem,
+        omega: f64,
+        elements: &[Box<dyn NonlinearElement>],
+        modes: Option<usize>,
+    ) -> Result<Self, TransientError> {
+        let full = Self::new(sys, omega, elements)?;
+        match modes {
+            None => Ok(full),
+            Some(nm) => {
+                let boundary = crate::reduction::boundary_dofs(sys, omega, &full.nl_dofs);
+                full.reduced(nm, &boundary)
+            }
+        }
+    }
+
+    /// Galerkin projection of this (full) model onto its Craig–Bampton
+    /// basis with `modes` fixed-interface modes and the boundary DOFs
+    /// `boundary` (starting with `nl_dofs`): TᵀMT, Tᵀ(C + ΩG)T, TᵀKT, TᵀF;
+    /// the nonlinear DOFs become the first m coordinates.
+    fn reduced(&self, modes: usize, boundary: &[usize]) -> Result<Self, TransientError> {
+        let n = self.n;
+        debug_assert_eq!(&boundary[..self.nl_dofs.len()], &self.nl_dofs[..]);
+        let basis = CraigBampton::from_matrices(&self.mass, &self.stiff, n, boundary, modes)?;
+        let nr = basis.reduced_dofs();
+        let mut c = vec![0.0; n * n];
+        for &(i, j, v) in &self.damp_nz {
+            c[i + j * n] = v;
+        }
+        let c_r = basis.reduce_flat(&c);
+        let mut damp_nz = Vec::new();
+        for j in 0..nr {
+            for i in 0..nr {
+                let v = c_r[i + j * nr];
+                if v != 0.0 {
+                    damp_nz.push((i, j, v));
+                }
+            }
+        }
+        let fc = basis.reduce_vector(&self.fc);
+        let fs = basis.reduce_vector(&self.fs);
+        let unb_nz = (0..nr).filter(|&i| fc[i] != 0.0 || fs[i] != 0.0).collect();
+        let m = self.nl_dofs.len();
+        Ok(Self {
+            n: nr,
+            omega: self.omega,
+            mass: basis.reduce_flat(&self.mass),
+            stiff: basis.reduce_flat(&self.stiff),
+            damp_gyro: basis.reduce_flat(&self.damp_gyro),
+            damp_nz,
+            fc,
+            fs,
+            fg: basis.reduce_vector(&self.fg),
+            unb_nz,
+            nl_dofs: (0..m).collect(),
+            elem_map: self.elem_map.clone(),
+            physical: Some(Box::new(Physical {
+                basis,
+                nl_dofs: self.nl_dofs.clone(),
+                x: vec![0.0; 3 * n],
+            })),
+        })
+    }
+
+    /// DOFs of the physical model (n of the full model, also when reduced).
+    pub fn physical_n(&self) -> usize {
+        self.physical
+            .as_ref()
+            .map_or(self.n, |p| p.basis.full_dofs())
+    }
+
+    /// Physical indices of the nonlinear DOFs.
+    pub fn physical_nl_dofs(&self) -> &[usize] {
+        match &self.physical {
+            Some(p) => &p.nl_dofs,
+            None => &self.nl_dofs,
+        }
+    }
+
+    /// The start state in this model's coordinates: unchanged for a full
+    /// model; for a reduced one, (q, q̇) given physically are projected onto
+    /// the basis (boundary values exactly, modal coordinates by the
+    /// M_ii-orthogonal projection, see `reduction`).
+    pub fn start_in_model(&self, start: &Start) -> Result<Start, TransientError> {
+        let (Some(p), Start::State { t0_s, q, v }) = (&self.physical, start) else {
+            return Ok(start.clone());
+        };
+        let n = p.basis.full_dofs();
+        if q.len() != n {
+            return Err(TransientError::DimensionMismatch {
+                what: "start displacement q",
+                expected: n,
+                got: q.len(),
+            });
+        }
+        if v.len() != n {
+            return Err(TransientError::DimensionMismatch {
+                what: "start velocity v",
+                expected: n,
+                got: v.len(),
+            });
+        }
+        Ok(Start::State {
+            t0_s: *t0_s,
+            q: p.basis.project(q),
+            v: p.basis.project(v),
+        })
+    }
+
+    /// After the model state `x` ([q; q̇; q̈] in model coordinates) changed:
+    /// refreshes the physical state of a reduced model (no-op when full).
+    /// Does not allocate.
+    pub fn sync_physical(&mut self, x: &[f64]) {
+        if let Some(p) = &mut self.physical {
+            p.recover(x);
+        }
+    }
+
+    /// Physical [q; q̇; q̈] (3 × [`Self::physical_n`]) for the model state `x`
+    /// (as of the last [`Self::sync_physical`] when reduced).
+    pub fn physical_state<'a>(&'a self, x: &'a [f64]) -> &'a [f64] {
+        match &self.physical {
+            Some(p) => &p.x,
+            None => x,
+        }
     }
 
     /// External (unbalance + gravity) force at time t into `out` (length n).

@@ -109,6 +109,9 @@ pub struct Summary {
     pub output_extrema: Vec<OutputExtremum>,
     /// Energy balance (when `energy_check` is on).
     pub energy: Option<EnergyBalance>,
+    /// The modal reduction the run integrated (`None`: the full model).
+    #[serde(default)]
+    pub reduction: Option<crate::reduction::ReductionSummary>,
 }
 
 /// Why and where a run was stopped.

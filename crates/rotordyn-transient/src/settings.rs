@@ -157,6 +157,17 @@ pub struct TransientSettings {
     pub divergence_bound: Option<f64>,
     /// Accumulate the energy balance (costs one sparse C product per step).
     pub energy_check: bool,
+    /// Modal reduction: `None` integrates the full model (the default);
+    /// `Some(N)` a Craig–Bampton model: the m_b boundary DOFs kept
+    /// physically (the nonlinear elements' DOFs and the bearing dampers'
+    /// DOFs, [`crate::reduction::boundary_dofs`]) with their static
+    /// constraint modes, plus the N lowest fixed-interface normal modes of
+    /// K(Ω), M; 1 ≤ N ≤ n − m_b (see [`crate::reduction`]). Probes, Poincaré
+    /// samples, the final state, the energy balance and the divergence
+    /// diagnosis stay physical; a [`Start::State`] is projected onto the
+    /// basis (its part along the discarded modes is dropped).
+    #[serde(default)]
+    pub reduction: Option<usize>,
 }
 
 impl Default for TransientSettings {
@@ -178,6 +189,7 @@ impl Default for TransientSettings {
             max_step_cuts: 8,
             divergence_bound: None,
             energy_check: true,
+            reduction: None,
         }
     }
 }
@@ -266,6 +278,14 @@ impl TransientSettings {
             if !(b.is_finite() && b > 0.0) {
                 return Err(invalid("divergence_bound", b, "finite, > 0"));
             }
+        }
+        // the upper bound n − m_b needs the system: checked when the basis is built
+        if self.reduction == Some(0) {
+            return Err(invalid(
+                "reduction",
+                0,
+                ">= 1 fixed-interface modes (None for the full model)",
+            ));
         }
         Ok(())
     }

@@ -121,7 +121,7 @@ pub fn simulate_with_elements(
         }
     }
     if pc_dofs.is_empty() {
-        pc_dofs = integ.model.nl_dofs.clone();
+        pc_dofs = integ.model.physical_nl_dofs().to_vec();
     }
     let n_pc = settings.periods - settings.discard_periods + 1;
     let mut poincare = PoincareSection {
@@ -251,7 +251,9 @@ pub fn simulate_with_elements(
             trigger = Some(format!("runaway |q| > bound {bound:.3e}"));
         }
         if trigger.is_none() && k % spp == 0 {
-            let (t, p) = integ.model.energies(integ.q(), integ.v());
+            // in the model's coordinates (invariant under q = Tη when reduced)
+            let nm = integ.model.n;
+            let (t, p) = integ.model.energies(&integ.x[..nm], &integ.x[nm..2 * nm]);
             let e = t + p;
             if k <= 3 * spp {
                 e_ref = e_ref.max(e);
@@ -325,6 +327,7 @@ pub fn simulate_with_elements(
             })
             .collect(),
         energy: integ.energy_balance(),
+        reduction: integ.model.physical.as_ref().map(|p| p.basis.summary()),
     };
     Ok(TimeResponse {
         omega_rad_s: omega,
