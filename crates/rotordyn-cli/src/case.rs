@@ -110,6 +110,30 @@ pub fn settings_from_model(model: &Model) -> TransientSettings {
     }
 }
 
+/// Checks `settings.reduction` (`--modes N`) against the system: at most
+/// n − m_b fixed-interface modes, m_b the boundary DOFs kept physically (the
+/// nonlinear elements' and the bearing dampers' DOFs).
+pub fn check_modes(
+    sys: &RotorSystem,
+    speed_rpm: f64,
+    settings: &TransientSettings,
+) -> CliResult<()> {
+    let Some(modes) = settings.reduction else {
+        return Ok(());
+    };
+    let omega = crate::commands::common::rpm_to_rad_s(speed_rpm);
+    let max = rotordyn_transient::reduction::max_modes(sys, omega)
+        .map_err(|e| CliError::input(e.to_string()))?;
+    if modes == 0 || modes > max {
+        let n = sys.dofs.len();
+        return Err(CliError::input(format!(
+            "--modes {modes}: must be in [1, {max}] for this model ({n} DOFs, of which {} are kept physically: the nonlinear elements' and the bearing dampers' DOFs)",
+            n - max
+        )));
+    }
+    Ok(())
+}
+
 /// Checks a run's size given on the command line (the model file's values
 /// are checked by the model validation with the same bounds).
 pub fn check_run_size(steps_per_rev: usize, revs: usize, discard: usize) -> CliResult<()> {

@@ -125,6 +125,15 @@ enum Command {
         /// Re-run at Δt/2 and check the motion verdict.
         #[arg(long)]
         verify_dt: bool,
+        /// Craig–Bampton modal reduction: keep the nonlinear elements' DOFs
+        /// and the bearing dampers' DOFs physically plus the N lowest
+        /// fixed-interface modes (boundary clamped, from K and M at the run's
+        /// speed); default: the full model. Probes and states stay physical.
+        /// Checked on the paper preset with 32 shaft elements (133 DOF) at
+        /// 4500 rpm: N = 20 (29 coordinates) keeps the orbits within 4e-4 of
+        /// their amplitude, the pedestal within 7e-3 (below the Δt/2 change).
+        #[arg(long, value_name = "N")]
+        modes: Option<usize>,
     },
     /// Spectrum, orbit, Poincaré section and motion type of a measured signal (CSV with a header).
     Analyze {
@@ -231,6 +240,7 @@ fn run(cli: Cli) -> CliResult<()> {
             json,
             figure,
             verify_dt,
+            modes,
         } => {
             let o = commands::run::RunOptions {
                 speed_rpm: speed,
@@ -241,6 +251,7 @@ fn run(cli: Cli) -> CliResult<()> {
                 json,
                 figure,
                 verify_dt,
+                modes,
             };
             commands::run::run(&model, &out, &o)
         }

@@ -6,7 +6,11 @@
 //! steps) from the steady contact state reached after a 40-revolution
 //! warm-up, without recording probes; throughput = steps / time. Variants:
 //! `events` (default settings: event location, energy balance) and `plain`
-//! (no event location, no energy balance: the pure step loop).
+//! (no event location, no energy balance: the pure step loop), and on the
+//! 69- and 133-DOF meshes `reduced20` (the `events` settings on the
+//! Craig–Bampton model with 20 fixed-interface modes: 9 physical + 20 modal
+//! coordinates; the full warm-up state projected onto the basis; physical
+//! q, q̇, q̈ recovered after every step).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use rotordyn_model::{presets, Model};
@@ -56,7 +60,11 @@ fn bench(c: &mut Criterion) {
             "paper {elements} el ({n} DOF): contact time fraction in warm-up {:.3}",
             contact / r.summary.duration_s
         );
-        for (label, events) in [("events", true), ("plain", false)] {
+        let mut variants = vec![("events", true, None), ("plain", false, None)];
+        if elements >= 16 {
+            variants.push(("reduced20", true, Some(20)));
+        }
+        for (label, events, reduction) in variants {
             let settings = TransientSettings {
                 steps_per_period: 256,
                 periods: 21,
@@ -64,6 +72,7 @@ fn bench(c: &mut Criterion) {
                 record_elements: false,
                 event_location: events,
                 energy_check: events,
+                reduction,
                 ..Default::default()
             };
             g.throughput(Throughput::Elements(21 * 256));

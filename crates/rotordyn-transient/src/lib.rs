@@ -52,6 +52,37 @@
 //! the pedestal crosses y = 0 and y = δ ≈ 140 times per revolution and each
 //! crossing costs two or three small refactorisations (≈ 8 µs per event).
 
+//! ## Modal reduction for large meshes
+//!
+//! [`TransientSettings::reduction`] = `Some(N)` integrates a Craig–Bampton
+//! model instead of the full one ([`reduction`]): the nonlinear elements'
+//! DOFs and the bearing dampers' DOFs are kept physically (m_b boundary
+//! DOFs, with their static constraint modes), the rest is represented by
+//! the N lowest fixed-interface normal modes of K(Ω), M (boundary clamped,
+//! undamped, computed once at the run's Ω). The reduced matrices TᵀMT,
+//! Tᵀ(C + ΩG)T, TᵀKT and forces TᵀF go through the same step operators.
+//! The elements see their physical DOFs exactly; probes, Poincaré samples,
+//! the final state, the divergence diagnosis and the energy balance are
+//! physical (q, q̇, q̈ = T η, η̇, η̈ after every step); a `Start::State` is
+//! projected onto the basis. Approximated: interior dynamics above the
+//! retained modes (kept only statically), and damping / gyroscopic
+//! coupling outside the basis.
+//!
+//! Accuracy check (test `accuracy_check_133_dof_20_modes`): paper preset
+//! with 32 shaft elements (133 DOF), 4500 rpm, rub k_r = 5e6 N/m, N = 20
+//! (29 coordinates, modes 97 Hz … 4.0 kHz), 60 revolutions from rest at 256
+//! steps/rev, the last 10 compared with the full model: the orbits of disk 2
+//! (the rub node) and disk 1 agree within 4.2e-4 of the orbit amplitude,
+//! the pedestal y within 7.4e-3 of its amplitude, the Poincaré points within
+//! 1.4e-3, the largest rub force within 0.1 %. Each is at most ~2× the full
+//! model's own change from Δt to Δt/2 (pedestal: a quarter of it). With
+//! N = n − m_b the run reproduces the full one to the solver's noise floor
+//! (≈ 5e-8 of the amplitude for displacements here: the chattering pedestal
+//! amplifies rounding). Keeping only the 3 nonlinear DOFs (without the
+//! bearing dampers) would leave a 17 % error in the linear unbalance response
+//! even with 60 modes: heavy concentrated dampers on interior DOFs are why
+//! they are kept.
+//!
 //! ## Conventions
 //!
 //! SI units, Ω in rad/s positive from x to y; forces positive along the DOF.

@@ -105,6 +105,24 @@ pub fn boundary_dofs(sys: &RotorSystem, omega: f64, nl_dofs: &[usize]) -> Vec<us
     out
 }
 
+/// Largest number of fixed-interface modes a reduced run of `sys` at
+/// `omega` (rad/s) accepts: n − m_b, with the boundary of
+/// [`boundary_dofs`] for the nonlinear elements built from the system's
+/// faults. Errors: a fault the elements cannot be built from.
+pub fn max_modes(sys: &RotorSystem, omega: f64) -> Result<usize, TransientError> {
+    let elements = crate::elements::elements_from_faults(&sys.faults, &sys.dofs)?;
+    let mut nl: Vec<usize> = Vec::new();
+    for e in &elements {
+        for &d in e.dofs() {
+            if !nl.contains(&d) {
+                nl.push(d);
+            }
+        }
+    }
+    let b = boundary_dofs(sys, omega, &nl).len();
+    Ok(sys.dofs.len().saturating_sub(b))
+}
+
 /// A Craig–Bampton basis `q = T η`, `η = [q_b; p]` (see the module docs).
 ///
 /// Matrices are column-major; displacements in m or rad, like the DOFs of

@@ -110,7 +110,7 @@ pub struct Summary {
     /// Energy balance (when `energy_check` is on).
     pub energy: Option<EnergyBalance>,
     /// The modal reduction the run integrated (`None`: the full model).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reduction: Option<crate::reduction::ReductionSummary>,
 }
 

@@ -106,6 +106,9 @@ pub enum Start {
     Rest,
     /// Given displacements and velocities at time `t0_s` (e.g. the linear
     /// steady state from the harmonic response, or the end of a previous run).
+    /// Always physical (length n); a reduced run
+    /// ([`TransientSettings::reduction`]) projects them onto its basis, so a
+    /// state outside the basis starts without its discarded-mode part.
     State {
         /// Start time (s); sets the unbalance phase Ωt.
         t0_s: f64,
@@ -166,7 +169,7 @@ pub struct TransientSettings {
     /// samples, the final state, the energy balance and the divergence
     /// diagnosis stay physical; a [`Start::State`] is projected onto the
     /// basis (its part along the discarded modes is dropped).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reduction: Option<usize>,
 }
 

@@ -11,8 +11,8 @@ use faer::Mat;
 use rotordyn_fe::RotorSystem;
 use rotordyn_transient::reduction::boundary_dofs;
 use rotordyn_transient::{
-    elements_from_faults, simulate, CraigBampton, Probe, ProbeQuantity, Start, TimeResponse,
-    TransientError, TransientSettings,
+    elements_from_faults, lyapunov_two_trajectory, simulate, CraigBampton, LyapunovSettings, Probe,
+    ProbeQuantity, Start, TimeResponse, TransientError, TransientSettings,
 };
 
 fn paper(elements: usize) -> (RotorSystem, f64) {
@@ -346,4 +346,41 @@ fn accuracy_check_133_dof_20_modes() {
     let (ff, fr) = (max_force(&full), max_force(&red));
     println!("largest rub normal force: full {ff:.4} N, reduced {fr:.4} N");
     assert!(ff > 0.0 && (fr - ff).abs() < 0.1 * ff);
+}
+
+/// `lyapunov_two_trajectory` on the reduced model: the physical start
+/// perturbation is projected (exactly, with the complete basis) and the
+/// separation is measured on the recovered physical states, so d₀ and the
+/// exponent match the full model's.
+#[test]
+fn lyapunov_uses_physical_states() {
+    let (sys, omega) = paper(4);
+    let n = sys.dofs.len();
+    let s = TransientSettings {
+        steps_per_period: 256,
+        periods: 10,
+        discard_periods: 6,
+        ..Default::default()
+    };
+    let lyap = LyapunovSettings {
+        periods: 8,
+        ..Default::default()
+    };
+    let full = lyapunov_two_trajectory(&sys, omega, &s, &Start::Rest, &lyap).unwrap();
+    let reduced = TransientSettings {
+        reduction: Some(n - 9),
+        ..s.clone()
+    };
+    let red = lyapunov_two_trajectory(&sys, omega, &reduced, &Start::Rest, &lyap).unwrap();
+    println!(
+        "d0 {:e} vs {:e}; λ {} vs {}",
+        full.d0, red.d0, full.exponent_per_s, red.exponent_per_s
+    );
+    assert!((red.d0 - full.d0).abs() < 1e-6 * full.d0);
+    assert!(
+        (red.exponent_per_s - full.exponent_per_s).abs() < 1e-2 * full.exponent_per_s.abs(),
+        "{} vs {}",
+        red.exponent_per_s,
+        full.exponent_per_s
+    );
 }

@@ -5,6 +5,11 @@
 //! DOFs), `summary.json` (solver summary, divergence diagnosis, motion
 //! classification at the observation, Δt/2 check) and, with `--figure NODE`,
 //! the 4-panel figure `figure-nodeN.svg/png`.
+//!
+//! `--modes N` integrates the Craig–Bampton reduced model (see
+//! `rotordyn_transient::reduction`); the summary's `settings.reduction` and
+//! `solver.reduction` record it (method, DOFs kept, modes, their frequency
+//! range). Everything written stays in physical DOFs.
 
 use super::common::{assemble, load_model, print_json};
 use crate::case::{add_probes, run_case, settings_from_model, Observe};
@@ -32,6 +37,8 @@ pub struct RunOptions {
     pub figure: Option<String>,
     /// Check the verdict at Δt/2.
     pub verify_dt: bool,
+    /// Craig–Bampton reduction with this many fixed-interface modes (None: full model).
+    pub modes: Option<usize>,
 }
 
 #[derive(Serialize)]
@@ -58,6 +65,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         revs: o.revs,
         discard: o.discard,
         steps_per_rev: o.steps_per_rev,
+        modes: o.modes,
     }
     .apply(&mut settings, &lm.name)?;
     let probes: Vec<String> = lm.model.output.probes.clone();
@@ -70,6 +78,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         (None, None) => Observe::node(&sys, 1)?,
     };
     let speed = o.speed_rpm.unwrap_or(lm.model.operating.speed_rpm);
+    crate::case::check_modes(&sys, speed, &settings)?;
     for w in crate::sanity::check(&lm.model, &sys, speed, settings.steps_per_period) {
         eprintln!("warning [{}]: {}", w.code, w.message);
     }
@@ -146,6 +155,18 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
             r.summary.events,
             out.display()
         );
+        if let Some(red) = &r.summary.reduction {
+            println!(
+                "  reduction: {} with {} physical DOFs + {} fixed-interface modes ({:.1}–{:.1} Hz) = {} of {} DOFs",
+                red.method,
+                red.boundary_dofs,
+                red.modes,
+                red.lowest_mode_hz,
+                red.highest_mode_hz,
+                red.reduced_dofs,
+                red.full_dofs
+            );
+        }
         for st in &r.summary.state_time {
             let parts: Vec<String> = st
                 .time_s

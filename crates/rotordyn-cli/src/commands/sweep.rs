@@ -82,6 +82,9 @@ pub struct SweepArgs {
     /// Time steps per revolution (default: the model's `integrator.steps_per_rev`).
     #[arg(long)]
     pub steps_per_rev: Option<usize>,
+    /// Craig–Bampton modal reduction with N fixed-interface modes (as `run --modes`); default: the full model.
+    #[arg(long, value_name = "N")]
+    pub modes: Option<usize>,
     /// Figures to write (bifurcation / motion map / waterfall).
     #[arg(long, value_enum, default_value = "both")]
     pub figures: FigureFormat,
@@ -113,6 +116,17 @@ pub fn manifest_of(
     grid: &Grid,
     base_settings: &rotordyn_transient::TransientSettings,
 ) -> SweepManifest {
+    let mut settings = serde_json::json!({
+        "revs": args.revs,
+        "discard": args.discard,
+        "steps_per_rev": args.steps_per_rev,
+        "verify_dt": args.verify_dt,
+        "transient": base_settings,
+    });
+    // only when given, so the manifests of full-model sweeps are unchanged
+    if let (Some(m), Some(obj)) = (args.modes, settings.as_object_mut()) {
+        obj.insert("modes".into(), m.into());
+    }
     SweepManifest {
         program: concat!("rotordyn ", env!("CARGO_PKG_VERSION")).to_string(),
         model_name: name.to_string(),
@@ -122,13 +136,7 @@ pub fn manifest_of(
         ic: args.ic,
         direction: args.direction,
         observe: args.observe.clone(),
-        settings: serde_json::json!({
-            "revs": args.revs,
-            "discard": args.discard,
-            "steps_per_rev": args.steps_per_rev,
-            "verify_dt": args.verify_dt,
-            "transient": base_settings,
-        }),
+        settings,
     }
 }
 
@@ -172,6 +180,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         revs: args.revs,
         discard: args.discard,
         steps_per_rev: args.steps_per_rev,
+        modes: args.modes,
     };
     let setup = PointSetup {
         text: lm.text.clone(),

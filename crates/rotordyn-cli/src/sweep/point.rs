@@ -27,6 +27,10 @@ pub struct RunOverrides {
     pub discard: Option<usize>,
     /// Time steps per revolution.
     pub steps_per_rev: Option<usize>,
+    /// Craig–Bampton reduction with this many fixed-interface modes
+    /// (`TransientSettings::reduction`; None: the full model).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub modes: Option<usize>,
 }
 
 impl RunOverrides {
@@ -45,6 +49,14 @@ impl RunOverrides {
                 ));
             }
             settings.steps_per_period = s;
+        }
+        if let Some(m) = self.modes {
+            if m == 0 {
+                return Err(CliError::input(
+                    "--modes 0: must be ≥ 1 fixed-interface modes (omit --modes for the full model)",
+                ));
+            }
+            settings.reduction = Some(m);
         }
         crate::case::check_run_size(
             settings.steps_per_period,
@@ -101,6 +113,7 @@ impl PointSetup {
         let sys = assemble(&model, &self.source)?;
         let mut settings = settings_from_model(&model);
         self.run.apply(&mut settings, &self.source)?;
+        crate::case::check_modes(&sys, model.operating.speed_rpm, &settings)?;
         let observe = Observe::parse(&sys, &self.observe)?;
         Ok(Prepared {
             model,

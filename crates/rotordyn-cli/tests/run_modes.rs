@@ -1,0 +1,159 @@
+//! `rotordyn run --modes N` / `rotordyn sweep --modes N`: the Craig–Bampton
+//! reduction through the binary, on the paper preset made cheap (6
+//! revolutions, 2 discarded, 128 steps/rev). The 21-DOF preset keeps 9 DOFs
+//! physically (rub x, y, pedestal y, x and y at the three bearings), so
+//! N ≤ 12.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("rotordyn-modes-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn rotordyn(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rotordyn"))
+        .args(args)
+        .env("RUST_BACKTRACE", "0")
+        .output()
+        .expect("the rotordyn binary built by cargo runs")
+}
+
+const CHEAP: [&str; 6] = ["--revs", "6", "--discard", "2", "--steps-per-rev", "128"];
+
+#[test]
+fn run_reports_the_reduction_in_its_summary() {
+    let out = scratch("run");
+    let o = rotordyn(
+        &[
+            &[
+                "run",
+                "paper",
+                "--out",
+                &out.to_string_lossy(),
+                "--modes",
+                "5",
+            ][..],
+            &CHEAP[..],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("reduction: craig-bampton with 9 physical DOFs + 5 fixed-interface modes"),
+        "{stdout}"
+    );
+    let text = std::fs::read_to_string(out.join("summary.json")).expect("summary.json");
+    let v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    assert_eq!(v["settings"]["reduction"], 5);
+    let red = &v["solver"]["reduction"];
+    assert_eq!(red["method"], "craig-bampton");
+    assert_eq!(red["full_dofs"], 21);
+    assert_eq!(red["boundary_dofs"], 9);
+    assert_eq!(red["modes"], 5);
+    assert_eq!(red["reduced_dofs"], 14);
+    assert!(red["highest_mode_hz"].as_f64().unwrap() > red["lowest_mode_hz"].as_f64().unwrap());
+    // full runs carry no reduction entry
+    let full = scratch("run-full");
+    let o = rotordyn(
+        &[
+            &["run", "paper", "--out", &full.to_string_lossy()][..],
+            &CHEAP[..],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success());
+    let text = std::fs::read_to_string(full.join("summary.json")).expect("summary.json");
+    let v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    assert!(
+        v["settings"].get("reduction").is_none(),
+        "{}",
+        v["settings"]
+    );
+    assert!(v["solver"].get("reduction").is_none());
+    let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_dir_all(&full);
+}
+
+#[test]
+fn mode_counts_out_of_range_are_bad_input() {
+    let out = scratch("bad");
+    for (modes, fragment) in [("0", "--modes 0"), ("13", "--modes 13: must be in [1, 12]")] {
+        let o = rotordyn(
+            &[
+                &[
+                    "run",
+                    "paper",
+                    "--out",
+                    &out.to_string_lossy(),
+                    "--modes",
+                    modes,
+                ][..],
+                &CHEAP[..],
+            ]
+            .concat(),
+        );
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "--modes {modes}: {stderr}");
+        assert!(stderr.contains(fragment), "--modes {modes}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn sweep_passes_modes_to_every_point() {
+    let out = scratch("sweep");
+    let o = rotordyn(
+        &[
+            &[
+                "sweep",
+                "paper",
+                "--param",
+                "speed=4000,4500",
+                "--observe",
+                "node4.y",
+                "--figures",
+                "none",
+                "--quiet",
+                "--modes",
+                "12",
+                "--out",
+                &out.to_string_lossy(),
+            ][..],
+            &CHEAP[..],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let manifest = std::fs::read_to_string(out.join("sweep.json")).expect("sweep.json");
+    let v: serde_json::Value = serde_json::from_str(&manifest).expect("JSON");
+    assert_eq!(v["settings"]["modes"], 12, "{}", v["settings"]);
+    assert_eq!(v["settings"]["transient"]["reduction"], 12);
+    // out of range for the sweep too, before any point runs
+    let bad = scratch("sweep-bad");
+    let o = rotordyn(&[
+        "sweep",
+        "paper",
+        "--param",
+        "speed=4000,4500",
+        "--observe",
+        "node4.y",
+        "--modes",
+        "40",
+        "--quiet",
+        "--out",
+        &bad.to_string_lossy(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_dir_all(&bad);
+}
