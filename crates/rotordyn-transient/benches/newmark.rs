@@ -2,9 +2,10 @@
 //! 4500 rpm, linear rub k_r = 5e6 N/m, continuous looseness) with 4, 16 and
 //! 32 shaft elements (21, 69, 133 DOFs).
 //!
-//! Each measured iteration runs 20 revolutions at 256 steps/rev (5120 grid
-//! steps) from the steady contact state reached after a 40-revolution
-//! warm-up, without recording probes; throughput = steps / time. Variants:
+//! Each measured iteration runs 20 revolutions at 256 and at 1024 steps/rev
+//! (the sanity check asks ≥ 512 for the paper's 4.8 kHz pedestal contact)
+//! from the steady contact state reached after a 40-revolution warm-up,
+//! without recording probes; throughput = steps / time. Variants:
 //! `events` (default settings: event location, energy balance) and `plain`
 //! (no event location, no energy balance: the pure step loop), and on the
 //! 69- and 133-DOF meshes `reduced20` (the `events` settings on the
@@ -32,11 +33,11 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10)
         .warm_up_time(Duration::from_secs(1))
         .measurement_time(Duration::from_secs(3));
-    for elements in [4, 16, 32] {
+    for (elements, spr) in [4, 16, 32].into_iter().flat_map(|e| [(e, 256), (e, 1024)]) {
         let (sys, omega) = paper(elements);
         let n = sys.dofs.len();
         let warm = TransientSettings {
-            steps_per_period: 256,
+            steps_per_period: spr,
             periods: 41,
             discard_periods: 40,
             record_elements: false,
@@ -57,7 +58,7 @@ fn bench(c: &mut Criterion) {
             .map(|s| s.time_s[1].1)
             .sum();
         eprintln!(
-            "paper {elements} el ({n} DOF): contact time fraction in warm-up {:.3}",
+            "paper {elements} el ({n} DOF), {spr} steps/rev: contact time fraction in warm-up {:.3}",
             contact / r.summary.duration_s
         );
         let mut variants = vec![("events", true, None), ("plain", false, None)];
@@ -66,7 +67,7 @@ fn bench(c: &mut Criterion) {
         }
         for (label, events, reduction) in variants {
             let settings = TransientSettings {
-                steps_per_period: 256,
+                steps_per_period: spr,
                 periods: 21,
                 discard_periods: 20,
                 record_elements: false,
@@ -75,8 +76,8 @@ fn bench(c: &mut Criterion) {
                 reduction,
                 ..Default::default()
             };
-            g.throughput(Throughput::Elements(21 * 256));
-            g.bench_function(format!("{label}/{n}dof"), |b| {
+            g.throughput(Throughput::Elements(21 * spr as u64));
+            g.bench_function(format!("{label}/{n}dof/{spr}spr"), |b| {
                 b.iter(|| {
                     black_box(
                         simulate(&sys, omega, &settings, &start)
