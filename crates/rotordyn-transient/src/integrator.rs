@@ -1119,20 +1119,20 @@ impl<'e> Integrator<'e> {
     /// Advances one grid step Δt (with event splits and cuts inside).
     ///
     /// When the explicit drift is stable for the model (see
-    /// [`DRIFT_LIMIT`]), sub-steps run between points of a lattice of
-    /// [`CELLS`]–[`MAX_CELLS`] cells per grid step, each with an operator
+    /// `DRIFT_LIMIT`), sub-steps run between points of a lattice of
+    /// `CELLS`–`MAX_CELLS` cells per grid step, each with an operator
     /// factorised once for its length. A switching crossing located inside a
     /// candidate sub-step shortens it to the lattice point below the
     /// crossing; inside the crossing's cell the state drifts (explicit
     /// central difference) to the switching surface, ending just before it so the end force is the old
     /// side's limit; the start force then switches to the new side
-    /// ([`Self::reinit_after_event`]) and the drift goes on to the next
+    /// (`reinit_after_event`) and the drift goes on to the next
     /// lattice point. The kink or jump thus never lies inside an implicit
     /// step and the drift's local error is O(cell³), so the method
     /// stays second order without refactorising K_eff per event. A Newton
     /// failure that no predicted crossing explains falls back to halving
     /// the sub-step with the refactorised scratch operator
-    /// ([`Self::walk`]) for the rest of the grid step.
+    /// (`walk`) for the rest of the grid step.
     pub fn step(&mut self) -> Result<(), TransientError> {
         let t_end = self.t_origin + (self.k + 1) as f64 * self.h;
         // forcing phase at the grid point by rotating the step start's by

@@ -26,31 +26,40 @@
 //! ## Performance
 //!
 //! The linear effective matrix is factorised once per run; a step costs one
-//! dense n × 3n product (the step-transition map) plus Newton on the m
-//! nonlinear DOFs only (Woodbury/Schur correction). No allocation in the step
-//! loop. Event sub-steps refactorise K_eff in place as a band: the FE
-//! matrices are reordered once by reverse Cuthill–McKee (bandwidth 14 for the
-//! paper shaft line with its pedestal border), so a refactorisation costs
-//! O(n·b²) instead of O(n³). When the band is narrow enough (≈ 130 DOF and
-//! up) the grid step also uses the banded factors (O(n·b) per step instead
-//! of the dense 3n² map). Dense kernels are dispatched at run time to AVX2
-//! without fused multiply–add: the same bits on every CPU.
+//! dense n × 3n product (the step-transition map) plus the solve on the m
+//! nonlinear DOFs only (Woodbury/Schur correction). While every element is
+//! affine on its current branch ([`NonlinearElement::affine_on_state`]:
+//! looseness always, rub while free) that solve is one m × m linear solve
+//! with the current tangents, without evaluating the elements; otherwise
+//! full Newton (with backtracking and a time-extrapolated start). Events are
+//! approached on a lattice of 16–128 cells per step whose sub-step
+//! operators are factorised once each; the last approach to the switching
+//! surface inside one cell is an explicit central-difference drift, used
+//! when it is stable for the fastest eigenvalue of the linear model (else
+//! event sub-steps refactorise K_eff as a band in reverse Cuthill–McKee
+//! order, O(n·b²)). From ≈ 130 DOF the grid step uses banded factors
+//! (O(n·b) instead of 3n²). No allocation in the step loop after the
+//! lattice operators are built. Dense kernels are dispatched at run time to
+//! AVX2 without fused multiply–add: the same bits on every CPU.
 //!
-//! Measured (paper preset at 4500 rpm, k_r = 5e6, 256 steps/rev, 20
-//! revolutions from a warm contact state, one core of a loaded 2-core VM,
-//! CPU time, best of 3; before → after this revision's kernels):
+//! Measured (`cargo bench --bench newmark`: paper preset at 4500 rpm,
+//! k_r = 5e6, 20 revolutions from a warm contact state, one core of a
+//! shared 2-core VM), steps/s:
 //!
-//! | DOF | no event location | event location (default) |
-//! |-----|-------------------|--------------------------|
-//! | 21  | 0.72 M → 0.75 M steps/s | 0.155 M → 0.175 M steps/s |
-//! | 69  | 0.24 M → 0.26 M | 23 k → 47 k |
-//! | 133 | 78 k → 100 k | 6.4 k → 23 k |
+//! | DOF | steps/rev | event location (default) | no event location |
+//! |-----|-----------|--------------------------|-------------------|
+//! | 21  | 1024 | 0.79 M | 1.20 M |
+//! | 21  | 256  | 0.49 M | 1.00 M |
+//! | 69  | 1024 | 224 k  | 309 k  |
+//! | 69  | 256  | 61 k   | 287 k  |
+//! | 133 | 1024 | 74 k   | 105 k  |
+//! | 133 | 256  | 23 k   | 105 k  |
 //!
-//! The 3 M steps/s target is not met. At 21 DOF the plain step (≈ 1.3 µs)
-//! is dominated by per-step overhead (Newton bookkeeping on m = 3, virtual
-//! element calls, output extrema), not by the n × 3n product; with events
-//! the pedestal crosses y = 0 and y = δ ≈ 140 times per revolution and each
-//! crossing costs two or three small refactorisations (≈ 8 µs per event).
+//! (Previous revision at 21 DOF: 0.50 M / 0.78 M at 1024 and 0.17 M /
+//! 0.75 M at 256 steps/rev.) The 3 M steps/s target is not met: a plain
+//! 21-DOF step costs ≈ 0.8 µs, ≈ 30 % of it the step-map product, the rest
+//! Newton bookkeeping on m = 3, element outputs for the summary and the
+//! divergence watch.
 
 //! ## Modal reduction for large meshes
 //!
