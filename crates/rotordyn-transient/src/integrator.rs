@@ -204,6 +204,8 @@ pub struct Integrator<'e> {
     sw1_ready: bool,
     /// Matrices of the affine-branch solve ([`Self::affine_solve`]).
     affine: AffineSolve,
+    /// Saved iterate: the guess before an affine attempt, the start of a
+    /// backtracked Newton step.
     u_guess: Vec<f64>,
     /// Nonlinear forces at the previous accepted state and the length of
     /// the sub-step since (NaN: none, e.g. after a force jump).
@@ -974,7 +976,9 @@ impl<'e> Integrator<'e> {
     }
 
     /// Earliest switching crossing fraction on the explicit Taylor trajectory
-    /// `q + q̇τ + ½q̈τ²`, `q̇ + q̈τ`, τ = θ·len (used when Newton fails).
+    /// `q + q̇τ + ½q̈τ²`, `q̇ + q̈τ`, τ = θ·len: where a sub-step whose
+    /// Newton failed would cross, and where a drift inside a lattice cell
+    /// meets the surface.
     fn predicted_crossing(&mut self, len: f64) -> Option<f64> {
         let n = self.model.n;
         let omega = self.model.omega;
