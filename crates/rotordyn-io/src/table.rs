@@ -188,8 +188,11 @@ impl Table {
             .iter()
             .map(|(k, v)| KeyValue::new(k.clone(), v.clone()))
             .collect();
+        // no dictionary pages: the columns are mostly measured floats, almost
+        // all distinct, where hashing every value only costs time
         let props = WriterProperties::builder()
             .set_compression(Compression::SNAPPY)
+            .set_dictionary_enabled(false)
             .set_key_value_metadata(if kv.is_empty() { None } else { Some(kv) })
             .build();
         write_with(path, |tmp| {
