@@ -112,6 +112,9 @@ impl PointSetup {
             .map_err(|e| CliError::input(e.to_string()))?;
         let sys = assemble(&model, &self.source)?;
         let mut settings = settings_from_model(&model);
+        // a point's record reads the summary's extrema and state times, which
+        // are kept anyway: no element time series
+        settings.record_elements = false;
         self.run.apply(&mut settings, &self.source)?;
         crate::case::check_modes(&sys, model.operating.speed_rpm, &settings)?;
         let observe = Observe::parse(&sys, &self.observe)?;
