@@ -165,7 +165,13 @@ fn lu_solve_kernel(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
             b.swap(k, p);
         }
     }
-    // forward: L y = b (unit diagonal), column oriented
+    lu_substitute(lu, n, b);
+}
+
+/// `L y = b` (unit diagonal), then `U x = y`, in place, column oriented, for
+/// factors stored over one column-major `n × n` array (already permuted `b`).
+#[inline(always)]
+fn lu_substitute(lu: &[f64], n: usize, b: &mut [f64]) {
     for j in 0..n {
         let bj = b[j];
         if bj != 0.0 {
@@ -174,7 +180,6 @@ fn lu_solve_kernel(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
             }
         }
     }
-    // backward: U x = y
     for j in (0..n).rev() {
         b[j] /= lu[j + j * n];
         let bj = b[j];
@@ -202,23 +207,7 @@ fn perm_lu_solve_kernel(lu: &[f64], n: usize, fwd: &[usize], b: &mut [f64], tmp:
         tmp[i] = b[fwd[i]];
     }
     b[..n].copy_from_slice(&tmp[..n]);
-    for j in 0..n {
-        let bj = b[j];
-        if bj != 0.0 {
-            for i in (j + 1)..n {
-                b[i] -= lu[i + j * n] * bj;
-            }
-        }
-    }
-    for j in (0..n).rev() {
-        b[j] /= lu[j + j * n];
-        let bj = b[j];
-        if bj != 0.0 {
-            for i in 0..j {
-                b[i] -= lu[i + j * n] * bj;
-            }
-        }
-    }
+    lu_substitute(lu, n, b);
 }
 
 #[cfg(test)]

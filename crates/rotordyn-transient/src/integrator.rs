@@ -68,6 +68,15 @@ pub(crate) struct Stats {
     pub crossings: u64,
 }
 
+impl Stats {
+    /// Counts one converged sub-step solve of `iters` Newton iterations.
+    fn record_solve(&mut self, iters: u32) {
+        self.newton_iterations += iters as u64;
+        self.newton_solves += 1;
+        self.newton_max = self.newton_max.max(iters);
+    }
+}
+
 #[derive(Clone, Debug, Default)]
 struct EnergyAcc {
     work_unb: f64,
@@ -1252,15 +1261,8 @@ impl<'e> Integrator<'e> {
                         if let Some(theta) = self.predicted_crossing(len) {
                             let split = theta * len;
                             if split > ev_tol {
-                                let j = cell_of(self.t + split);
-                                if j > pos {
-                                    target = j;
-                                    cell_next = true;
-                                } else {
-                                    in_cell = true;
-                                    cell_next = false;
-                                    target = cells_n;
-                                }
+                                (target, cell_next, in_cell) =
+                                    aim_at(cell_of(self.t + split), pos, cells_n);
                                 continue;
                             }
                         }
@@ -1273,24 +1275,15 @@ impl<'e> Integrator<'e> {
                     break;
                 }
                 Ok(iters) => {
-                    self.stats.newton_iterations += iters as u64;
-                    self.stats.newton_solves += 1;
-                    self.stats.newton_max = self.stats.newton_max.max(iters);
+                    self.stats.record_solve(iters);
                     if !self.sw1.is_empty() {
                         self.end_switching();
                         if self.event_location && events_here < self.max_events {
                             if let Some(theta) = self.earliest_crossing(len) {
                                 let split = theta * len;
                                 if split > ev_tol {
-                                    let j = cell_of(self.t + split);
-                                    if j > pos {
-                                        target = j;
-                                        cell_next = true;
-                                    } else {
-                                        in_cell = true;
-                                        cell_next = false;
-                                        target = cells_n;
-                                    }
+                                    (target, cell_next, in_cell) =
+                                        aim_at(cell_of(self.t + split), pos, cells_n);
                                     continue;
                                 } else if !start_reinit {
                                     // the crossing is at the start: switch the start
@@ -1452,9 +1445,7 @@ impl<'e> Integrator<'e> {
                     continue;
                 }
                 Ok(iters) => {
-                    self.stats.newton_iterations += iters as u64;
-                    self.stats.newton_solves += 1;
-                    self.stats.newton_max = self.stats.newton_max.max(iters);
+                    self.stats.record_solve(iters);
                     if !self.sw1.is_empty() {
                         self.end_switching();
                         if self.event_location && events_here < self.max_events {
@@ -1622,6 +1613,18 @@ impl<'e> Integrator<'e> {
                 0.0
             },
         })
+    }
+}
+
+/// Where the lattice walk goes after a crossing located in cell `j` of a
+/// sub-step from lattice point `pos`: `(target, cell_next, in_cell)`. A
+/// later cell shortens the sub-step to end at its lattice point (the drift
+/// through the cell follows); the current cell is drifted through at once.
+fn aim_at(j: u32, pos: u32, cells: u32) -> (u32, bool, bool) {
+    if j > pos {
+        (j, true, false)
+    } else {
+        (cells, false, true)
     }
 }
 
