@@ -213,8 +213,7 @@ pub struct Integrator<'e> {
     sw1_ready: bool,
     /// Matrices of the affine-branch solve ([`Self::affine_solve`]).
     affine: AffineSolve,
-    /// Saved iterate: the guess before an affine attempt, the start of a
-    /// backtracked Newton step.
+    /// Start of a backtracked Newton step.
     u_guess: Vec<f64>,
     /// Nonlinear forces at the previous accepted state and the length of
     /// the sub-step since (NaN: none, e.g. after a force jump).
@@ -594,49 +593,39 @@ impl<'e> Integrator<'e> {
         let mut iters: u32 = 0;
         self.trace.clear();
         if m > 0 {
-            // u_lin and the initial guess u = u_lin + (1+α) S f₀
             for (b, &d) in self.model.nl_dofs.iter().enumerate() {
                 self.u_lin[b] = self.q_lin[d];
             }
+            if self.branch_affine && self.tangents_ok && self.affine_solve(op_idx) {
+                self.finish_substep(op_idx);
+                self.end_switching();
+                let crossed = self.sw0.iter().zip(&self.sw1).any(|(a, b)| a * b < 0.0);
+                if !crossed {
+                    self.sw1_ready = true;
+                    self.xb_tangents = Tangents::Unchanged;
+                    self.trace.clear();
+                    return Ok(1);
+                }
+                // the step leaves the branch: full Newton below
+            }
+            // Full Newton starts from u = u_lin + (1+α) S f₁ with the force
+            // extrapolated linearly in time from the last two accepted
+            // states, f₁ ≈ f₀ + (h/h₋)(f₀ − f₋) (O(h²) instead of O(h) for
+            // f₁ ≈ f₀: fewer iterations in sustained contact), else f₁ ≈ f₀.
+            let ratio = c.h / self.f_prev_len;
+            let extrapolate = ratio.is_finite() && ratio > 0.0 && ratio <= 2.0;
             let op = &self.ops[op_idx];
             for a in 0..m {
                 let mut acc = self.u_lin[a];
                 for b in 0..m {
-                    acc += w * op.s[a + b * m] * self.f0[b];
+                    let fe = if extrapolate {
+                        self.f0[b] + ratio * (self.f0[b] - self.f_prev[b])
+                    } else {
+                        self.f0[b]
+                    };
+                    acc += w * op.s[a + b * m] * fe;
                 }
                 self.u[a] = acc;
-            }
-            if self.branch_affine && self.tangents_ok {
-                self.u_guess[..m].copy_from_slice(&self.u[..m]);
-                if self.affine_solve(op_idx) {
-                    self.finish_substep(op_idx);
-                    self.end_switching();
-                    let crossed = self.sw0.iter().zip(&self.sw1).any(|(a, b)| a * b < 0.0);
-                    if !crossed {
-                        self.sw1_ready = true;
-                        self.xb_tangents = Tangents::Unchanged;
-                        self.trace.clear();
-                        return Ok(1);
-                    }
-                }
-                // the step leaves the branch: full Newton from the usual guess
-                self.u[..m].copy_from_slice(&self.u_guess[..m]);
-            }
-            // Full Newton starts from the force extrapolated linearly in time
-            // from the last two accepted states, f₁ ≈ f₀ + (h/h₋)(f₀ − f₋)
-            // (O(h²) instead of O(h) for f₁ ≈ f₀: fewer iterations in
-            // sustained contact).
-            let ratio = c.h / self.f_prev_len;
-            if ratio.is_finite() && ratio > 0.0 && ratio <= 2.0 {
-                let op = &self.ops[op_idx];
-                for a in 0..m {
-                    let mut acc = self.u_lin[a];
-                    for b in 0..m {
-                        let fe = self.f0[b] + ratio * (self.f0[b] - self.f_prev[b]);
-                        acc += w * op.s[a + b * m] * fe;
-                    }
-                    self.u[a] = acc;
-                }
             }
             // Tolerances relative to the step increment of the nonlinear DOFs
             // (an error R in q₁ is an acceleration error R/(βh²): relative to
