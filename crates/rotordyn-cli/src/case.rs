@@ -11,7 +11,7 @@ use rotordyn_signals::classify::{
 };
 use rotordyn_signals::poincare::PoincareSection;
 use rotordyn_signals::spectrum::{
-    amplitude_spectrum, order_table, standard_orders, OrderTable, Spectrum, Window,
+    amplitude_spectrum, order_table_of_spectrum, standard_orders, OrderTable, Spectrum, Window,
 };
 use rotordyn_transient::{
     NewtonSettings, Probe, ProbeQuantity, Scheme, Start, TimeResponse, TransientSettings,
@@ -293,7 +293,17 @@ pub fn analyse(
     let revs = (y.len() / spr / 12 * 12).max((y.len() / spr).min(12));
     let rec = &y[y.len() - revs * spr..];
     let spectrum = amplitude_spectrum(rec, fs, rev_hz, Window::Rectangular).ok();
-    let orders = order_table(rec, fs, rev_hz, &standard_orders(), Window::Rectangular).ok();
+    let orders = spectrum.as_ref().and_then(|spec| {
+        order_table_of_spectrum(
+            rec,
+            spec,
+            fs,
+            rev_hz,
+            &standard_orders(),
+            Window::Rectangular,
+        )
+        .ok()
+    });
     // The classifier judges discreteness on a Hann spectrum (no leakage floor
     // for incommensurate lines).
     let hann = amplitude_spectrum(rec, fs, rev_hz, Window::Hann).ok();

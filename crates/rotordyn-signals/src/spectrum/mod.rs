@@ -26,7 +26,9 @@ mod window;
 pub use measures::{
     harmonic_power_fraction, line_power_fraction, spectral_flatness, spectral_flatness_band,
 };
-pub use orders::{order_table, standard_orders, Order, OrderLine, OrderTable};
+pub use orders::{
+    order_table, order_table_of_spectrum, standard_orders, Order, OrderLine, OrderTable,
+};
 pub use window::Window;
 
 use crate::error::{check_finite, check_positive, Result, SignalError};

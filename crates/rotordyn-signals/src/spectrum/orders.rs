@@ -12,7 +12,7 @@
 //!   free of scalloping loss. If the largest bin sits on the edge of the search range
 //!   there is no peak: the DTFT at the nominal frequency is reported and flagged.
 
-use super::{amplitude_spectrum, Window};
+use super::{amplitude_spectrum, Spectrum, Window};
 use crate::error::{check_positive, Result, SignalError};
 use serde::{Deserialize, Serialize};
 
@@ -144,9 +144,34 @@ pub fn order_table(
     check_positive("fs_hz", fs_hz)?;
     check_positive("rev_hz", rev_hz)?;
     let spec = amplitude_spectrum(x, fs_hz, rev_hz, window)?;
+    order_table_of_spectrum(x, &spec, fs_hz, rev_hz, orders, window)
+}
+
+/// [`order_table`] for a record whose spectrum `spec` (same `x`, `fs_hz`,
+/// `rev_hz` and `window`, from [`amplitude_spectrum`]) is already computed:
+/// saves the FFT. Errors as [`order_table`], and a length mismatch when
+/// `spec` has not N/2 + 1 bins.
+pub fn order_table_of_spectrum(
+    x: &[f64],
+    spec: &Spectrum,
+    fs_hz: f64,
+    rev_hz: f64,
+    orders: &[Order],
+    window: Window,
+) -> Result<OrderTable> {
+    check_positive("fs_hz", fs_hz)?;
+    check_positive("rev_hz", rev_hz)?;
     let n = x.len();
-    let w = window.coefficients_of_length(n);
-    let w_sum: f64 = w.iter().sum();
+    if spec.amplitude.len() != n / 2 + 1 {
+        return Err(SignalError::LengthMismatch {
+            what: "spectrum bins vs record length N/2+1",
+            a: spec.amplitude.len(),
+            b: n / 2 + 1,
+        });
+    }
+    // the window samples are needed only off the exact bins
+    let mut w: Vec<f64> = Vec::new();
+    let mut w_sum = 0.0;
     let nb = spec.amplitude.len();
     let bin_hz = spec.bin_hz;
     let mut lines = Vec::with_capacity(orders.len());
@@ -203,6 +228,10 @@ pub fn order_table(
             if spec.amplitude[k] > spec.amplitude[kmax] {
                 kmax = k;
             }
+        }
+        if w.is_empty() {
+            w = window.coefficients_of_length(n);
+            w_sum = w.iter().sum();
         }
         let at_edge = (kmax == lo && lo > 1) || (kmax == hi && hi < nb - 1) || hi <= lo;
         let (nu, method) = if at_edge {

@@ -62,8 +62,9 @@ impl Window {
         let a = self.coefficients();
         for (i, wi) in w.iter_mut().enumerate() {
             let th = std::f64::consts::TAU * i as f64 / n;
-            let mut s = 0.0;
-            for (k, ak) in a.iter().enumerate() {
+            // k = 0 term: cos 0 = 1 (exactly; a rectangular window calls no cos)
+            let mut s = a[0];
+            for (k, ak) in a.iter().enumerate().skip(1) {
                 let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
                 s += sign * ak * (k as f64 * th).cos();
             }
