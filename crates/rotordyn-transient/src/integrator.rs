@@ -196,6 +196,9 @@ pub struct Integrator<'e> {
     trace: Vec<f64>,
     /// M⁻¹ P (n × m, column-major): acceleration change per unit force jump.
     minv_p: Vec<f64>,
+    /// LU factors of M (column-major) and their pivots.
+    mass_lu: Vec<f64>,
+    mass_piv: Vec<usize>,
     /// Explicit drift operators, when the lattice path is stable.
     drift: Option<DriftOps>,
     /// Tangents ∂f/∂q, ∂f/∂q̇ (m × m) at the current state, valid when
@@ -340,6 +343,8 @@ impl<'e> Integrator<'e> {
             length_scale,
             trace: Vec::with_capacity(settings.newton.max_iterations + 2),
             minv_p: vec![0.0; n * m],
+            mass_lu: Vec::new(),
+            mass_piv: Vec::new(),
             drift: None,
             fq0: vec![0.0; m * m],
             fv0: vec![0.0; m * m],
@@ -405,22 +410,6 @@ impl<'e> Integrator<'e> {
         }
         self.t = self.t_origin;
         self.k = 0;
-        // consistent acceleration
-        let mut rhs = vec![0.0; n];
-        self.model.external_force(self.t, &mut rhs);
-        self.gather_start();
-        self.eval_forces(self.t, false);
-        let f0 = self.fb.clone();
-        self.f0.copy_from_slice(&f0);
-        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
-            rhs[d] += f0[b];
-        }
-        for j in 0..n {
-            let (qj, vj) = (self.x[j], self.x[n + j]);
-            for i in 0..n {
-                rhs[i] -= self.model.damp_gyro[i + j * n] * vj + self.model.stiff[i + j * n] * qj;
-            }
-        }
         let mut lu = self.model.mass.clone();
         let mut piv = vec![0; n];
         if !lu_in_place(&mut lu, n, &mut piv) {
@@ -428,9 +417,13 @@ impl<'e> Integrator<'e> {
                 what: "mass matrix M (a consistent initial acceleration needs M invertible)".into(),
             });
         }
-        lu_solve(&lu, n, &piv, &mut rhs);
-        self.x[2 * n..].copy_from_slice(&rhs);
+        self.mass_lu = lu.clone();
+        self.mass_piv = piv.clone();
+        self.gather_start();
+        self.eval_forces(self.t, false);
         let m = self.model.nl_dofs.len();
+        self.f0[..m].copy_from_slice(&self.fb[..m]);
+        self.equilibrium_acceleration();
         for b in 0..m {
             let col = &mut self.minv_p[b * n..(b + 1) * n];
             col.fill(0.0);
@@ -488,6 +481,25 @@ impl<'e> Integrator<'e> {
         };
         self.model.sync_physical(&self.x);
         Ok(())
+    }
+
+    /// Sets the acceleration of the current state from the equilibrium
+    /// `M a = F(t) + P f₀ − C_Ω v − K q` (f₀: the current start forces).
+    fn equilibrium_acceleration(&mut self) {
+        let n = self.model.n;
+        let mut rhs = vec![0.0; n];
+        self.model.external_force(self.t, &mut rhs);
+        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+            rhs[d] += self.f0[b];
+        }
+        for j in 0..n {
+            let (qj, vj) = (self.x[j], self.x[n + j]);
+            for i in 0..n {
+                rhs[i] -= self.model.damp_gyro[i + j * n] * vj + self.model.stiff[i + j * n] * qj;
+            }
+        }
+        lu_solve(&self.mass_lu, n, &self.mass_piv, &mut rhs);
+        self.x[2 * n..].copy_from_slice(&rhs);
     }
 
     /// Loads u, vu from the current state x (for the start force evaluation).
@@ -781,10 +793,21 @@ impl<'e> Integrator<'e> {
         for (b, &d) in self.model.nl_dofs.iter().enumerate() {
             qb[d] = self.u[b];
         }
-        for i in 0..n {
-            let a1 = c.a0c * (qb[i] - q_t[i]);
-            ab[i] = a1;
-            vb[i] = v_t[i] + gh * a1;
+        if c.trapezoidal {
+            // v₁ = 2(q₁ − q₀)/h − v₀: the trapezoidal velocity without the
+            // start acceleration (which cancels), so its rounding does not
+            // enter the velocity
+            let (q0, v0) = (&self.x[..n], &self.x[n..2 * n]);
+            for i in 0..n {
+                ab[i] = c.a0c * (qb[i] - q_t[i]);
+                vb[i] = c.a1c * (qb[i] - q0[i]) - v0[i];
+            }
+        } else {
+            for i in 0..n {
+                let a1 = c.a0c * (qb[i] - q_t[i]);
+                ab[i] = a1;
+                vb[i] = v_t[i] + gh * a1;
+            }
         }
     }
 
@@ -1551,18 +1574,23 @@ impl<'e> Integrator<'e> {
     }
 
     /// Replaces the state difference to a reference: `x ← x_ref + s (x − x_ref)`
-    /// on [q; v; a], then re-evaluates forces and switching functions.
+    /// on [q; v], then re-evaluates forces, the consistent acceleration and
+    /// the switching functions. (Scaling the acceleration difference too
+    /// would amplify, period after period, the rounding in the part of a
+    /// that no equilibrium constrains.)
     pub(crate) fn rescale_towards(&mut self, x_ref: &[f64], s: f64) {
         self.f_prev_len = f64::NAN;
         self.tangents_ok = false;
         self.branch_affine = false;
-        for (xi, &ri) in self.x.iter_mut().zip(x_ref) {
+        let n = self.model.n;
+        for (xi, &ri) in self.x[..2 * n].iter_mut().zip(x_ref) {
             *xi = ri + s * (*xi - ri);
         }
         self.gather_start();
         self.eval_forces(self.t, false);
         let m = self.model.nl_dofs.len();
         self.f0[..m].copy_from_slice(&self.fb[..m]);
+        self.equilibrium_acceleration();
         let x = std::mem::take(&mut self.x);
         let mut sw = std::mem::take(&mut self.sw0);
         self.switching_at(&x, &mut sw);

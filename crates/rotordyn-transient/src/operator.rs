@@ -52,6 +52,8 @@ pub(crate) struct Coef {
     pub qa: f64,
     /// h(1 − γ)
     pub va: f64,
+    /// γ = ½, β = ¼, α = 0 (average acceleration, the trapezoidal rule).
+    pub trapezoidal: bool,
 }
 
 impl Coef {
@@ -63,21 +65,35 @@ impl Coef {
             a1c: gamma / (beta * h),
             qa: h * h * (0.5 - beta),
             va: h * (1.0 - gamma),
+            trapezoidal: gamma == 0.5 && beta == 0.25 && alpha == 0.0,
         }
     }
 }
 
+/// Columns of the base operator's step map (see [`StepOperator::base`]).
+enum MapForm {
+    /// `[T | w_c | w_s | w_g]` on `[q₀; v₀; a₀; c₁; s₁; 1]` (HHT-α, or a
+    /// singular mass matrix).
+    Full,
+    /// The acceleration eliminated with the start equilibrium
+    /// `M a₀ = F(t₀) + P f₀ − C_Ω v₀ − K q₀` (Newmark, α = 0):
+    /// `q₀ + [T_q' − I | T_v' | w_c | w_s | w_g' | u_c | u_s | Y]` on
+    /// `[q₀; v₀; c₁; s₁; 1; c₀; s₀; f₀]`: 2n + 5 + m columns instead of 3n + 3.
+    Equilibrium,
+}
+
 enum Kind {
     Base {
-        /// T with its columns padded to `ld` rows (a multiple of 4, zeros
-        /// below row n), so the product has no scalar remainder rows.
+        /// The step map's columns padded to `ld` rows (a multiple of 4,
+        /// zeros below row n), so the product has no scalar remainder rows;
+        /// its forcing and force columns are part of it.
         t_pad: Vec<f64>,
         ld: usize,
+        form: MapForm,
+        /// The product's input vector (the column order of `form`).
+        x_ext: Vec<f64>,
         /// Padded result of the product (length `ld`).
         y_pad: Vec<f64>,
-        wc: Vec<f64>,
-        ws: Vec<f64>,
-        wg: Vec<f64>,
     },
     Scratch {
         /// P K_eff = L U (column-major n × n, no padding) with faer's
@@ -190,8 +206,96 @@ fn fill_keff(model: &LinearModel, c: &Coef, out: &mut [f64]) {
     }
 }
 
+/// `A_a M⁻¹ X` for X = K, C_Ω, F_c, F_s, F_g and P (see
+/// [`StepOperator::base`]), column-major n × (columns of X).
+struct Eliminated {
+    k: Vec<f64>,
+    c: Vec<f64>,
+    fc: Vec<f64>,
+    fs: Vec<f64>,
+    fg: Vec<f64>,
+    p: Vec<f64>,
+}
+
+/// The acceleration-elimination columns for Newmark (α = 0); `None` when
+/// the mass matrix is singular (then the map keeps the acceleration).
+fn equilibrium_columns(model: &LinearModel, c: &Coef) -> Option<Eliminated> {
+    let n = model.n;
+    let m = model.nl_dofs.len();
+    let g0 = c.a0c * c.qa;
+    let g1 = c.a1c * c.qa - c.va;
+    // the trapezoidal rule's g₀ = 1, g₁ = 0 up to rounding of the
+    // coefficients: exact values keep its discrete energy invariant exact
+    let g0 = if (g0 - 1.0).abs() <= 16.0 * f64::EPSILON {
+        1.0
+    } else {
+        g0
+    };
+    let g1 = if g1.abs() <= 16.0 * f64::EPSILON * c.va.abs() {
+        0.0
+    } else {
+        g1
+    };
+    let mass = Mat::<f64>::from_fn(n, n, |i, j| model.mass[i + j * n]);
+    let cols = 2 * n + 3 + m;
+    // X = [K | C_Ω | F_c | F_s | F_g | P]
+    let x = Mat::<f64>::from_fn(n, cols, |i, j| {
+        if j < n {
+            model.stiff[i + j * n]
+        } else if j < 2 * n {
+            model.damp_gyro[i + (j - n) * n]
+        } else if j == 2 * n {
+            model.fc[i]
+        } else if j == 2 * n + 1 {
+            model.fs[i]
+        } else if j == 2 * n + 2 {
+            model.fg[i]
+        } else if model.nl_dofs[j - 2 * n - 3] == i {
+            1.0
+        } else {
+            0.0
+        }
+    });
+    let out = if g1 == 0.0 {
+        Mat::<f64>::from_fn(n, cols, |i, j| g0 * x[(i, j)])
+    } else {
+        let minv_x = mass.partial_piv_lu().solve(&x);
+        if !(0..cols).all(|j| (0..n).all(|i| minv_x[(i, j)].is_finite())) {
+            return None;
+        }
+        let cg = Mat::<f64>::from_fn(n, n, |i, j| model.damp_gyro[i + j * n]);
+        let cmx = &cg * &minv_x;
+        Mat::<f64>::from_fn(n, cols, |i, j| g0 * x[(i, j)] + g1 * cmx[(i, j)])
+    };
+    let col = |j0: usize, j1: usize| -> Vec<f64> {
+        (j0..j1)
+            .flat_map(|j| (0..n).map(move |i| (i, j)))
+            .map(|(i, j)| out[(i, j)])
+            .collect()
+    };
+    Some(Eliminated {
+        k: col(0, n),
+        c: col(n, 2 * n),
+        fc: col(2 * n, 2 * n + 1),
+        fs: col(2 * n + 1, 2 * n + 2),
+        fg: col(2 * n + 2, 2 * n + 3),
+        p: col(2 * n + 3, cols),
+    })
+}
+
 impl StepOperator {
-    /// Base operator for the grid step `h`, factorised with faer.
+    /// Base operator for the grid step `h`, factorised with faer: the step
+    /// map `q_lin = T [q₀; v₀; a₀] + c₁ w_c + s₁ w_s + w_g` as dense columns.
+    ///
+    /// For Newmark (α = 0) with an invertible mass matrix the acceleration
+    /// is eliminated: every state the integrator steps from satisfies the
+    /// equilibrium `M a₀ = F(t₀) + P f₀ − C_Ω v₀ − K q₀` (the start and
+    /// every accepted sub-step end; an event's force switch updates a₀ with
+    /// it), so `A_a a₀ = A_a M⁻¹(…)` with `A_a M⁻¹ X = g₀ X + g₁ C_Ω M⁻¹ X`,
+    /// `g₀ = a₀c h²(½−β)`, `g₁ = a₁c h²(½−β) − h(1−γ)`. For the average
+    /// acceleration rule g₀ = 1 and g₁ = 0 (the classical trapezoidal map
+    /// `K_eff q₁ = (4M/h² + 2C/h − K) q₀ + (4M/h) v₀ + F₀ + F₁ + …`). The
+    /// product then has 2n + 5 + m columns instead of 3n + 3.
     pub fn base(
         model: &LinearModel,
         h: f64,
@@ -206,64 +310,95 @@ impl StepOperator {
         fill_keff(model, &c, &mut keff);
         let a = Mat::<f64>::from_fn(n, n, |i, j| keff[i + j * n]);
         let w = 1.0 + alpha;
-        let cols = 3 * n + 3 + m;
-        let rhs = Mat::<f64>::from_fn(n, cols, |i, j| {
-            let idx = |jj: usize| i + jj * n;
-            if j < n {
-                c.a0c * model.mass[idx(j)]
-                    + w * c.a1c * model.damp_gyro[idx(j)]
-                    + alpha * model.stiff[idx(j)]
-            } else if j < 2 * n {
-                let jj = j - n;
-                c.a0c * h * model.mass[idx(jj)]
-                    + (w * (c.a1c * h - 1.0) + alpha) * model.damp_gyro[idx(jj)]
-            } else if j < 3 * n {
-                let jj = j - 2 * n;
-                c.a0c * c.qa * model.mass[idx(jj)]
-                    + w * (c.a1c * c.qa - c.va) * model.damp_gyro[idx(jj)]
-            } else if j == 3 * n {
-                model.fc[i]
-            } else if j == 3 * n + 1 {
-                model.fs[i]
-            } else if j == 3 * n + 2 {
-                model.fg[i]
-            } else {
-                let k = j - 3 * n - 3;
-                if model.nl_dofs[k] == i {
-                    1.0
-                } else {
-                    0.0
-                }
+        let idx = |i: usize, j: usize| i + j * n;
+        // A_q, A_v, A_a of the module docs, entry (i, j)
+        let a_q = |i: usize, j: usize| {
+            c.a0c * model.mass[idx(i, j)]
+                + w * c.a1c * model.damp_gyro[idx(i, j)]
+                + alpha * model.stiff[idx(i, j)]
+        };
+        let a_v = |i: usize, j: usize| {
+            c.a0c * h * model.mass[idx(i, j)]
+                + (w * (c.a1c * h - 1.0) + alpha) * model.damp_gyro[idx(i, j)]
+        };
+        let a_a = |i: usize, j: usize| {
+            c.a0c * c.qa * model.mass[idx(i, j)]
+                + w * (c.a1c * c.qa - c.va) * model.damp_gyro[idx(i, j)]
+        };
+        let p_col = |i: usize, k: usize| if model.nl_dofs[k] == i { 1.0 } else { 0.0 };
+        let elim = if alpha == 0.0 {
+            equilibrium_columns(model, &c)
+        } else {
+            None
+        };
+        let (form, map_cols, rhs) = match &elim {
+            Some(e) => {
+                // [q | v | c1 | s1 | 1 | c0 | s0 | f0 (m)] then Z (m)
+                let map_cols = 2 * n + 5 + m;
+                let rhs = Mat::<f64>::from_fn(n, map_cols + m, |i, j| {
+                    if j < n {
+                        // T_q' = K_eff⁻¹(A_q − A_a M⁻¹K) = I − K_eff⁻¹(K + A_a M⁻¹K):
+                        // the product adds q₀ itself, so the map's rounding
+                        // is relative to the (small) change of q per step
+                        -(model.stiff[idx(i, j)] + e.k[idx(i, j)])
+                    } else if j < 2 * n {
+                        a_v(i, j - n) - e.c[idx(i, j - n)]
+                    } else if j == 2 * n {
+                        model.fc[i]
+                    } else if j == 2 * n + 1 {
+                        model.fs[i]
+                    } else if j == 2 * n + 2 {
+                        model.fg[i] + e.fg[i]
+                    } else if j == 2 * n + 3 {
+                        e.fc[i]
+                    } else if j == 2 * n + 4 {
+                        e.fs[i]
+                    } else if j < map_cols {
+                        e.p[i + (j - 2 * n - 5) * n]
+                    } else {
+                        p_col(i, j - map_cols)
+                    }
+                });
+                (MapForm::Equilibrium, map_cols, rhs)
             }
-        });
+            None => {
+                // [q | v | a | c1 | s1 | 1] then Z (m)
+                let map_cols = 3 * n + 3;
+                let rhs = Mat::<f64>::from_fn(n, map_cols + m, |i, j| {
+                    if j < n {
+                        a_q(i, j)
+                    } else if j < 2 * n {
+                        a_v(i, j - n)
+                    } else if j < 3 * n {
+                        a_a(i, j - 2 * n)
+                    } else if j == 3 * n {
+                        model.fc[i]
+                    } else if j == 3 * n + 1 {
+                        model.fs[i]
+                    } else if j == 3 * n + 2 {
+                        model.fg[i]
+                    } else {
+                        p_col(i, j - map_cols)
+                    }
+                });
+                (MapForm::Full, map_cols, rhs)
+            }
+        };
         let lu = a.partial_piv_lu();
         let sol = lu.solve(&rhs);
-        let mut all_finite = true;
-        let mut col = |j0: usize, j1: usize| -> Vec<f64> {
-            let mut v = Vec::with_capacity(n * (j1 - j0));
-            for j in j0..j1 {
-                for i in 0..n {
-                    let x = sol[(i, j)];
-                    all_finite &= x.is_finite();
-                    v.push(x);
-                }
-            }
-            v
-        };
-        let t_map = col(0, 3 * n);
-        let wc = col(3 * n, 3 * n + 1);
-        let ws = col(3 * n + 1, 3 * n + 2);
-        let wg = col(3 * n + 2, 3 * n + 3);
-        let z = col(3 * n + 3, cols);
-        // residual check of the factorisation on T: catches a singular K_eff
+        let all_finite = (0..map_cols + m).all(|j| (0..n).all(|i| sol[(i, j)].is_finite()));
+        // residual check of the factorisation on the map: catches a singular K_eff
         let mut ok = all_finite;
         if ok {
             // backward-stable LU: |K_eff x − b| ≲ n ε |K_eff| |x|; allow 1e4 × that
             let kmax = keff.iter().fold(0.0_f64, |a, &b| a.max(b.abs()));
             let mut r = vec![0.0; n];
-            for j in 0..n {
-                let xj = &t_map[j * n..(j + 1) * n];
-                matvec(&keff, n, xj, &mut r);
+            let mut xj = vec![0.0; n];
+            for j in 0..map_cols {
+                for i in 0..n {
+                    xj[i] = sol[(i, j)];
+                }
+                matvec(&keff, n, &xj, &mut r);
                 let xmax = xj.iter().fold(0.0_f64, |a, &b| a.max(b.abs()));
                 for i in 0..n {
                     let bound = 1e4 * (n as f64) * f64::EPSILON * (kmax * xmax + rhs[(i, j)].abs());
@@ -279,10 +414,21 @@ impl StepOperator {
                 what: format!("effective matrix K_eff at dt = {h:e} s"),
             });
         }
+        let z: Vec<f64> = (map_cols..map_cols + m)
+            .flat_map(|j| (0..n).map(move |i| (i, j)))
+            .map(|(i, j)| sol[(i, j)])
+            .collect();
         let mut s = vec![0.0; m * m];
         for b in 0..m {
             for a in 0..m {
                 s[a + b * m] = z[model.nl_dofs[a] + b * n];
+            }
+        }
+        let ld = n.div_ceil(4) * 4;
+        let mut t_pad = vec![0.0; ld * map_cols];
+        for j in 0..map_cols {
+            for i in 0..n {
+                t_pad[i + j * ld] = sol[(i, j)];
             }
         }
         Ok(Self {
@@ -290,19 +436,11 @@ impl StepOperator {
             z,
             s,
             kind: Kind::Base {
-                t_pad: {
-                    let ld = n.div_ceil(4) * 4;
-                    let mut p = vec![0.0; ld * 3 * n];
-                    for j in 0..3 * n {
-                        p[j * ld..j * ld + n].copy_from_slice(&t_map[j * n..(j + 1) * n]);
-                    }
-                    p
-                },
-                ld: n.div_ceil(4) * 4,
-                y_pad: vec![0.0; n.div_ceil(4) * 4],
-                wc,
-                ws,
-                wg,
+                t_pad,
+                ld,
+                form,
+                x_ext: vec![0.0; map_cols],
+                y_pad: vec![0.0; ld],
             },
             gamma,
             beta,
@@ -476,15 +614,24 @@ impl StepOperator {
             Kind::Base {
                 t_pad,
                 ld,
+                form,
+                x_ext,
                 y_pad,
-                wc,
-                ws,
-                wg,
             } => {
-                for i in 0..n {
-                    y_pad[i] = cc * wc[i] + cs * ws[i] + wg[i];
+                match form {
+                    MapForm::Full => {
+                        x_ext[..3 * n].copy_from_slice(&x[..3 * n]);
+                        x_ext[3 * n..].copy_from_slice(&[cc, cs, 1.0]);
+                        y_pad.fill(0.0);
+                    }
+                    MapForm::Equilibrium => {
+                        x_ext[..2 * n].copy_from_slice(&x[..2 * n]);
+                        x_ext[2 * n..2 * n + 5].copy_from_slice(&[c1, s1, 1.0, c0, s0]);
+                        x_ext[2 * n + 5..].copy_from_slice(f0);
+                        y_pad[..n].copy_from_slice(&x[..n]);
+                    }
                 }
-                matvec_acc(t_pad, *ld, x, y_pad);
+                matvec_acc(t_pad, *ld, x_ext, y_pad);
                 q_lin[..n].copy_from_slice(&y_pad[..n]);
             }
             Kind::Scratch { band: Some(bd), .. } => {

@@ -92,8 +92,10 @@ fn t1_period_ratio_exact() {
 /// Energy conservation of an undamped free run (average acceleration):
 /// 2-DOF isotropic rotor with gyroscopic coupling (ΩG does no work) and a
 /// cross mass-spring coupling; ½q̇ᵀMq̇ + ½qᵀKq is a discrete invariant, so
-/// |ΔT + ΔV| must stay at rounding level (1e-12 relative), and the energy
-/// balance residual likewise.
+/// |ΔT + ΔV| must stay at rounding level: each of the N = 7400 steps may
+/// add O(ε) (the step map's entries are rounded once, so the drift is
+/// coherent, ≈ N·ε = 1.6e-12); bound 4 N ε ≈ 6.6e-12 relative (HHT-α below
+/// loses more than 1e-3), and the energy balance residual likewise.
 #[test]
 fn t1_energy_conserved_undamped() {
     let sys = system(
@@ -122,11 +124,13 @@ fn t1_energy_conserved_undamped() {
     .unwrap();
     let e = r.summary.energy.unwrap();
     let e0 = 0.5 * 2.0 * 0.01 + 0.5 * (4e4 * 1e-6 + 9e4 * 4e-6 - 2.0 * 1e4 * -2e-6);
+    let bound = 4.0 * 7400.0 * f64::EPSILON;
+    assert_eq!(r.summary.steps, 7400);
     assert!(
-        (e.delta_kinetic + e.delta_potential).abs() < 1e-12 * e0,
+        (e.delta_kinetic + e.delta_potential).abs() < bound * e0,
         "{e:?}"
     );
-    assert!(e.relative_residual < 1e-12, "{e:?}");
+    assert!(e.relative_residual < bound, "{e:?}");
     // HHT-α dissipates: the same run loses energy
     let hht = TransientSettings {
         scheme: Scheme::Hht { alpha: -0.1 },
