@@ -98,17 +98,23 @@ pub(crate) fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
 /// `piv[k]` receives the row swapped with row `k` at stage `k`.
 /// Returns `false` when a pivot is exactly zero or not finite (singular).
 pub(crate) fn lu_in_place(a: &mut [f64], n: usize, piv: &mut [usize]) -> bool {
-    if n <= SMALL {
-        return lu_in_place_kernel(a, n, piv);
+    // the Newton systems on 2–4 nonlinear DOFs: a copy of the kernel with n
+    // known at compile time (unrolled; the same operations, so the same bits)
+    match n {
+        2 => lu_in_place_kernel(a, 2, piv),
+        3 => lu_in_place_kernel(a, 3, piv),
+        4 => lu_in_place_kernel(a, 4, piv),
+        _ if n <= SMALL => lu_in_place_kernel(a, n, piv),
+        _ => dispatch(
+            #[inline(always)]
+            || lu_in_place_kernel(a, n, piv),
+        ),
     }
-    dispatch(
-        #[inline(always)]
-        || lu_in_place_kernel(a, n, piv),
-    )
 }
 
 #[inline(always)]
 fn lu_in_place_kernel(a: &mut [f64], n: usize, piv: &mut [usize]) -> bool {
+    let (a, piv) = (&mut a[..n * n], &mut piv[..n]);
     for k in 0..n {
         // pivot search in column k
         let mut p = k;
@@ -148,17 +154,21 @@ fn lu_in_place_kernel(a: &mut [f64], n: usize, piv: &mut [usize]) -> bool {
 /// Solves `A x = b` in place (`b` becomes `x`) with the factors from
 /// [`lu_in_place`].
 pub(crate) fn lu_solve(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
-    if n <= SMALL {
-        return lu_solve_kernel(lu, n, piv, b);
+    match n {
+        2 => lu_solve_kernel(lu, 2, piv, b),
+        3 => lu_solve_kernel(lu, 3, piv, b),
+        4 => lu_solve_kernel(lu, 4, piv, b),
+        _ if n <= SMALL => lu_solve_kernel(lu, n, piv, b),
+        _ => dispatch(
+            #[inline(always)]
+            || lu_solve_kernel(lu, n, piv, b),
+        ),
     }
-    dispatch(
-        #[inline(always)]
-        || lu_solve_kernel(lu, n, piv, b),
-    )
 }
 
 #[inline(always)]
 fn lu_solve_kernel(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
+    let (lu, piv, b) = (&lu[..n * n], &piv[..n], &mut b[..n]);
     for k in 0..n {
         let p = piv[k];
         if p != k {
@@ -172,6 +182,7 @@ fn lu_solve_kernel(lu: &[f64], n: usize, piv: &[usize], b: &mut [f64]) {
 /// factors stored over one column-major `n × n` array (already permuted `b`).
 #[inline(always)]
 fn lu_substitute(lu: &[f64], n: usize, b: &mut [f64]) {
+    let (lu, b) = (&lu[..n * n], &mut b[..n]);
     for j in 0..n {
         let bj = b[j];
         if bj != 0.0 {

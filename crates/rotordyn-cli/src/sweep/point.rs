@@ -113,8 +113,10 @@ impl PointSetup {
         let sys = assemble(&model, &self.source)?;
         let mut settings = settings_from_model(&model);
         // a point's record reads the summary's extrema and state times, which
-        // are kept anyway: no element time series
+        // are kept anyway: no element time series; and it has no energy
+        // balance column, so the per-step work integrals are not accumulated
         settings.record_elements = false;
+        settings.energy_check = false;
         self.run.apply(&mut settings, &self.source)?;
         crate::case::check_modes(&sys, model.operating.speed_rpm, &settings)?;
         let observe = Observe::parse(&sys, &self.observe)?;

@@ -35,7 +35,16 @@ use crate::error::{check_finite, check_positive, Result, SignalError};
 use realfft::num_complex::Complex;
 use realfft::{RealFftPlanner, RealToComplex};
 use serde::{Deserialize, Serialize};
+use std::cell::RefCell;
 use std::sync::Arc;
+
+thread_local! {
+    /// One FFT planner per thread: planning a long mixed-radix transform
+    /// costs more than running it, and a sweep analyses records of the same
+    /// length point after point. A plan depends only on the length and the
+    /// CPU, so reusing it changes no result.
+    static PLANNER: RefCell<RealFftPlanner<f64>> = RefCell::new(RealFftPlanner::new());
+}
 
 /// One-sided amplitude spectrum of a real record.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -144,8 +153,7 @@ impl SpectrumPlan {
                 needed: 2,
             });
         }
-        let mut planner = RealFftPlanner::<f64>::new();
-        let fft = planner.plan_fft_forward(n);
+        let fft = PLANNER.with(|p| p.borrow_mut().plan_fft_forward(n));
         let w = window.coefficients_of_length(n);
         let w_sum = w.iter().sum();
         Ok(Self {

@@ -250,7 +250,8 @@ impl NonlinearElement for RubElement {
         };
         out[0] = fnn;
         out[1] = ft;
-        out[2] = fnn.hypot(ft);
+        // forces stay far below the range where the squares would overflow
+        out[2] = (fnn * fnn + ft * ft).sqrt();
         out[3] = k.pen;
         out[4] = k.vs;
     }
