@@ -141,8 +141,7 @@ pub fn order_table(
     orders: &[Order],
     window: Window,
 ) -> Result<OrderTable> {
-    check_positive("fs_hz", fs_hz)?;
-    check_positive("rev_hz", rev_hz)?;
+    // (amplitude_spectrum checks fs_hz and rev_hz)
     let spec = amplitude_spectrum(x, fs_hz, rev_hz, window)?;
     order_table_of_spectrum(x, &spec, fs_hz, rev_hz, orders, window)
 }
