@@ -487,19 +487,29 @@ impl<'e> Integrator<'e> {
     /// `M a = F(t) + P f₀ − C_Ω v − K q` (f₀: the current start forces).
     fn equilibrium_acceleration(&mut self) {
         let n = self.model.n;
-        let mut rhs = vec![0.0; n];
-        self.model.external_force(self.t, &mut rhs);
+        let m = self.model.nl_dofs.len();
+        self.fb[..m].copy_from_slice(&self.f0[..m]);
+        let mut x = std::mem::take(&mut self.x);
+        let (qv, a) = x.split_at_mut(2 * n);
+        self.equilibrium_acceleration_into(self.t, qv, a);
+        self.x = x;
+    }
+
+    /// `a = M⁻¹(F(t) + P f − C_Ω v − K q)` for `qv` = [q; v] with the
+    /// nonlinear forces f in `fb`.
+    fn equilibrium_acceleration_into(&self, t: f64, qv: &[f64], a: &mut [f64]) {
+        let n = self.model.n;
+        self.model.external_force(t, a);
         for (b, &d) in self.model.nl_dofs.iter().enumerate() {
-            rhs[d] += self.f0[b];
+            a[d] += self.fb[b];
         }
         for j in 0..n {
-            let (qj, vj) = (self.x[j], self.x[n + j]);
+            let (qj, vj) = (qv[j], qv[n + j]);
             for i in 0..n {
-                rhs[i] -= self.model.damp_gyro[i + j * n] * vj + self.model.stiff[i + j * n] * qj;
+                a[i] -= self.model.damp_gyro[i + j * n] * vj + self.model.stiff[i + j * n] * qj;
             }
         }
-        lu_solve(&self.mass_lu, n, &self.mass_piv, &mut rhs);
-        self.x[2 * n..].copy_from_slice(&rhs);
+        lu_solve(&self.mass_lu, n, &self.mass_piv, a);
     }
 
     /// Loads u, vu from the current state x (for the start force evaluation).
@@ -931,7 +941,9 @@ impl<'e> Integrator<'e> {
     }
 
     /// Taylor drift over a very short sub-step τ (< 1e-3 Δt, local error
-    /// O(τ³)): q₁ = q + q̇τ + ½q̈τ², q̇₁ = q̇ + q̈τ, q̈₁ = q̈; forces at the end.
+    /// O(τ³)): q₁ = q + q̇τ + ½q̈τ², q̇₁ = q̇ + q̈τ; forces at the end, and
+    /// q̈₁ from the equilibrium with them (the grid step map assumes it; a
+    /// force jump crossed in the drift would otherwise stay out of q̈).
     fn drift_substep(&mut self, tau: f64) {
         let n = self.model.n;
         self.sw1_ready = false;
@@ -947,6 +959,11 @@ impl<'e> Integrator<'e> {
             self.vu[b] = self.xb[n + d];
         }
         self.eval_forces(self.t + tau, false);
+        let n = self.model.n;
+        let mut acc = std::mem::take(&mut self.xb);
+        let (qv, a) = acc.split_at_mut(2 * n);
+        self.equilibrium_acceleration_into(self.t + tau, qv, a);
+        self.xb = acc;
         self.trace.clear();
     }
 
