@@ -81,19 +81,6 @@ fn matvec_acc_kernel(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
     }
 }
 
-/// `y += α x` (same length).
-#[inline]
-pub(crate) fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
-    dispatch(
-        #[inline(always)]
-        || {
-            for (yi, &xi) in y.iter_mut().zip(x) {
-                *yi += xi * alpha;
-            }
-        },
-    )
-}
-
 /// In-place LU with partial pivoting of the column-major `n × n` matrix `a`.
 /// `piv[k]` receives the row swapped with row `k` at stage `k`.
 /// Returns `false` when a pivot is exactly zero or not finite (singular).

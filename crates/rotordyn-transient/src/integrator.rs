@@ -19,7 +19,7 @@
 //!
 //! Nothing allocates inside [`Integrator::step`].
 
-use crate::dense::{axpy, lu_in_place, lu_solve, matvec_acc};
+use crate::dense::{lu_in_place, lu_solve, matvec_acc};
 use crate::elements::NonlinearElement;
 use crate::error::TransientError;
 use crate::events::{hermite, illinois};
@@ -524,7 +524,13 @@ impl<'e> Integrator<'e> {
     /// Evaluates all elements at (u, vu): forces into `fb`, tangents into
     /// fq, fv (column-major m × m) when `tangents`.
     fn eval_forces(&mut self, t: f64, tangents: bool) {
-        let m = self.model.nl_dofs.len();
+        self.eval_forces_m::<0>(t, tangents)
+    }
+
+    /// [`Self::eval_forces`] with the number of nonlinear DOFs known at
+    /// compile time when `M > 0` (see [`fixed_m`]).
+    fn eval_forces_m<const M: usize>(&mut self, t: f64, tangents: bool) {
+        let m = fixed_m::<M>(self.model.nl_dofs.len());
         self.fb.fill(0.0);
         if tangents {
             self.fq.fill(0.0);
@@ -595,7 +601,21 @@ impl<'e> Integrator<'e> {
     /// `t1` is the end time of the sub-step (the grid time when it reaches
     /// the grid point, so consecutive steps share the forcing phase bits).
     fn solve_substep(&mut self, op_idx: usize, t1: f64) -> Result<u32, NewtonFail> {
-        let m = self.model.nl_dofs.len();
+        // the Newton systems' small loops unrolled for the usual sizes
+        match self.model.nl_dofs.len() {
+            2 => self.solve_substep_m::<2>(op_idx, t1),
+            3 => self.solve_substep_m::<3>(op_idx, t1),
+            4 => self.solve_substep_m::<4>(op_idx, t1),
+            _ => self.solve_substep_m::<0>(op_idx, t1),
+        }
+    }
+
+    fn solve_substep_m<const M: usize>(
+        &mut self,
+        op_idx: usize,
+        t1: f64,
+    ) -> Result<u32, NewtonFail> {
+        let m = fixed_m::<M>(self.model.nl_dofs.len());
         self.sw1_ready = false;
         let sc0 = self.sincos(self.t);
         let sc1 = self.sincos(t1);
@@ -618,8 +638,8 @@ impl<'e> Integrator<'e> {
             for (b, &d) in self.model.nl_dofs.iter().enumerate() {
                 self.u_lin[b] = self.q_lin[d];
             }
-            if self.branch_affine && self.tangents_ok && self.affine_solve(op_idx) {
-                self.finish_substep(op_idx);
+            if self.branch_affine && self.tangents_ok && self.affine_solve::<M>(op_idx) {
+                self.finish_substep::<M>(op_idx);
                 self.end_switching();
                 let crossed = self.sw0.iter().zip(&self.sw1).any(|(a, b)| a * b < 0.0);
                 if !crossed {
@@ -674,7 +694,7 @@ impl<'e> Integrator<'e> {
                 for (b, &d) in self.model.nl_dofs.iter().enumerate() {
                     self.vu[b] = self.v_t[d] + c.a1c * (self.u[b] - self.q_t[d]);
                 }
-                self.eval_forces(t1, true);
+                self.eval_forces_m::<M>(t1, true);
                 let op = &self.ops[op_idx];
                 let mut rn: f64 = 0.0;
                 for a in 0..m {
@@ -771,7 +791,7 @@ impl<'e> Integrator<'e> {
                 });
             }
         }
-        self.finish_substep(op_idx);
+        self.finish_substep::<M>(op_idx);
         self.xb_tangents = Tangents::Buffers;
         Ok(iters)
     }
@@ -779,9 +799,9 @@ impl<'e> Integrator<'e> {
     /// End state of a solved sub-step: `q₁ = q_lin + (1+α) Z f₁`, then
     /// `a₁ = (q₁ − q̃)/(βh²)`, `v₁ = ṽ + γh a₁` in one pass (the nonlinear
     /// DOFs are then set to the Newton solution `u`).
-    fn finish_substep(&mut self, op_idx: usize) {
+    fn finish_substep<const M: usize>(&mut self, op_idx: usize) {
         let n = self.model.n;
-        let m = self.model.nl_dofs.len();
+        let m = fixed_m::<M>(self.model.nl_dofs.len());
         let c = self.ops[op_idx].coef;
         let w = 1.0 + c.alpha;
         let op = &self.ops[op_idx];
@@ -793,10 +813,13 @@ impl<'e> Integrator<'e> {
         let gh = c.a1c / c.a0c; // γ h
         let (q_lin, q_t, v_t) = (&self.q_lin[..n], &self.q_t[..n], &self.v_t[..n]);
         let z = &op.z[..n * m];
+        // q₁ = q_lin + Σ_b (1+α) f_b Z_b (short columns: no SIMD dispatch)
         qb.copy_from_slice(q_lin);
         for (b, &fbw) in self.fw[..m].iter().enumerate() {
             if fbw != 0.0 {
-                axpy(fbw, &z[b * n..(b + 1) * n], qb);
+                for (qi, &zi) in qb.iter_mut().zip(&z[b * n..(b + 1) * n]) {
+                    *qi += zi * fbw;
+                }
             }
         }
         // nonlinear DOFs exactly at the Newton solution
@@ -829,9 +852,9 @@ impl<'e> Integrator<'e> {
     /// `u = J⁻¹ u_lin + J⁻¹(1+α)S g` with `J = I − (1+α) S T`, whose inverse
     /// products are kept while the operator and the tangents stay the same.
     /// Leaves `u` and `fb`; returns false when J is singular.
-    fn affine_solve(&mut self, op_idx: usize) -> bool {
+    fn affine_solve<const M: usize>(&mut self, op_idx: usize) -> bool {
         let n = self.model.n;
-        let m = self.model.nl_dofs.len();
+        let m = fixed_m::<M>(self.model.nl_dofs.len());
         let op = &self.ops[op_idx];
         let c = op.coef;
         let w = 1.0 + c.alpha;
@@ -1055,8 +1078,17 @@ impl<'e> Integrator<'e> {
 
     /// Bookkeeping for an accepted sub-step of length `len` (x → xb).
     fn accept(&mut self, len: f64, t_end: f64) {
+        match self.model.nl_dofs.len() {
+            2 => self.accept_m::<2>(len, t_end),
+            3 => self.accept_m::<3>(len, t_end),
+            4 => self.accept_m::<4>(len, t_end),
+            _ => self.accept_m::<0>(len, t_end),
+        }
+    }
+
+    fn accept_m<const M: usize>(&mut self, len: f64, t_end: f64) {
         let n = self.model.n;
-        let m = self.model.nl_dofs.len();
+        let m = fixed_m::<M>(self.model.nl_dofs.len());
         if self.energy_check {
             let (s0, c0) = self.sincos(self.t);
             let (s1, c1) = self.sincos(t_end);
@@ -1654,6 +1686,18 @@ impl<'e> Integrator<'e> {
 /// sub-step from lattice point `pos`: `(target, cell_next, in_cell)`. A
 /// later cell shortens the sub-step to end at its lattice point (the drift
 /// through the cell follows); the current cell is drifted through at once.
+/// `M` when it is nonzero (the caller dispatched on the number of
+/// nonlinear DOFs, so loops over them unroll), else the runtime count `m`.
+#[inline(always)]
+fn fixed_m<const M: usize>(m: usize) -> usize {
+    if M > 0 {
+        debug_assert_eq!(M, m);
+        M
+    } else {
+        m
+    }
+}
+
 fn aim_at(j: u32, pos: u32, cells: u32) -> (u32, bool, bool) {
     if j > pos {
         (j, true, false)
