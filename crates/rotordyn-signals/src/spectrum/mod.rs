@@ -44,6 +44,28 @@ thread_local! {
     /// length point after point. A plan depends only on the length and the
     /// CPU, so reusing it changes no result.
     static PLANNER: RefCell<RealFftPlanner<f64>> = RefCell::new(RealFftPlanner::new());
+    /// The last few window sample sets (one cos per sample and term: for a
+    /// 196,608-point Hann record that is more than its FFT), newest last.
+    static WINDOWS: RefCell<Vec<(Window, usize, Vec<f64>)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// How many window sample sets each thread keeps.
+const WINDOW_CACHE: usize = 4;
+
+/// The window's samples for length `n`, from the thread's cache.
+fn window_samples(window: Window, n: usize) -> Vec<f64> {
+    WINDOWS.with(|c| {
+        let mut c = c.borrow_mut();
+        if let Some((_, _, w)) = c.iter().find(|(wi, ni, _)| *wi == window && *ni == n) {
+            return w.clone();
+        }
+        let w = window.coefficients_of_length(n);
+        if c.len() == WINDOW_CACHE {
+            c.remove(0);
+        }
+        c.push((window, n, w.clone()));
+        w
+    })
 }
 
 /// One-sided amplitude spectrum of a real record.
@@ -154,7 +176,7 @@ impl SpectrumPlan {
             });
         }
         let fft = PLANNER.with(|p| p.borrow_mut().plan_fft_forward(n));
-        let w = window.coefficients_of_length(n);
+        let w = window_samples(window, n);
         let w_sum = w.iter().sum();
         Ok(Self {
             n,
