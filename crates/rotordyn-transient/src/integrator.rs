@@ -531,10 +531,10 @@ impl<'e> Integrator<'e> {
     /// compile time when `M > 0` (see [`fixed_m`]).
     fn eval_forces_m<const M: usize>(&mut self, t: f64, tangents: bool) {
         let m = fixed_m::<M>(self.model.nl_dofs.len());
-        self.fb.fill(0.0);
+        self.fb[..m].fill(0.0);
         if tangents {
-            self.fq.fill(0.0);
-            self.fv.fill(0.0);
+            self.fq[..m * m].fill(0.0);
+            self.fv[..m * m].fill(0.0);
         }
         let omega = self.model.omega;
         for (e, map) in self.elements.iter().zip(&self.model.elem_map) {
