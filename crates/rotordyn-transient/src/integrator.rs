@@ -831,15 +831,22 @@ impl<'e> Integrator<'e> {
             // start acceleration (which cancels), so its rounding does not
             // enter the velocity
             let (q0, v0) = (&self.x[..n], &self.x[n..2 * n]);
-            for i in 0..n {
-                ab[i] = c.a0c * (qb[i] - q_t[i]);
-                vb[i] = c.a1c * (qb[i] - q0[i]) - v0[i];
+            let start = q0.iter().zip(v0).zip(q_t);
+            for (((a1, v1), &q1), ((&q0, &v0), &qt)) in
+                ab.iter_mut().zip(vb.iter_mut()).zip(qb.iter()).zip(start)
+            {
+                *a1 = c.a0c * (q1 - qt);
+                *v1 = c.a1c * (q1 - q0) - v0;
             }
         } else {
-            for i in 0..n {
-                let a1 = c.a0c * (qb[i] - q_t[i]);
-                ab[i] = a1;
-                vb[i] = v_t[i] + gh * a1;
+            for (((a1, v1), &q1), (&qt, &vt)) in ab
+                .iter_mut()
+                .zip(vb.iter_mut())
+                .zip(qb.iter())
+                .zip(q_t.iter().zip(v_t))
+            {
+                *a1 = c.a0c * (q1 - qt);
+                *v1 = vt + gh * *a1;
             }
         }
     }

@@ -603,9 +603,13 @@ impl StepOperator {
         let c = self.coef;
         let (q0, rest) = x.split_at(n);
         let (v0, a0) = rest.split_at(n);
-        for i in 0..n {
-            q_t[i] = q0[i] + c.h * v0[i] + c.qa * a0[i];
-            v_t[i] = v0[i] + c.va * a0[i];
+        for ((qt, vt), ((&q, &v), &a)) in q_t[..n]
+            .iter_mut()
+            .zip(&mut v_t[..n])
+            .zip(q0.iter().zip(v0).zip(a0))
+        {
+            *qt = q + c.h * v + c.qa * a;
+            *vt = v + c.va * a;
         }
         let w = 1.0 + c.alpha;
         let cc = w * c1 - c.alpha * c0;

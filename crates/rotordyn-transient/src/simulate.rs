@@ -166,9 +166,18 @@ pub fn simulate_with_elements(
     let mut diverged: Option<Divergence> = None;
 
     let mut k: u64 = 0;
+    // k mod spp and (k − discard) mod dec, counted (a 64-bit division per
+    // test cost ~5 % of a step)
+    let mut phase: u64 = 0;
+    let mut dec_phase: u64 = 0;
     loop {
         if k >= discard {
-            if k < total && (k - discard) % dec == 0 {
+            let record = dec_phase == 0;
+            dec_phase += 1;
+            if dec_phase == dec {
+                dec_phase = 0;
+            }
+            if k < total && record {
                 times.push(integ.time());
                 let (q, v) = (integ.q(), integ.v());
                 let mut si = 0;
@@ -206,7 +215,7 @@ pub fn simulate_with_elements(
                     }
                 }
             }
-            if k % spp == 0 {
+            if phase == 0 {
                 poincare.t.push(integ.time());
                 for (j, &d) in pc_dofs.iter().enumerate() {
                     poincare.q[j].push(integ.q()[d]);
@@ -219,6 +228,10 @@ pub fn simulate_with_elements(
         }
         integ.step()?;
         k += 1;
+        phase += 1;
+        if phase == spp {
+            phase = 0;
+        }
 
         // divergence watch: one branch-free pass in the common case, the
         // details when something is off (NaN fails `<=`) and once per
@@ -229,7 +242,7 @@ pub fn simulate_with_elements(
         let mut worst = 0usize;
         let mut worst_val: f64 = 0.0;
         let mut nonfinite = false;
-        if suspect || k % spp == 0 {
+        if suspect || phase == 0 {
             for (i, &qi) in q.iter().enumerate() {
                 if !qi.is_finite() {
                     nonfinite = true;
@@ -250,7 +263,7 @@ pub fn simulate_with_elements(
         } else if worst_val.abs() > bound {
             trigger = Some(format!("runaway |q| > bound {bound:.3e}"));
         }
-        if trigger.is_none() && k % spp == 0 {
+        if trigger.is_none() && phase == 0 {
             // in the model's coordinates (invariant under q = Tη when reduced)
             let nm = integ.model.n;
             let (t, p) = integ.model.energies(&integ.x[..nm], &integ.x[nm..2 * nm]);
@@ -273,7 +286,7 @@ pub fn simulate_with_elements(
         let (q, v) = (integ.q(), integ.v());
         for w in &mut whirl {
             w.last = [q[w.dx], q[w.dy], v[w.dx], v[w.dy]];
-            if k % spp == 0 {
+            if phase == 0 {
                 w.r_period = q[w.dx].hypot(q[w.dy]);
                 w.t_period = integ.time();
             }
