@@ -150,3 +150,106 @@ fn t1_energy_conserved_undamped() {
     let e = r.summary.energy.unwrap();
     assert!(e.delta_kinetic + e.delta_potential < -1e-3 * e0, "{e:?}");
 }
+
+/// A general Newmark member (γ = 0.6, β = 0.3025: numerically damped, not
+/// the trapezoidal rule, so the acceleration-free step map's g₁·C_Ω M⁻¹
+/// terms are in play) on a coupled 2-DOF rotor (non-diagonal M, C and K,
+/// gyroscopic G, unbalance forcing) equals the textbook acceleration-form
+/// recurrence computed here with faer: a₀ = M⁻¹(F₀ − C_Ω v₀ − K q₀);
+/// (M + γh C_Ω + βh² K) a₁ = F₁ − C_Ω ṽ − K q̃; q₁ = q̃ + βh² a₁,
+/// v₁ = ṽ + γh a₁. Tolerance 1e-9 of the response amplitude over 5 periods
+/// of 64 steps (both are the same linear map; rounding alone separates them).
+#[test]
+fn general_newmark_equals_textbook_recurrence() {
+    use faer::{linalg::solvers::Solve, Mat};
+    use rotordyn_fe::UnbalanceLoad;
+    let (gamma, beta) = (0.6, 0.3025);
+    let mut sys = system(
+        xy_dofs(1),
+        mat(2, &[(0, 0, 2.0), (1, 1, 3.0), (0, 1, 0.4), (1, 0, 0.4)]),
+        mat(
+            2,
+            &[(0, 0, 30.0), (1, 1, 50.0), (0, 1, -10.0), (1, 0, -10.0)],
+        ),
+        mat(2, &[(0, 0, 4e4), (1, 1, 9e4), (0, 1, -1e4), (1, 0, -1e4)]),
+        mat(2, &[(0, 1, 0.3), (1, 0, -0.3)]),
+    );
+    sys.unbalance.push(UnbalanceLoad {
+        node: 1,
+        dof_x: 0,
+        dof_y: 1,
+        magnitude_kg_m: 1e-3,
+        phase_rad: 0.7,
+    });
+    let omega = 150.0;
+    let (n_per, periods) = (64, 5);
+    let probes = (0..2)
+        .flat_map(|dof| {
+            [ProbeQuantity::Displacement, ProbeQuantity::Velocity]
+                .map(|quantity| Probe { dof, quantity })
+        })
+        .collect();
+    let settings = TransientSettings {
+        steps_per_period: n_per,
+        periods,
+        discard_periods: 0,
+        scheme: Scheme::Newmark { gamma, beta },
+        energy_check: false,
+        probes,
+        ..Default::default()
+    };
+    let (q0, v0) = (vec![1e-3, -2e-3], vec![0.1, 0.05]);
+    let r = simulate(
+        &sys,
+        omega,
+        &settings,
+        &Start::State {
+            t0_s: 0.0,
+            q: q0.clone(),
+            v: v0.clone(),
+        },
+    )
+    .unwrap();
+
+    // the textbook recurrence
+    let h = 2.0 * std::f64::consts::PI / omega / n_per as f64;
+    let cg = Mat::<f64>::from_fn(2, 2, |i, j| sys.c[(i, j)] + omega * sys.g[(i, j)]);
+    let force = |t: f64| {
+        let u = &sys.unbalance[0];
+        let amp = u.magnitude_kg_m * omega * omega;
+        let th = omega * t + u.phase_rad;
+        Mat::<f64>::from_fn(2, 1, |i, _| amp * if i == 0 { th.cos() } else { th.sin() })
+    };
+    let col = |x: &[f64]| Mat::<f64>::from_fn(2, 1, |i, _| x[i]);
+    let mut q = col(&q0);
+    let mut v = col(&v0);
+    let mut a = sys
+        .m
+        .partial_piv_lu()
+        .solve(force(0.0) - &cg * &v - &sys.k * &q);
+    let lhs = &sys.m + &cg * gamma * h + &sys.k * (beta * h * h);
+    let lu = lhs.partial_piv_lu();
+    let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
+    assert_eq!(r.probes[0].values.len(), n_per * periods);
+    for k in 0..n_per * periods {
+        for dof in 0..2 {
+            let (qs, vs) = (&r.probes[2 * dof].values, &r.probes[2 * dof + 1].values);
+            worst = worst
+                .max((qs[k] - q[(dof, 0)]).abs() * omega)
+                .max((vs[k] - v[(dof, 0)]).abs());
+            scale = scale.max(q[(dof, 0)].abs() * omega).max(v[(dof, 0)].abs());
+        }
+        let qt = &q + &v * h + &a * (h * h * (0.5 - beta));
+        let vt = &v + &a * (h * (1.0 - gamma));
+        let t1 = (k + 1) as f64 * h;
+        let a1 = lu.solve(force(t1) - &cg * &vt - &sys.k * &qt);
+        q = &qt + &a1 * (beta * h * h);
+        v = &vt + &a1 * (gamma * h);
+        a = a1;
+    }
+    println!("worst {worst:e} of scale {scale:e}");
+    assert!(
+        scale > 0.0 && worst < 1e-9 * scale,
+        "worst {worst:e}, scale {scale:e}"
+    );
+}
