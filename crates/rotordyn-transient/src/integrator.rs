@@ -796,9 +796,10 @@ impl<'e> Integrator<'e> {
         Ok(iters)
     }
 
-    /// End state of a solved sub-step: `q₁ = q_lin + (1+α) Z f₁`, then
-    /// `a₁ = (q₁ − q̃)/(βh²)`, `v₁ = ṽ + γh a₁` in one pass (the nonlinear
-    /// DOFs are then set to the Newton solution `u`).
+    /// End state of a solved sub-step: `q₁ = q_lin + (1+α) Z f₁` (the
+    /// nonlinear DOFs then set to the Newton solution `u`), then
+    /// `a₁ = (q₁ − q̃)/(βh²)` and `v₁ = ṽ + γh a₁` — for the trapezoidal
+    /// rule the same velocity as `v₁ = 2(q₁ − q₀)/h − v₀`.
     fn finish_substep<const M: usize>(&mut self, op_idx: usize) {
         let n = self.model.n;
         let m = fixed_m::<M>(self.model.nl_dofs.len());
