@@ -11,7 +11,7 @@ use rotordyn_signals::classify::{
 };
 use rotordyn_signals::poincare::PoincareSection;
 use rotordyn_signals::spectrum::{
-    amplitude_spectrum, order_table_of_spectrum, standard_orders, OrderTable, Spectrum, Window,
+    amplitude_spectra, order_table_of_spectrum, standard_orders, OrderTable, Spectrum, Window,
 };
 use rotordyn_transient::{
     NewtonSettings, Probe, ProbeQuantity, Scheme, Start, TimeResponse, TransientSettings,
@@ -292,7 +292,17 @@ pub fn analyse(
     // 1X, 2X, 3X, ½X, ⅓X and ¼X all fall on exact bins (rectangular window).
     let revs = (y.len() / spr / 12 * 12).max((y.len() / spr).min(12));
     let rec = &y[y.len() - revs * spr..];
-    let spectrum = amplitude_spectrum(rec, fs, rev_hz, Window::Rectangular).ok();
+    // rectangular (orders on exact bins) and Hann (the classifier judges
+    // discreteness on it: no leakage floor for incommensurate lines) from
+    // one FFT
+    let (spectrum, hann) =
+        match amplitude_spectra(rec, fs, rev_hz, &[Window::Rectangular, Window::Hann]) {
+            Ok(mut s) => {
+                let hann = s.pop();
+                (s.pop(), hann)
+            }
+            Err(_) => (None, None),
+        };
     let orders = spectrum.as_ref().and_then(|spec| {
         order_table_of_spectrum(
             rec,
@@ -304,9 +314,6 @@ pub fn analyse(
         )
         .ok()
     });
-    // The classifier judges discreteness on a Hann spectrum (no leakage floor
-    // for incommensurate lines).
-    let hann = amplitude_spectrum(rec, fs, rev_hz, Window::Hann).ok();
     // Tolerances are relative to the attractor's size (the whole recorded
     // waveform), not to the spread of the section itself.
     let span = |v: &[f64]| {

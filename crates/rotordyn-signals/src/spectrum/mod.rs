@@ -285,10 +285,29 @@ pub fn amplitude_spectrum(x: &[f64], fs_hz: f64, rev_hz: f64, window: Window) ->
     let mut amplitude = vec![0.0; nb];
     let mut phase_rad = vec![0.0; nb];
     plan.compute_into(x, &mut amplitude, &mut phase_rad)?;
-    let bin_hz = fs_hz / x.len() as f64;
-    let freq_hz: Vec<f64> = (0..nb).map(|k| k as f64 * bin_hz).collect();
+    Ok(spectrum_of(
+        x.len(),
+        fs_hz,
+        rev_hz,
+        window,
+        amplitude,
+        phase_rad,
+    ))
+}
+
+/// The [`Spectrum`] of an N-sample record from its amplitudes and phases.
+fn spectrum_of(
+    n: usize,
+    fs_hz: f64,
+    rev_hz: f64,
+    window: Window,
+    amplitude: Vec<f64>,
+    phase_rad: Vec<f64>,
+) -> Spectrum {
+    let bin_hz = fs_hz / n as f64;
+    let freq_hz: Vec<f64> = (0..amplitude.len()).map(|k| k as f64 * bin_hz).collect();
     let order = freq_hz.iter().map(|f| f / rev_hz).collect();
-    Ok(Spectrum {
+    Spectrum {
         freq_hz,
         order,
         amplitude,
@@ -296,8 +315,124 @@ pub fn amplitude_spectrum(x: &[f64], fs_hz: f64, rev_hz: f64, window: Window) ->
         window,
         fs_hz,
         rev_hz,
-        n_samples: x.len(),
+        n_samples: n,
         bin_hz,
         decimated: false,
-    })
+    }
+}
+
+/// One-sided amplitude spectra of `x` under several windows from a single
+/// FFT: every window here is a cosine sum, w[n] = Σₖ (−1)ᵏ aₖ cos(2πkn/N),
+/// so the DFT of the windowed record is
+/// Yₘ = a₀Xₘ + Σₖ₌₁ (−1)ᵏ (aₖ/2)(Xₘ₋ₖ + Xₘ₊ₖ) of the rectangular DFT X (indices
+/// mod N, X₋ⱼ = conj Xⱼ), and Σ w = N a₀. The same spectra as
+/// [`amplitude_spectrum`] per window, up to rounding. Errors as
+/// [`amplitude_spectrum`].
+pub fn amplitude_spectra(
+    x: &[f64],
+    fs_hz: f64,
+    rev_hz: f64,
+    windows: &[Window],
+) -> Result<Vec<Spectrum>> {
+    check_positive("fs_hz", fs_hz)?;
+    check_positive("rev_hz", rev_hz)?;
+    check_finite("spectrum input", x)?;
+    let n = x.len();
+    let mut plan = SpectrumPlan::new(n, Window::Rectangular)?;
+    let nb = plan.n_bins();
+    let (mut amp, mut ph) = (vec![0.0; nb], vec![0.0; nb]);
+    plan.compute_into(x, &mut amp, &mut ph)?;
+    let rect = spectrum_of(n, fs_hz, rev_hz, Window::Rectangular, amp, ph);
+    let dft = plan.last_dft();
+    // X_j for any integer j (one-sided storage, conjugate symmetry)
+    let at = |j: i64| -> Complex<f64> {
+        let j = j.rem_euclid(n as i64) as usize;
+        if j < nb {
+            dft[j]
+        } else {
+            dft[n - j].conj()
+        }
+    };
+    let nyquist = (n % 2 == 0).then_some(n / 2);
+    Ok(windows
+        .iter()
+        .map(|&window| {
+            if window == Window::Rectangular {
+                return rect.clone();
+            }
+            let a = window.coefficients();
+            let w_sum = n as f64 * a[0];
+            let mut amplitude = vec![0.0; nb];
+            let mut phase_rad = vec![0.0; nb];
+            for m in 0..nb {
+                let mut y = at(m as i64) * a[0];
+                for (k, &ak) in a.iter().enumerate().skip(1) {
+                    let sign = if k % 2 == 0 { 0.5 } else { -0.5 };
+                    let k = k as i64;
+                    y += (at(m as i64 - k) + at(m as i64 + k)) * (sign * ak);
+                }
+                let scale = if m == 0 || Some(m) == nyquist {
+                    1.0
+                } else {
+                    2.0
+                };
+                amplitude[m] = scale * y.norm() / w_sum;
+                phase_rad[m] = y.im.atan2(y.re);
+            }
+            Spectrum {
+                amplitude,
+                phase_rad,
+                window,
+                ..rect.clone()
+            }
+        })
+        .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The windowed spectra derived from one rectangular FFT equal the
+    /// spectra computed with each window applied before its own FFT (to
+    /// 1e-12 of the largest amplitude), for even and odd record lengths and
+    /// a record with incommensurate tones, noise-like content and an offset.
+    #[test]
+    fn spectra_from_one_fft_equal_windowed_ffts() {
+        for n in [4096_usize, 3001] {
+            let x: Vec<f64> = (0..n)
+                .map(|i| {
+                    let t = i as f64 / n as f64;
+                    0.3 + (2.0 * std::f64::consts::PI * 37.3 * t).cos()
+                        + 0.2 * (2.0 * std::f64::consts::PI * 401.7 * t + 0.4).sin()
+                        + 0.05 * ((i * 7919 % 1013) as f64 / 1013.0 - 0.5)
+                })
+                .collect();
+            let windows = [Window::Hann, Window::Rectangular, Window::FlatTop];
+            let derived = amplitude_spectra(&x, 1000.0, 10.0, &windows).unwrap();
+            for (w, d) in windows.iter().zip(&derived) {
+                let direct = amplitude_spectrum(&x, 1000.0, 10.0, *w).unwrap();
+                let peak = direct.amplitude.iter().fold(0.0_f64, |a, &b| a.max(b));
+                let worst = direct
+                    .amplitude
+                    .iter()
+                    .zip(&d.amplitude)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0_f64, f64::max);
+                assert!(
+                    worst < 1e-12 * peak,
+                    "{w:?}, N = {n}: {worst:e} of {peak:e}"
+                );
+                assert_eq!(d.window, *w);
+                assert_eq!(d.amplitude.len(), direct.amplitude.len());
+                // phases where the amplitude is well above rounding
+                for k in 0..direct.amplitude.len() {
+                    if direct.amplitude[k] > 1e-6 * peak {
+                        let dp = (direct.phase_rad[k] - d.phase_rad[k]).sin().abs();
+                        assert!(dp < 1e-8, "{w:?}, N = {n}, bin {k}: phase {dp:e}");
+                    }
+                }
+            }
+        }
+    }
 }

@@ -33,7 +33,7 @@ pub enum Window {
 
 impl Window {
     /// Cosine-series coefficients a_k (alternating signs applied by [`Window::fill`]).
-    fn coefficients(self) -> &'static [f64] {
+    pub(crate) fn coefficients(self) -> &'static [f64] {
         match self {
             Window::Rectangular => &[1.0],
             Window::Hann => &[0.5, 0.5],
