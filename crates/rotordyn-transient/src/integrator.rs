@@ -487,21 +487,19 @@ impl<'e> Integrator<'e> {
     /// `M a = F(t) + P f₀ − C_Ω v − K q` (f₀: the current start forces).
     fn equilibrium_acceleration(&mut self) {
         let n = self.model.n;
-        let m = self.model.nl_dofs.len();
-        self.fb[..m].copy_from_slice(&self.f0[..m]);
         let mut x = std::mem::take(&mut self.x);
         let (qv, a) = x.split_at_mut(2 * n);
-        self.equilibrium_acceleration_into(self.t, qv, a);
+        self.equilibrium_acceleration_into(self.t, qv, &self.f0, a);
         self.x = x;
     }
 
-    /// `a = M⁻¹(F(t) + P f − C_Ω v − K q)` for `qv` = [q; v] with the
-    /// nonlinear forces f in `fb`.
-    fn equilibrium_acceleration_into(&self, t: f64, qv: &[f64], a: &mut [f64]) {
+    /// `a = M⁻¹(F(t) + P f − C_Ω v − K q)` for `qv` = [q; v] and the
+    /// nonlinear forces `f`.
+    fn equilibrium_acceleration_into(&self, t: f64, qv: &[f64], f: &[f64], a: &mut [f64]) {
         let n = self.model.n;
         self.model.external_force(t, a);
-        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
-            a[d] += self.fb[b];
+        for (&fb, &d) in f.iter().zip(&self.model.nl_dofs) {
+            a[d] += fb;
         }
         for j in 0..n {
             let (qj, vj) = (qv[j], qv[n + j]);
@@ -993,7 +991,7 @@ impl<'e> Integrator<'e> {
         let n = self.model.n;
         let mut acc = std::mem::take(&mut self.xb);
         let (qv, a) = acc.split_at_mut(2 * n);
-        self.equilibrium_acceleration_into(self.t + tau, qv, a);
+        self.equilibrium_acceleration_into(self.t + tau, qv, &self.fb, a);
         self.xb = acc;
         self.trace.clear();
     }

@@ -35,6 +35,14 @@ pub(crate) fn to_col_major(a: &Mat<f64>) -> Vec<f64> {
     out
 }
 
+/// Nonzero entries (i, j, a_ij) of a column-major n × n matrix, column by column.
+fn nonzeros(a: &[f64], n: usize) -> Vec<(usize, usize, f64)> {
+    (0..n)
+        .flat_map(|j| (0..n).map(move |i| (i, j, a[i + j * n])))
+        .filter(|&(_, _, v)| v != 0.0)
+        .collect()
+}
+
 /// Prepared linear model plus the element → nonlinear-DOF map.
 #[derive(Clone, Debug)]
 pub(crate) struct LinearModel {
@@ -95,15 +103,7 @@ impl LinearModel {
         let cmat = to_col_major(&c);
         let g = to_col_major(&sys.g);
         let damp_gyro: Vec<f64> = cmat.iter().zip(&g).map(|(c, g)| c + omega * g).collect();
-        let mut damp_nz = Vec::new();
-        for j in 0..n {
-            for i in 0..n {
-                let v = cmat[i + j * n];
-                if v != 0.0 {
-                    damp_nz.push((i, j, v));
-                }
-            }
-        }
+        let damp_nz = nonzeros(&cmat, n);
         let mut fc = vec![0.0; n];
         let mut fs = vec![0.0; n];
         let w2 = omega * omega;
@@ -209,15 +209,7 @@ impl LinearModel {
             c[i + j * n] = v;
         }
         let c_r = basis.reduce_flat(&c);
-        let mut damp_nz = Vec::new();
-        for j in 0..nr {
-            for i in 0..nr {
-                let v = c_r[i + j * nr];
-                if v != 0.0 {
-                    damp_nz.push((i, j, v));
-                }
-            }
-        }
+        let damp_nz = nonzeros(&c_r, nr);
         let fc = basis.reduce_vector(&self.fc);
         let fs = basis.reduce_vector(&self.fs);
         let unb_nz = (0..nr).filter(|&i| fc[i] != 0.0 || fs[i] != 0.0).collect();
