@@ -23,23 +23,22 @@ fn rotordyn(args: &[&str]) -> Output {
 
 const CHEAP: [&str; 6] = ["--revs", "6", "--discard", "2", "--steps-per-rev", "128"];
 
+/// `rotordyn` with `args` followed by the cheap run settings.
+fn rotordyn_cheap(args: &[&str]) -> Output {
+    rotordyn(&[args, &CHEAP[..]].concat())
+}
+
 #[test]
 fn run_reports_the_reduction_in_its_summary() {
     let out = scratch("run");
-    let o = rotordyn(
-        &[
-            &[
-                "run",
-                "paper",
-                "--out",
-                &out.to_string_lossy(),
-                "--modes",
-                "5",
-            ][..],
-            &CHEAP[..],
-        ]
-        .concat(),
-    );
+    let o = rotordyn_cheap(&[
+        "run",
+        "paper",
+        "--out",
+        &out.to_string_lossy(),
+        "--modes",
+        "5",
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(
@@ -58,13 +57,7 @@ fn run_reports_the_reduction_in_its_summary() {
     assert!(red["highest_mode_hz"].as_f64().unwrap() > red["lowest_mode_hz"].as_f64().unwrap());
     // full runs carry no reduction entry
     let full = scratch("run-full");
-    let o = rotordyn(
-        &[
-            &["run", "paper", "--out", &full.to_string_lossy()][..],
-            &CHEAP[..],
-        ]
-        .concat(),
-    );
+    let o = rotordyn_cheap(&["run", "paper", "--out", &full.to_string_lossy()]);
     assert!(o.status.success());
     let text = std::fs::read_to_string(full.join("summary.json")).expect("summary.json");
     let v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
@@ -82,20 +75,14 @@ fn run_reports_the_reduction_in_its_summary() {
 fn mode_counts_out_of_range_are_bad_input() {
     let out = scratch("bad");
     for (modes, fragment) in [("0", "--modes 0"), ("13", "--modes 13: must be in [1, 12]")] {
-        let o = rotordyn(
-            &[
-                &[
-                    "run",
-                    "paper",
-                    "--out",
-                    &out.to_string_lossy(),
-                    "--modes",
-                    modes,
-                ][..],
-                &CHEAP[..],
-            ]
-            .concat(),
-        );
+        let o = rotordyn_cheap(&[
+            "run",
+            "paper",
+            "--out",
+            &out.to_string_lossy(),
+            "--modes",
+            modes,
+        ]);
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "--modes {modes}: {stderr}");
         assert!(stderr.contains(fragment), "--modes {modes}: {stderr}");
@@ -107,27 +94,21 @@ fn mode_counts_out_of_range_are_bad_input() {
 #[test]
 fn sweep_passes_modes_to_every_point() {
     let out = scratch("sweep");
-    let o = rotordyn(
-        &[
-            &[
-                "sweep",
-                "paper",
-                "--param",
-                "speed=4000,4500",
-                "--observe",
-                "node4.y",
-                "--figures",
-                "none",
-                "--quiet",
-                "--modes",
-                "12",
-                "--out",
-                &out.to_string_lossy(),
-            ][..],
-            &CHEAP[..],
-        ]
-        .concat(),
-    );
+    let o = rotordyn_cheap(&[
+        "sweep",
+        "paper",
+        "--param",
+        "speed=4000,4500",
+        "--observe",
+        "node4.y",
+        "--figures",
+        "none",
+        "--quiet",
+        "--modes",
+        "12",
+        "--out",
+        &out.to_string_lossy(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let manifest = std::fs::read_to_string(out.join("sweep.json")).expect("sweep.json");
     let v: serde_json::Value = serde_json::from_str(&manifest).expect("JSON");
