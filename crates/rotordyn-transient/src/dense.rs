@@ -21,7 +21,7 @@ use pulp::{Arch, Simd, WithSimd};
 /// an `#[inline(always)]` closure so its body is compiled inside the
 /// dispatched, feature-enabled function.
 #[inline(always)]
-fn dispatch<R>(f: impl FnOnce() -> R) -> R {
+pub(crate) fn dispatch<R>(f: impl FnOnce() -> R) -> R {
     struct Op<F>(F);
     impl<R, F: FnOnce() -> R> WithSimd for Op<F> {
         type Output = R;

@@ -23,10 +23,11 @@ use crate::dense::{lu_in_place, lu_solve, matvec_acc};
 use crate::elements::NonlinearElement;
 use crate::error::TransientError;
 use crate::events::{hermite, illinois};
+use crate::modal::ModalEngine;
 use crate::model::LinearModel;
-use crate::operator::StepOperator;
+use crate::operator::{Coef, StepOperator};
 use crate::response::EnergyBalance;
-use crate::settings::{NewtonSettings, Start, TransientSettings};
+use crate::settings::{NewtonSettings, Propagator, Start, TransientSettings};
 use rotordyn_fe::RotorSystem;
 
 /// Fewest lattice cells per grid step (a power of two, so the step cuts
@@ -227,6 +228,18 @@ pub struct Integrator<'e> {
     trig_next: usize,
     /// (sin ΩΔt, cos ΩΔt).
     trig_step: (f64, f64),
+    /// The modal propagator, when it runs (see `modal`): the linear part of
+    /// every sub-step is then diagonal and the physical state outside the
+    /// nonlinear DOFs is reconstructed only by [`Self::sync`].
+    modal: Option<Box<ModalEngine>>,
+    /// Which propagator runs, and why (for the summary).
+    propagator_note: String,
+    /// S of the current sub-step's operator (m × m, column-major).
+    s_cur: Vec<f64>,
+    /// Linear velocity prediction of the nonlinear DOFs (m; modal).
+    v_lin: Vec<f64>,
+    /// Accelerations of the nonlinear DOFs (m; modal).
+    a_nl: Vec<f64>,
 }
 
 impl<'e> Integrator<'e> {
@@ -258,6 +271,7 @@ impl<'e> Integrator<'e> {
         };
         let h = period / settings.steps_per_period as f64;
         let (gamma, beta, alpha) = settings.scheme.coefficients();
+        let (modal, propagator_note) = choose_propagator(&model, settings, h)?;
         let base = StepOperator::grid(&model, h, gamma, beta, alpha)?;
         let scratch = StepOperator::scratch(&model, gamma, beta, alpha);
         let n = model.n;
@@ -367,6 +381,11 @@ impl<'e> Integrator<'e> {
             trig: [(f64::NAN, 0.0, 0.0); 2],
             trig_next: 0,
             trig_step: (omega * h).sin_cos(),
+            modal,
+            propagator_note,
+            s_cur: vec![0.0; m * m],
+            v_lin: vec![0.0; m],
+            a_nl: vec![0.0; m],
         };
         me.set_start(start)?;
         Ok(me)
@@ -431,7 +450,7 @@ impl<'e> Integrator<'e> {
             lu_solve(&lu, n, &piv, col);
         }
         self.drift = None;
-        if self.event_drift && m > 0 {
+        if self.event_drift && m > 0 && self.modal.is_none() {
             let mut neg_mkc = vec![0.0; 2 * n * n];
             for j in 0..n {
                 for (blk, src) in [(0, &self.model.stiff), (n, &self.model.damp_gyro)] {
@@ -479,8 +498,37 @@ impl<'e> Integrator<'e> {
             q_start: self.x[..n].to_vec(),
             ..Default::default()
         };
+        self.project_modal();
         self.model.sync_physical(&self.x);
         Ok(())
+    }
+
+    /// The modal coordinates of the current physical state (modal
+    /// propagator only; the state's accelerations are then consistent).
+    fn project_modal(&mut self) {
+        if let Some(md) = self.modal.as_deref_mut() {
+            let n = self.model.n;
+            md.basis.project(&self.x[..2 * n], &mut md.z);
+            md.accel_ok = true;
+        }
+    }
+
+    /// Modal propagator: the accelerations of the nonlinear DOFs in `x`
+    /// from the modal state (events need them; grid steps do not).
+    fn ensure_nl_acceleration(&mut self) {
+        if self.modal.as_ref().is_none_or(|md| md.accel_ok) {
+            return;
+        }
+        let sc = self.sincos(self.t);
+        let n = self.model.n;
+        if let Some(md) = self.modal.as_deref_mut() {
+            md.basis
+                .nl_acceleration(&md.z, &self.f0, sc, &mut self.a_nl);
+            for (&a, &d) in self.a_nl.iter().zip(&self.model.nl_dofs) {
+                self.x[2 * n + d] = a;
+            }
+            md.accel_ok = true;
+        }
     }
 
     /// Sets the acceleration of the current state from the equilibrium
@@ -617,26 +665,52 @@ impl<'e> Integrator<'e> {
         self.sw1_ready = false;
         let sc0 = self.sincos(self.t);
         let sc1 = self.sincos(t1);
-        let op = &mut self.ops[op_idx];
-        op.predict(
-            &self.model,
-            &self.x,
-            sc0,
-            sc1,
-            &self.f0,
-            &mut self.q_lin,
-            &mut self.q_t,
-            &mut self.v_t,
-        );
-        let c = op.coef;
+        let nl = &self.model.nl_dofs;
+        let c = match self.modal.as_deref_mut() {
+            Some(md) => {
+                // q̃, ṽ of the nonlinear DOFs: the linear prediction, so that
+                // v(u) = ṽ + (2/h)(u − q̃) is the trapezoidal end velocity
+                let op = &md.ops[op_idx];
+                op.predict::<M>(
+                    &md.basis,
+                    &md.z,
+                    &self.f0,
+                    (sc0.1 + sc1.1, sc0.0 + sc1.0),
+                    &mut md.zt,
+                    &mut self.u_lin,
+                    &mut self.v_lin,
+                );
+                for (b, &d) in nl.iter().enumerate() {
+                    self.q_t[d] = self.u_lin[b];
+                    self.v_t[d] = self.v_lin[b];
+                }
+                self.s_cur[..m * m].copy_from_slice(&op.s[..m * m]);
+                op.coef
+            }
+            None => {
+                let op = &mut self.ops[op_idx];
+                op.predict(
+                    &self.model,
+                    &self.x,
+                    sc0,
+                    sc1,
+                    &self.f0,
+                    &mut self.q_lin,
+                    &mut self.q_t,
+                    &mut self.v_t,
+                );
+                for (b, &d) in nl.iter().enumerate() {
+                    self.u_lin[b] = self.q_lin[d];
+                }
+                self.s_cur[..m * m].copy_from_slice(&op.s[..m * m]);
+                op.coef
+            }
+        };
         let w = 1.0 + c.alpha;
         let mut iters: u32 = 0;
         self.trace.clear();
         if m > 0 {
-            for (b, &d) in self.model.nl_dofs.iter().enumerate() {
-                self.u_lin[b] = self.q_lin[d];
-            }
-            if self.branch_affine && self.tangents_ok && self.affine_solve::<M>(op_idx) {
+            if self.branch_affine && self.tangents_ok && self.affine_solve::<M>(op_idx, c) {
                 self.finish_substep::<M>(op_idx);
                 self.end_switching();
                 let crossed = self.sw0.iter().zip(&self.sw1).any(|(a, b)| a * b < 0.0);
@@ -654,7 +728,6 @@ impl<'e> Integrator<'e> {
             // f₁ ≈ f₀: fewer iterations in sustained contact), else f₁ ≈ f₀.
             let ratio = c.h / self.f_prev_len;
             let extrapolate = ratio.is_finite() && ratio > 0.0 && ratio <= 2.0;
-            let op = &self.ops[op_idx];
             for a in 0..m {
                 let mut acc = self.u_lin[a];
                 for b in 0..m {
@@ -663,7 +736,7 @@ impl<'e> Integrator<'e> {
                     } else {
                         self.f0[b]
                     };
-                    acc += w * op.s[a + b * m] * fe;
+                    acc += w * self.s_cur[a + b * m] * fe;
                 }
                 self.u[a] = acc;
             }
@@ -693,12 +766,11 @@ impl<'e> Integrator<'e> {
                     self.vu[b] = self.v_t[d] + c.a1c * (self.u[b] - self.q_t[d]);
                 }
                 self.eval_forces_m::<M>(t1, true);
-                let op = &self.ops[op_idx];
                 let mut rn: f64 = 0.0;
                 for a in 0..m {
                     let mut sf = 0.0;
                     for b in 0..m {
-                        sf += op.s[a + b * m] * self.fb[b];
+                        sf += self.s_cur[a + b * m] * self.fb[b];
                     }
                     let r = self.u[a] - self.u_lin[a] - w * sf;
                     self.res[a] = r;
@@ -748,8 +820,8 @@ impl<'e> Integrator<'e> {
                     for a in 0..m {
                         let mut acc = 0.0;
                         for l in 0..m {
-                            acc +=
-                                op.s[a + l * m] * (self.fq[l + b * m] + c.a1c * self.fv[l + b * m]);
+                            acc += self.s_cur[a + l * m]
+                                * (self.fq[l + b * m] + c.a1c * self.fv[l + b * m]);
                         }
                         self.jac[a + b * m] = if a == b { 1.0 } else { 0.0 } - w * acc;
                     }
@@ -801,6 +873,24 @@ impl<'e> Integrator<'e> {
     fn finish_substep<const M: usize>(&mut self, op_idx: usize) {
         let n = self.model.n;
         let m = fixed_m::<M>(self.model.nl_dofs.len());
+        if let Some(md) = self.modal.as_deref_mut() {
+            // z₁ = z̃ + κ w(P f₁); the nonlinear DOFs at the Newton solution
+            // with the trapezoidal velocity; the energy integrals' rows
+            let op = &md.ops[op_idx];
+            let c = op.coef;
+            op.finish::<M>(&md.basis, &self.fb, &md.zt, &mut md.zb);
+            for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+                let u = self.u[b];
+                self.xb[d] = u;
+                self.xb[n + d] = self.v_t[d] + c.a1c * (u - self.q_t[d]);
+            }
+            if self.energy_check {
+                for &r in &md.energy_rows {
+                    self.xb[r] = md.basis.row(&md.zb, r);
+                }
+            }
+            return;
+        }
         let c = self.ops[op_idx].coef;
         let w = 1.0 + c.alpha;
         let op = &self.ops[op_idx];
@@ -858,11 +948,9 @@ impl<'e> Integrator<'e> {
     /// `u = J⁻¹ u_lin + J⁻¹(1+α)S g` with `J = I − (1+α) S T`, whose inverse
     /// products are kept while the operator and the tangents stay the same.
     /// Leaves `u` and `fb`; returns false when J is singular.
-    fn affine_solve<const M: usize>(&mut self, op_idx: usize) -> bool {
+    fn affine_solve<const M: usize>(&mut self, op_idx: usize, c: Coef) -> bool {
         let n = self.model.n;
         let m = fixed_m::<M>(self.model.nl_dofs.len());
-        let op = &self.ops[op_idx];
-        let c = op.coef;
         let w = 1.0 + c.alpha;
         let key = (op_idx, c.h.to_bits(), self.tangent_gen);
         let lin = &mut self.affine;
@@ -877,7 +965,7 @@ impl<'e> Integrator<'e> {
                 for a in 0..m {
                     let mut acc = 0.0;
                     for l in 0..m {
-                        acc += op.s[a + l * m] * lin.t[l + b * m];
+                        acc += self.s_cur[a + l * m] * lin.t[l + b * m];
                     }
                     lin.lu[a + b * m] = if a == b { 1.0 } else { 0.0 } - w * acc;
                 }
@@ -893,7 +981,7 @@ impl<'e> Integrator<'e> {
                 lu_solve(&lin.lu, m, &lin.piv, col);
                 let col = &mut lin.jinv_ws[b * m..(b + 1) * m];
                 for a in 0..m {
-                    col[a] = w * op.s[a + b * m];
+                    col[a] = w * self.s_cur[a + b * m];
                 }
                 lu_solve(&lin.lu, m, &lin.piv, col);
             }
@@ -1189,6 +1277,10 @@ impl<'e> Integrator<'e> {
         }
         self.branch_affine = affine;
         std::mem::swap(&mut self.x, &mut self.xb);
+        if let Some(md) = self.modal.as_deref_mut() {
+            std::mem::swap(&mut md.z, &mut md.zb);
+            md.accel_ok = false;
+        }
         std::mem::swap(&mut self.sw0, &mut self.sw1);
         self.f_prev[..m].copy_from_slice(&self.f0[..m]);
         self.f_prev_len = len;
@@ -1214,6 +1306,16 @@ impl<'e> Integrator<'e> {
     /// the sub-step with the refactorised scratch operator
     /// (`walk`) for the rest of the grid step.
     pub fn step(&mut self) -> Result<(), TransientError> {
+        self.advance()?;
+        self.sync();
+        Ok(())
+    }
+
+    /// [`Self::step`] without reconstructing the physical state under the
+    /// modal propagator: only the nonlinear DOFs' displacements and
+    /// velocities (and the energy integrals' rows) are current until
+    /// [`Self::sync`] or [`Self::sync_rows`].
+    pub(crate) fn advance(&mut self) -> Result<(), TransientError> {
         let t_end = self.t_origin + (self.k + 1) as f64 * self.h;
         // forcing phase at the grid point by rotating the step start's by
         // ΩΔt (exact sin_cos every 64 steps bounds the rounding drift)
@@ -1233,8 +1335,61 @@ impl<'e> Integrator<'e> {
         self.k += 1;
         self.t = t_end;
         self.stats.steps += 1;
-        self.model.sync_physical(&self.x);
+        if self.modal.is_none() {
+            self.model.sync_physical(&self.x);
+        }
         Ok(())
+    }
+
+    /// Reconstructs the whole physical state [q; q̇; q̈] from the modal
+    /// coordinates (the accelerations from the equilibrium with the current
+    /// forces); nothing to do for the physical propagator.
+    pub(crate) fn sync(&mut self) {
+        let Some(md) = self.modal.as_deref() else {
+            return;
+        };
+        let n = self.model.n;
+        for r in 0..2 * n {
+            if !md.nl_row[r] {
+                self.x[r] = md.basis.row(&md.z, r);
+            }
+        }
+        self.equilibrium_acceleration();
+        if let Some(md) = self.modal.as_deref_mut() {
+            md.accel_ok = true;
+        }
+        self.model.sync_physical(&self.x);
+    }
+
+    /// Reconstructs the rows `rows` of [q; q̇] only (modal propagator; the
+    /// nonlinear DOFs' rows are always current).
+    pub(crate) fn sync_rows(&mut self, rows: &[usize]) {
+        if let Some(md) = self.modal.as_deref() {
+            for &r in rows {
+                if !md.nl_row[r] {
+                    self.x[r] = md.basis.row(&md.z, r);
+                }
+            }
+        }
+    }
+
+    /// Modal propagator: an upper bound of max |q_i| of the current state
+    /// without reconstructing it (NaN when the state is not finite);
+    /// physical: NaN.
+    pub(crate) fn q_bound(&self) -> f64 {
+        self.modal
+            .as_ref()
+            .map_or(f64::NAN, |md| md.basis.q_bound(&md.z))
+    }
+
+    /// Whether only the nonlinear DOFs' rows stay current between syncs.
+    pub(crate) fn is_modal(&self) -> bool {
+        self.modal.is_some()
+    }
+
+    /// Which linear propagator runs (see [`crate::Propagator`]).
+    pub(crate) fn propagator(&self) -> &str {
+        &self.propagator_note
     }
 
     /// One grid step on the lattice (see [`Self::step`]); needs the drift
@@ -1467,7 +1622,12 @@ impl<'e> Integrator<'e> {
             }
             let use_base = first && (try_len - self.h).abs() <= tiny;
             first = false;
-            if !use_base
+            if let Some(md) = self.modal.as_deref_mut() {
+                let op = &mut md.ops[SCRATCH];
+                if !use_base && op.coef.h.to_bits() != try_len.to_bits() {
+                    op.set_length(&md.basis, try_len);
+                }
+            } else if !use_base
                 && try_len >= 1e-3 * self.h
                 && !self.ops[SCRATCH].refactor(&self.model, try_len)
             {
@@ -1476,8 +1636,9 @@ impl<'e> Integrator<'e> {
                 });
             }
             // Sub-steps much shorter than Δt lose the acceleration to
-            // cancellation in (q₁ − q̃)/(βh²): drift them with Taylor instead.
-            let drift = !use_base && try_len < 1e-3 * self.h;
+            // cancellation in (q₁ − q̃)/(βh²): drift them with Taylor instead
+            // (the modal step has no such cancellation).
+            let drift = !use_base && try_len < 1e-3 * self.h && self.modal.is_none();
             let t1 = if try_len == rem {
                 t_end
             } else {
@@ -1492,6 +1653,7 @@ impl<'e> Integrator<'e> {
             match result {
                 Err(fail) => {
                     if self.event_location && events_here < self.max_events {
+                        self.ensure_nl_acceleration();
                         if let Some(theta) = self.predicted_crossing(try_len) {
                             let split = theta * try_len;
                             if split > ev_tol {
@@ -1567,6 +1729,7 @@ impl<'e> Integrator<'e> {
     /// acceleration consistently, a ← a + M⁻¹P (f⁺ − f⁻). For a continuous
     /// law the change is O(dt) ≈ 1e-5 Δt (rounding-level in practice).
     fn reinit_after_event(&mut self, dt: f64) {
+        self.ensure_nl_acceleration();
         self.f_prev_len = f64::NAN;
         self.tangents_ok = false;
         let n = self.model.n;
@@ -1651,6 +1814,7 @@ impl<'e> Integrator<'e> {
         self.switching_at(&x, &mut sw);
         self.x = x;
         self.sw0 = sw;
+        self.project_modal();
         self.model.sync_physical(&self.x);
     }
 
@@ -1730,4 +1894,42 @@ fn spectral_radius(neg_mkc: &[f64], n: usize) -> f64 {
         Ok(ev) => ev.iter().fold(0.0_f64, |r, l| r.max(l.norm())),
         Err(_) => f64::NAN,
     }
+}
+
+/// The modal propagator when `settings.propagator` and the model allow it,
+/// with the summary's description of what runs.
+fn choose_propagator(
+    model: &LinearModel,
+    settings: &TransientSettings,
+    h: f64,
+) -> Result<(Option<Box<ModalEngine>>, String), TransientError> {
+    if settings.propagator == Propagator::Physical {
+        return Ok((None, "physical (requested)".into()));
+    }
+    let (gamma, beta, alpha) = settings.scheme.coefficients();
+    let why_not = if !(gamma == 0.5 && beta == 0.25 && alpha == 0.0) {
+        "the scheme is not average acceleration (γ = ½, β = ¼, α = 0)".to_string()
+    } else if model.physical.is_some() {
+        "a Craig–Bampton reduced model".to_string()
+    } else {
+        match ModalEngine::new(model, h) {
+            Ok(md) => {
+                let note = format!(
+                    "modal ({} coordinates, eigenvector condition {:.1e})",
+                    md.basis.nc, md.basis.condition
+                );
+                return Ok((Some(Box::new(md)), note));
+            }
+            Err(e) => e,
+        }
+    };
+    if settings.propagator == Propagator::Modal {
+        return Err(TransientError::InvalidSetting {
+            field: "propagator",
+            value: format!("modal ({why_not})"),
+            allowed:
+                "modal needs average acceleration, no reduction and a diagonalisable state matrix",
+        });
+    }
+    Ok((None, format!("physical (modal not used: {why_not})")))
 }

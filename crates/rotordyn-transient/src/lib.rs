@@ -105,6 +105,7 @@ mod error;
 pub(crate) mod events;
 mod integrator;
 mod lyapunov;
+pub(crate) mod modal;
 pub(crate) mod model;
 pub(crate) mod operator;
 pub mod reduction;
@@ -123,5 +124,7 @@ pub use response::{
     Divergence, EnergyBalance, OutputExtremum, PoincareSection, ProbeSeries, StateTime,
     StateVector, Summary, TimeResponse,
 };
-pub use settings::{NewtonSettings, Probe, ProbeQuantity, Scheme, Start, TransientSettings};
+pub use settings::{
+    NewtonSettings, Probe, ProbeQuantity, Propagator, Scheme, Start, TransientSettings,
+};
 pub use simulate::{simulate, simulate_with_elements};

@@ -91,8 +91,13 @@ pub struct Summary {
     pub crossings: u64,
     /// Events were approached on the pre-factorised Δt/16 lattice with
     /// explicit drifts (`TransientSettings::event_drift` and a stable
-    /// drift); `false`: every event sub-step refactorised K_eff.
+    /// drift); `false`: every event sub-step was an implicit step of its own
+    /// length (refactorised K_eff, or the modal operator of that length).
     pub lattice_events: bool,
+    /// The linear propagator that ran: `modal (n_c coordinates, eigenvector
+    /// condition κ)` or `physical` with the reason the modal one did not apply.
+    #[serde(default)]
+    pub propagator: String,
     /// Newton iterations in total.
     pub newton_iterations: u64,
     /// Largest number of Newton iterations in one (sub-)step.

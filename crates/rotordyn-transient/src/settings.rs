@@ -54,6 +54,25 @@ impl Scheme {
     }
 }
 
+/// How the linear part of a step is propagated (both give the same
+/// Newmark solution up to rounding; see `modal`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Propagator {
+    /// Modal when it applies (average acceleration γ = ½, β = ¼, no
+    /// reduction, a well-conditioned eigenvector matrix of the state
+    /// matrix), else physical. The summary says which one ran.
+    #[default]
+    Auto,
+    /// The trapezoidal rule in the eigenvector coordinates of the state
+    /// matrix (one complex coordinate per mode pair, any sub-step length
+    /// without refactorisation); an error when it does not apply.
+    Modal,
+    /// The dense or banded step operator on the physical q, q̇, q̈ (with the
+    /// event lattice of `event_drift`).
+    Physical,
+}
+
 /// What a probe records.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -171,6 +190,9 @@ pub struct TransientSettings {
     /// basis (its part along the discarded modes is dropped).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reduction: Option<usize>,
+    /// Linear propagator (default: modal when it applies).
+    #[serde(default)]
+    pub propagator: Propagator,
 }
 
 impl Default for TransientSettings {
@@ -193,6 +215,7 @@ impl Default for TransientSettings {
             divergence_bound: None,
             energy_check: true,
             reduction: None,
+            propagator: Propagator::Auto,
         }
     }
 }

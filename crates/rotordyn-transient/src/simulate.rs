@@ -164,6 +164,32 @@ pub fn simulate_with_elements(
     let mut ev = eq.clone();
     let mut e_ref: f64 = 0.0;
     let mut diverged: Option<Divergence> = None;
+    // Under the modal propagator only the nonlinear DOFs' rows are current
+    // after a step: the recorded probes' rows are reconstructed when
+    // recorded, the whole state once per period (Poincaré sample, energy
+    // check) and at the end.
+    let lean = integ.is_modal();
+    let mut rec_rows: Vec<usize> = settings
+        .probes
+        .iter()
+        .map(|p| match p.quantity {
+            ProbeQuantity::Displacement => p.dof,
+            ProbeQuantity::Velocity => n + p.dof,
+        })
+        .collect();
+    if settings.record_elements {
+        for e in elements {
+            rec_rows.extend(e.dofs().iter().flat_map(|&d| [d, n + d]));
+        }
+    }
+    rec_rows.sort_unstable();
+    rec_rows.dedup();
+    let nl_rows: Vec<usize> = integ
+        .model
+        .nl_dofs
+        .iter()
+        .flat_map(|&d| [d, n + d])
+        .collect();
 
     let mut k: u64 = 0;
     // k mod spp and (k − discard) mod dec, counted (a 64-bit division per
@@ -178,6 +204,7 @@ pub fn simulate_with_elements(
                 dec_phase = 0;
             }
             if k < total && record {
+                integ.sync_rows(&rec_rows);
                 times.push(integ.time());
                 let (q, v) = (integ.q(), integ.v());
                 let mut si = 0;
@@ -226,7 +253,7 @@ pub fn simulate_with_elements(
         if k >= total {
             break;
         }
-        integ.step()?;
+        integ.advance()?;
         k += 1;
         phase += 1;
         if phase == spp {
@@ -236,13 +263,34 @@ pub fn simulate_with_elements(
         // divergence watch: one branch-free pass in the common case, the
         // details when something is off (NaN fails `<=`) and once per
         // period for the energy check's diagnosis
-        let q = integ.q();
-        let suspect = !q.iter().fold(true, |ok, &x| ok & (x.abs() <= bound))
-            || !integ.v().iter().fold(true, |ok, &x| ok & x.is_finite());
+        let suspect = if lean {
+            // the nonlinear DOFs' rows, and the modal bound of every |q_i|
+            // (NaN for a non-finite state): the state is reconstructed and
+            // checked row by row only when they fail (and once per period)
+            let x = &integ.x;
+            let qb = integ.q_bound();
+            qb.is_nan()
+                || qb > bound
+                || !nl_rows.iter().fold(true, |ok, &r| {
+                    ok & if r < n {
+                        x[r].abs() <= bound
+                    } else {
+                        x[r].is_finite()
+                    }
+                })
+        } else {
+            !integ
+                .q()
+                .iter()
+                .fold(true, |ok, &x| ok & (x.abs() <= bound))
+                || !integ.v().iter().fold(true, |ok, &x| ok & x.is_finite())
+        };
         let mut worst = 0usize;
         let mut worst_val: f64 = 0.0;
         let mut nonfinite = false;
         if suspect || phase == 0 {
+            integ.sync();
+            let q = integ.q();
             for (i, &qi) in q.iter().enumerate() {
                 if !qi.is_finite() {
                     nonfinite = true;
@@ -293,6 +341,7 @@ pub fn simulate_with_elements(
         }
     }
 
+    integ.sync();
     let st = &integ.stats;
     let summary = Summary {
         steps: st.steps,
@@ -301,6 +350,7 @@ pub fn simulate_with_elements(
         events: st.events,
         crossings: st.crossings,
         lattice_events: integ.uses_lattice(),
+        propagator: integ.propagator().to_string(),
         newton_iterations: st.newton_iterations,
         newton_max: st.newton_max,
         newton_mean: if st.newton_solves > 0 {

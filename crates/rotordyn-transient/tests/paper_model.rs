@@ -7,7 +7,7 @@
 //! one-sided re-initialisations and Taylor drifts at every located crossing
 //! (≈ 140 per revolution here: the pedestal chatters), rel < 1e-5.
 
-use rotordyn_transient::{simulate, Start, TransientSettings};
+use rotordyn_transient::{simulate, Propagator, Start, TransientSettings};
 
 #[test]
 fn paper_preset_runs_and_balances_energy() {
@@ -76,32 +76,43 @@ fn paper_preset_fine_mesh_banded_paths_balance_energy() {
     }
 }
 
-/// The two event paths — the Δt/16 lattice of pre-factorised sub-steps with
-/// an explicit drift onto the switching surface, and refactorising K_eff for
-/// every event sub-step — are independent second-order discretisations of
-/// the same piecewise-smooth motion: at 1024 steps/rev (where the drift is
-/// stable for this rotor) they must agree to the integrator's own accuracy
-/// after 30 revolutions of pedestal chatter and rub, and both must close the
-/// energy balance.
+/// The two event paths of the physical propagator — the Δt/16 lattice of
+/// pre-factorised sub-steps with an explicit drift onto the switching
+/// surface, and refactorising K_eff for every event sub-step — are
+/// independent second-order discretisations of the same piecewise-smooth
+/// motion: at 1024 steps/rev (where the drift is stable for this rotor) they
+/// must agree to the integrator's own accuracy after 30 revolutions of
+/// pedestal chatter and rub, and both must close the energy balance. The
+/// modal propagator (the default here) takes the same implicit event
+/// sub-steps as the refactorising path through a different linear algebra
+/// (diagonal modal coordinates instead of LU factors of K_eff): it must
+/// agree with it to far below the discretisation error.
 #[test]
 fn lattice_events_agree_with_refactorised_events() {
     let model = rotordyn_model::presets::get("paper").expect("paper preset");
     let sys = rotordyn_fe::assemble(&model).expect("assembles");
     let omega = model.operating.speed_rpm * std::f64::consts::PI / 30.0;
-    let run = |drift: bool, spr: usize| {
+    let run = |propagator: Propagator, drift: bool, spr: usize| {
         let settings = TransientSettings {
             steps_per_period: spr,
             periods: 30,
             discard_periods: 29,
             event_drift: drift,
+            propagator,
             ..Default::default()
         };
         simulate(&sys, omega, &settings, &Start::Rest).unwrap()
     };
-    let lat = run(true, 1024);
-    let exact = run(false, 1024);
-    let fine = run(false, 2048);
+    let lat = run(Propagator::Physical, true, 1024);
+    let exact = run(Propagator::Physical, false, 1024);
+    let modal = run(Propagator::Auto, true, 1024);
+    let fine = run(Propagator::Physical, false, 2048);
     assert!(lat.summary.lattice_events && !exact.summary.lattice_events);
+    assert!(
+        modal.summary.propagator.starts_with("modal") && !modal.summary.lattice_events,
+        "{}",
+        modal.summary.propagator
+    );
     assert!(lat.summary.events > 500, "{}", lat.summary.events);
     let scale = fine
         .final_state
@@ -115,10 +126,11 @@ fn lattice_events_agree_with_refactorised_events() {
             / scale
     };
     let d_paths = diff(&lat.final_state.q, &exact.final_state.q);
+    let d_modal = diff(&modal.final_state.q, &exact.final_state.q);
     let e_lat = diff(&lat.final_state.q, &fine.final_state.q);
     let e_exact = diff(&exact.final_state.q, &fine.final_state.q);
     println!(
-        "lattice vs refactorised {d_paths:.3e}; vs Δt/2: lattice {e_lat:.3e}, refactorised {e_exact:.3e}; energy residual lattice {:.3e}, refactorised {:.3e}",
+        "modal vs refactorised {d_modal:.3e}; lattice vs refactorised {d_paths:.3e}; vs Δt/2: lattice {e_lat:.3e}, refactorised {e_exact:.3e}; energy residual lattice {:.3e}, refactorised {:.3e}",
         lat.summary.energy.as_ref().unwrap().relative_residual,
         exact.summary.energy.as_ref().unwrap().relative_residual
     );
@@ -127,7 +139,8 @@ fn lattice_events_agree_with_refactorised_events() {
     assert!(e_exact > 1e-6, "the Δt/2 reference must resolve the error");
     assert!(e_lat < 1.2 * e_exact, "{e_lat} vs {e_exact}");
     assert!(d_paths < 0.1 * e_exact, "{d_paths} vs {e_exact}");
-    for r in [&lat, &exact] {
+    assert!(d_modal < 1e-3 * e_exact, "{d_modal} vs {e_exact}");
+    for r in [&lat, &exact, &modal] {
         let e = r.summary.energy.as_ref().unwrap();
         assert!(e.relative_residual < 1e-5, "{e:?}");
     }

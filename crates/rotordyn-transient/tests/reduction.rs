@@ -12,7 +12,7 @@ use rotordyn_fe::RotorSystem;
 use rotordyn_transient::reduction::boundary_dofs;
 use rotordyn_transient::{
     elements_from_faults, lyapunov_two_trajectory, simulate, CraigBampton, LyapunovSettings, Probe,
-    ProbeQuantity, Start, TimeResponse, TransientError, TransientSettings,
+    ProbeQuantity, Propagator, Start, TimeResponse, TransientError, TransientSettings,
 };
 
 fn paper(elements: usize) -> (RotorSystem, f64) {
@@ -62,6 +62,9 @@ fn settings(
             })
             .collect(),
         reduction: modes,
+        // the reduced model always steps with the physical propagator: the
+        // full run takes the same path, so the two differ only by the basis
+        propagator: Propagator::Physical,
         ..Default::default()
     }
 }

@@ -1,0 +1,628 @@
+//! Modal (diagonal) propagation of the average-acceleration Newmark step.
+//!
+//! For γ = ½, β = ¼, α = 0 one step is exactly the trapezoidal rule on the
+//! first-order form of the equation of motion,
+//!
+//! ```text
+//! ẋ = A x + B u,   x = [q; q̇],   A = [0 I; −M⁻¹K −M⁻¹C_Ω],   B u = [0; M⁻¹u],
+//! u(t) = Fc cos Ωt + Fs sin Ωt + F_g + P f,
+//! x₁ = x₀ + (h/2)(A(x₀ + x₁) + B(u₀ + u₁))
+//! ```
+//!
+//! (q₁ = q₀ + h q̇₀ + h²/4 (q̈₀ + q̈₁) is q₁ = q₀ + h/2 (q̇₀ + q̇₁)). With the
+//! eigen-decomposition A vⱼ = λⱼ vⱼ the state is `x = Σⱼ Re(vⱼ zⱼ)` with one
+//! complex coordinate per conjugate pair (and a real one per real
+//! eigenvalue), and each coordinate steps on its own:
+//!
+//! ```text
+//! z₁ = μ z₀ + κ (w(u₀) + w(u₁)),   μ = (1 + hλ/2)/(1 − hλ/2),   κ = (h/2)/(1 − hλ/2),
+//! ```
+//!
+//! `w(u)` the modal projection of B u. The eigenvectors are the same for
+//! every step length, so a sub-step of any length (an event split) costs n_c
+//! complex divisions instead of a refactorisation, and a grid step costs
+//! O(n_c (m + 3)) for the propagation plus O(n_c m) for the linear
+//! prediction of the m nonlinear DOFs, instead of the dense O(n²) step map.
+//! The nonlinear DOFs' end state follows from `u = u_lin + S f₁`,
+//! `S = Re Σⱼ c_j κⱼ w_j(P)`, exactly as with the physical operator; the rest
+//! of the physical state is reconstructed only when it is read.
+//!
+//! The decomposition is done once per run on the balanced matrix of
+//! `rotordyn-linear` (`[q; q̇/s]`, s² the largest diagonal entry of M⁻¹K)
+//! with faer's real Schur-based solver. It is used only when it is
+//! trustworthy: eigenpair residuals ≤ 1e-9 ‖A‖ and condition number
+//! ‖U‖₁‖U⁻¹‖₁ ≤ [`MAX_CONDITION`] of the eigenvector matrix (a defective or
+//! nearly defective A — free rigid-body modes, coalescing eigenvalues — is
+//! refused and the physical operator steps instead). Rounding in the modal
+//! coordinates reaches the physical state amplified by at most that
+//! condition number.
+//!
+//! Every kernel runs four coordinates at a time with explicit partial sums
+//! and no fused multiply–add (see `dense`), so every CPU gives the same bits.
+
+use crate::dense::dispatch;
+use crate::model::LinearModel;
+use crate::operator::Coef;
+use faer::diag::Diag;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::evd;
+use faer::linalg::solvers::Solve;
+use faer::{Mat, Par};
+
+/// Coordinates per kernel pass (the arrays are padded with zeros to it).
+const LANES: usize = 4;
+
+/// Largest accepted condition number of the eigenvector matrix.
+pub(crate) const MAX_CONDITION: f64 = 1e9;
+
+/// Largest accepted eigenpair residual ‖A v − λ v‖ / (‖A‖ ‖v‖).
+const MAX_RESIDUAL: f64 = 1e-9;
+
+/// Complex vector in split storage, padded to a multiple of [`LANES`].
+#[derive(Clone, Debug, Default)]
+pub(crate) struct CVec {
+    pub re: Vec<f64>,
+    pub im: Vec<f64>,
+}
+
+impl CVec {
+    fn zeros(len: usize) -> Self {
+        Self {
+            re: vec![0.0; len],
+            im: vec![0.0; len],
+        }
+    }
+}
+
+/// The modal form of one linear model (see the module documentation).
+pub(crate) struct ModalBasis {
+    n: usize,
+    m: usize,
+    /// Modal coordinates (one per conjugate pair or real eigenvalue).
+    pub nc: usize,
+    /// `nc` rounded up to [`LANES`].
+    np: usize,
+    lam: CVec,
+    /// Rows of V in physical units: row r of [q; q̇] at `r·np`.
+    rec: CVec,
+    /// Projection: coordinate j of `z = Σ_r p_r x_r` with `p_r` at `r·np`.
+    proj: CVec,
+    /// Modal input of a unit force on nonlinear DOF b (at `b·np`).
+    wf: CVec,
+    /// Modal inputs of Fc, Fs, F_g.
+    wc: CVec,
+    ws: CVec,
+    wg: CVec,
+    /// V rows of the nonlinear DOFs' displacements and velocities (`a·np`),
+    /// and the velocity rows times λ (for accelerations).
+    cq: CVec,
+    cv: CVec,
+    cvl: CVec,
+    /// M⁻¹P at the nonlinear DOFs (`[a + b·m]`) and M⁻¹Fc, M⁻¹Fs, M⁻¹F_g there.
+    minv_p: Vec<f64>,
+    minv_f: [Vec<f64>; 3],
+    /// max_r |V_rj| over the displacement rows (for [`Self::q_bound`]).
+    q_weight: Vec<f64>,
+    /// ‖U‖₁‖U⁻¹‖₁ of the balanced eigenvector matrix.
+    pub condition: f64,
+}
+
+/// One step length's modal operator.
+pub(crate) struct ModalOp {
+    pub coef: Coef,
+    mu: CVec,
+    /// κ·w of the nonlinear forces (`b·np`), of Fc, Fs and 2κ·w of F_g.
+    kf: CVec,
+    kc: CVec,
+    ks: CVec,
+    kg2: CVec,
+    /// S (m × m, column-major): the end displacement of the nonlinear DOFs
+    /// per unit end force.
+    pub s: Vec<f64>,
+}
+
+/// 1-norm (largest column sum) of a dense matrix.
+fn norm1(a: &Mat<f64>) -> f64 {
+    (0..a.ncols())
+        .map(|j| (0..a.nrows()).map(|i| a[(i, j)].abs()).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
+impl ModalBasis {
+    /// Decomposes the model's state matrix; `Err` says why the modal form
+    /// is not used (the physical operator then steps).
+    pub fn new(model: &LinearModel) -> Result<Self, String> {
+        let n = model.n;
+        let m = model.nl_dofs.len();
+        let nn = 2 * n;
+        if n == 0 {
+            return Err("empty model".into());
+        }
+        let mass = Mat::<f64>::from_fn(n, n, |i, j| model.mass[i + j * n]);
+        // M⁻¹ [K | C_Ω | P | Fc Fs F_g]
+        let rhs = Mat::<f64>::from_fn(n, 2 * n + m + 3, |i, j| {
+            if j < n {
+                model.stiff[i + j * n]
+            } else if j < 2 * n {
+                model.damp_gyro[i + (j - n) * n]
+            } else if j < 2 * n + m {
+                f64::from(u8::from(model.nl_dofs[j - 2 * n] == i))
+            } else {
+                [&model.fc, &model.fs, &model.fg][j - 2 * n - m][i]
+            }
+        });
+        let x = mass.partial_piv_lu().solve(&rhs);
+        if !(0..x.ncols()).all(|j| (0..n).all(|i| x[(i, j)].is_finite())) {
+            return Err("singular mass matrix".into());
+        }
+        let dmax = (0..n).fold(0.0_f64, |a, i| a.max(x[(i, i)].abs()));
+        let s = if dmax.is_finite() && dmax > 0.0 {
+            dmax.sqrt()
+        } else {
+            1.0
+        };
+        // balanced state [q; q̇/s]
+        let a = Mat::<f64>::from_fn(nn, nn, |i, j| {
+            if i < n {
+                if j == n + i {
+                    s
+                } else {
+                    0.0
+                }
+            } else if j < n {
+                -x[(i - n, j)] / s
+            } else {
+                -x[(i - n, j)]
+            }
+        });
+        let mut s_re = Diag::<f64>::zeros(nn);
+        let mut s_im = Diag::<f64>::zeros(nn);
+        let mut u = Mat::<f64>::zeros(nn, nn);
+        let mut mem = MemBuffer::new(evd::evd_scratch::<f64>(
+            nn,
+            evd::ComputeEigenvectors::No,
+            evd::ComputeEigenvectors::Yes,
+            Par::Seq,
+            Default::default(),
+        ));
+        evd::evd_real(
+            a.as_ref(),
+            s_re.as_mut(),
+            s_im.as_mut(),
+            None,
+            Some(u.as_mut()),
+            Par::Seq,
+            MemStack::new(&mut mem),
+            Default::default(),
+        )
+        .map_err(|_| "eigenvalue solver did not converge".to_string())?;
+        let (s_re, s_im) = (s_re.column_vector(), s_im.column_vector());
+        let au = &a * &u;
+        let norm_a = norm1(&a);
+        // (λ, first column, pair?) with v = U_j + i U_{j+1} an eigenvector of λ
+        let mut modes: Vec<(f64, f64, usize, bool)> = Vec::with_capacity(n + 2);
+        let mut j = 0;
+        while j < nn {
+            let (lr, li) = (s_re[j], s_im[j]);
+            if !(lr.is_finite() && li.is_finite()) {
+                return Err("non-finite eigenvalue".into());
+            }
+            let pair = li != 0.0 && j + 1 < nn;
+            let vnorm: f64 = (0..nn)
+                .map(|i| u[(i, j)].abs() + if pair { u[(i, j + 1)].abs() } else { 0.0 })
+                .sum();
+            // residual of A v = λ v for λ = lr ± i|li|: the sign that fits
+            let resid = |b: f64| -> f64 {
+                (0..nn)
+                    .map(|i| {
+                        let (vr, vi) = (u[(i, j)], if pair { u[(i, j + 1)] } else { 0.0 });
+                        let (ar, ai) = (au[(i, j)], if pair { au[(i, j + 1)] } else { 0.0 });
+                        (ar - (lr * vr - b * vi)).abs() + (ai - (lr * vi + b * vr)).abs()
+                    })
+                    .sum()
+            };
+            let b = if pair {
+                let (p, q) = (resid(li.abs()), resid(-li.abs()));
+                if p <= q {
+                    li.abs()
+                } else {
+                    -li.abs()
+                }
+            } else {
+                0.0
+            };
+            let r = resid(b) / (norm_a * vnorm).max(f64::MIN_POSITIVE);
+            if r.is_nan() || r > MAX_RESIDUAL {
+                return Err(format!("eigenvector residual {r:.1e}"));
+            }
+            modes.push((lr, b, j, pair));
+            j += if pair { 2 } else { 1 };
+        }
+        let uinv = u.partial_piv_lu().solve(Mat::<f64>::identity(nn, nn));
+        let condition = norm1(&u) * norm1(&uinv);
+        if condition.is_nan() || condition > MAX_CONDITION {
+            return Err(format!(
+                "eigenvector condition number {condition:.1e} > {MAX_CONDITION:.0e}"
+            ));
+        }
+        let nc = modes.len();
+        let np = nc.div_ceil(LANES) * LANES;
+        let mut me = Self {
+            n,
+            m,
+            nc,
+            np,
+            lam: CVec::zeros(np),
+            rec: CVec::zeros(nn * np),
+            proj: CVec::zeros(nn * np),
+            wf: CVec::zeros(m * np),
+            wc: CVec::zeros(np),
+            ws: CVec::zeros(np),
+            wg: CVec::zeros(np),
+            cq: CVec::zeros(m * np),
+            cv: CVec::zeros(m * np),
+            cvl: CVec::zeros(m * np),
+            minv_p: vec![0.0; m * m],
+            minv_f: [vec![0.0; m], vec![0.0; m], vec![0.0; m]],
+            q_weight: vec![0.0; np],
+            condition,
+        };
+        for (c, &(lr, li, j, pair)) in modes.iter().enumerate() {
+            me.lam.re[c] = lr;
+            me.lam.im[c] = li;
+            for r in 0..nn {
+                // physical units: q̇ rows are s × the balanced ones
+                let sc = if r < n { 1.0 } else { s };
+                me.rec.re[r * np + c] = sc * u[(r, j)];
+                me.rec.im[r * np + c] = if pair { sc * u[(r, j + 1)] } else { 0.0 };
+                // z = ξ_j − i ξ_{j+1}, ξ = U⁻¹ [q; q̇/s]
+                let sp = if r < n { 1.0 } else { 1.0 / s };
+                me.proj.re[r * np + c] = sp * uinv[(j, r)];
+                me.proj.im[r * np + c] = if pair { -sp * uinv[(j + 1, r)] } else { 0.0 };
+            }
+        }
+        // inputs: w(u) = Σ_i p_{n+i} (M⁻¹u)_i
+        let project = |col: usize, out_re: &mut [f64], out_im: &mut [f64]| {
+            for c in 0..nc {
+                let (mut wr, mut wi) = (0.0, 0.0);
+                for i in 0..n {
+                    let v = x[(i, col)];
+                    wr += me.proj.re[(n + i) * np + c] * v;
+                    wi += me.proj.im[(n + i) * np + c] * v;
+                }
+                out_re[c] = wr;
+                out_im[c] = wi;
+            }
+        };
+        let (mut wf, mut wc, mut ws, mut wg) = (
+            CVec::zeros(m * np),
+            CVec::zeros(np),
+            CVec::zeros(np),
+            CVec::zeros(np),
+        );
+        for b in 0..m {
+            let r = b * np..(b + 1) * np;
+            project(2 * n + b, &mut wf.re[r.clone()], &mut wf.im[r]);
+        }
+        project(2 * n + m, &mut wc.re, &mut wc.im);
+        project(2 * n + m + 1, &mut ws.re, &mut ws.im);
+        project(2 * n + m + 2, &mut wg.re, &mut wg.im);
+        (me.wf, me.wc, me.ws, me.wg) = (wf, wc, ws, wg);
+        for c in 0..nc {
+            me.q_weight[c] = (0..n)
+                .map(|r| me.rec.re[r * np + c].hypot(me.rec.im[r * np + c]))
+                .fold(0.0, f64::max);
+        }
+        for (a, &d) in model.nl_dofs.iter().enumerate() {
+            for c in 0..nc {
+                let (qr, qi) = (me.rec.re[d * np + c], me.rec.im[d * np + c]);
+                let (vr, vi) = (me.rec.re[(n + d) * np + c], me.rec.im[(n + d) * np + c]);
+                me.cq.re[a * np + c] = qr;
+                me.cq.im[a * np + c] = qi;
+                me.cv.re[a * np + c] = vr;
+                me.cv.im[a * np + c] = vi;
+                me.cvl.re[a * np + c] = vr * me.lam.re[c] - vi * me.lam.im[c];
+                me.cvl.im[a * np + c] = vr * me.lam.im[c] + vi * me.lam.re[c];
+            }
+            for b in 0..m {
+                me.minv_p[a + b * m] = x[(d, 2 * n + b)];
+            }
+            for k in 0..3 {
+                me.minv_f[k][a] = x[(d, 2 * n + m + k)];
+            }
+        }
+        Ok(me)
+    }
+
+    /// A zero modal state.
+    pub fn zero_state(&self) -> CVec {
+        CVec::zeros(self.np)
+    }
+
+    /// `z` of the physical state `qv` = [q; q̇] (length 2n).
+    pub fn project(&self, qv: &[f64], z: &mut CVec) {
+        let np = self.np;
+        z.re.fill(0.0);
+        z.im.fill(0.0);
+        for (r, &xr) in qv[..2 * self.n].iter().enumerate() {
+            if xr != 0.0 {
+                let (pr, pi) = (&self.proj.re[r * np..][..np], &self.proj.im[r * np..][..np]);
+                for c in 0..np {
+                    z.re[c] += pr[c] * xr;
+                    z.im[c] += pi[c] * xr;
+                }
+            }
+        }
+    }
+
+    /// An upper bound of max_i |q_i| for the state `z`:
+    /// `Σⱼ maxᵢ|V_ij| (|Re zⱼ| + |Im zⱼ|)` (NaN when `z` is not finite), so a
+    /// runaway check needs no reconstruction while the bound holds.
+    pub fn q_bound(&self, z: &CVec) -> f64 {
+        let mut acc = [0.0; LANES];
+        for ((w, zr), zi) in self
+            .q_weight
+            .chunks_exact(LANES)
+            .zip(z.re.chunks_exact(LANES))
+            .zip(z.im.chunks_exact(LANES))
+        {
+            for l in 0..LANES {
+                acc[l] += w[l] * (zr[l].abs() + zi[l].abs());
+            }
+        }
+        (acc[0] + acc[1]) + (acc[2] + acc[3])
+    }
+
+    /// Row `r` of the physical state [q; q̇] from `z`.
+    #[inline]
+    pub fn row(&self, z: &CVec, r: usize) -> f64 {
+        let np = self.np;
+        dot_re(
+            &self.rec.re[r * np..][..np],
+            &self.rec.im[r * np..][..np],
+            &z.re,
+            &z.im,
+        )
+    }
+
+    /// Accelerations of the nonlinear DOFs from `z` at the forces `f` and
+    /// the forcing phase (sin Ωt, cos Ωt): `q̈ = Re(c_v λ z) + M⁻¹(F(t) + P f)`.
+    pub fn nl_acceleration(&self, z: &CVec, f: &[f64], (s, c): (f64, f64), out: &mut [f64]) {
+        let (np, m) = (self.np, self.m);
+        for (a, o) in out[..m].iter_mut().enumerate() {
+            let r = a * np..(a + 1) * np;
+            let mut acc = dot_re(&self.cvl.re[r.clone()], &self.cvl.im[r], &z.re, &z.im);
+            acc += c * self.minv_f[0][a] + s * self.minv_f[1][a] + self.minv_f[2][a];
+            for (b, &fb) in f[..m].iter().enumerate() {
+                acc += self.minv_p[a + b * m] * fb;
+            }
+            *o = acc;
+        }
+    }
+}
+
+/// `Re Σⱼ cⱼ zⱼ` with four partial sums in a fixed order.
+#[inline(always)]
+fn dot_re(cr: &[f64], ci: &[f64], zr: &[f64], zi: &[f64]) -> f64 {
+    let mut acc = [0.0; LANES];
+    for (((cr, ci), zr), zi) in cr
+        .chunks_exact(LANES)
+        .zip(ci.chunks_exact(LANES))
+        .zip(zr.chunks_exact(LANES))
+        .zip(zi.chunks_exact(LANES))
+    {
+        for l in 0..LANES {
+            acc[l] += cr[l] * zr[l] - ci[l] * zi[l];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3])
+}
+
+/// `z += k·x` for a complex vector `k` and a real `x`.
+#[inline(always)]
+fn axpy_c(kr: &[f64], ki: &[f64], x: f64, z: &mut CVec) {
+    let np = kr.len();
+    let (zr, zi) = (&mut z.re[..np], &mut z.im[..np]);
+    let ki = &ki[..np];
+    for c in 0..np {
+        zr[c] += kr[c] * x;
+        zi[c] += ki[c] * x;
+    }
+}
+
+impl ModalOp {
+    /// The operator of step length `h` (s).
+    pub fn new(basis: &ModalBasis, h: f64) -> Self {
+        let (np, m) = (basis.np, basis.m);
+        let mut op = Self {
+            coef: Coef::new(h, 0.5, 0.25, 0.0),
+            mu: CVec::zeros(np),
+            kf: CVec::zeros(m * np),
+            kc: CVec::zeros(np),
+            ks: CVec::zeros(np),
+            kg2: CVec::zeros(np),
+            s: vec![0.0; m * m],
+        };
+        op.set_length(basis, h);
+        op
+    }
+
+    /// Rebuilds the operator for the step length `h` (no allocation).
+    pub fn set_length(&mut self, basis: &ModalBasis, h: f64) {
+        let (np, m, nc) = (basis.np, basis.m, basis.nc);
+        self.coef = Coef::new(h, 0.5, 0.25, 0.0);
+        let hh = 0.5 * h;
+        let cmul =
+            |(ar, ai): (f64, f64), (br, bi): (f64, f64)| (ar * br - ai * bi, ar * bi + ai * br);
+        for c in 0..nc {
+            let (lr, li) = (basis.lam.re[c], basis.lam.im[c]);
+            // 1/(1 − hλ/2)
+            let (dr, di) = (1.0 - hh * lr, -hh * li);
+            let den = dr * dr + di * di;
+            let inv = (dr / den, -di / den);
+            let mu = cmul((1.0 + hh * lr, hh * li), inv);
+            let kappa = (hh * inv.0, hh * inv.1);
+            (self.mu.re[c], self.mu.im[c]) = mu;
+            for b in 0..m {
+                let i = b * np + c;
+                (self.kf.re[i], self.kf.im[i]) = cmul(kappa, (basis.wf.re[i], basis.wf.im[i]));
+            }
+            (self.kc.re[c], self.kc.im[c]) = cmul(kappa, (basis.wc.re[c], basis.wc.im[c]));
+            (self.ks.re[c], self.ks.im[c]) = cmul(kappa, (basis.ws.re[c], basis.ws.im[c]));
+            let (gr, gi) = cmul(kappa, (basis.wg.re[c], basis.wg.im[c]));
+            (self.kg2.re[c], self.kg2.im[c]) = (2.0 * gr, 2.0 * gi);
+        }
+        for b in 0..m {
+            let (kr, ki) = (&self.kf.re[b * np..][..np], &self.kf.im[b * np..][..np]);
+            for a in 0..m {
+                let (cr, ci) = (&basis.cq.re[a * np..][..np], &basis.cq.im[a * np..][..np]);
+                self.s[a + b * m] = dot_re(cr, ci, kr, ki);
+            }
+        }
+    }
+
+    /// Linear prediction: `zb = μ z + κ(w(u₀) + w_forcing(t₁))` with the
+    /// start forces `f0` and the forcing phases (c₀ + c₁, s₀ + s₁); the
+    /// nonlinear DOFs' displacements and velocities of `zb` into `u_lin`,
+    /// `v_lin`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn predict<const M: usize>(
+        &self,
+        basis: &ModalBasis,
+        z: &CVec,
+        f0: &[f64],
+        (cc, ss): (f64, f64),
+        zb: &mut CVec,
+        u_lin: &mut [f64],
+        v_lin: &mut [f64],
+    ) {
+        dispatch(
+            #[inline(always)]
+            || self.predict_kernel::<M>(basis, z, f0, (cc, ss), zb, u_lin, v_lin),
+        )
+    }
+
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn predict_kernel<const M: usize>(
+        &self,
+        basis: &ModalBasis,
+        z: &CVec,
+        f0: &[f64],
+        (cc, ss): (f64, f64),
+        zb: &mut CVec,
+        u_lin: &mut [f64],
+        v_lin: &mut [f64],
+    ) {
+        let np = basis.np;
+        let m = if M > 0 { M } else { basis.m };
+        {
+            // elementwise over the coordinates (bounds known: vectorised)
+            let (zbr, zbi) = (&mut zb.re[..np], &mut zb.im[..np]);
+            let (zr, zi) = (&z.re[..np], &z.im[..np]);
+            let (mr, mi) = (&self.mu.re[..np], &self.mu.im[..np]);
+            let (kcr, kci) = (&self.kc.re[..np], &self.kc.im[..np]);
+            let (ksr, ksi) = (&self.ks.re[..np], &self.ks.im[..np]);
+            let (kgr, kgi) = (&self.kg2.re[..np], &self.kg2.im[..np]);
+            for c in 0..np {
+                zbr[c] = (mr[c] * zr[c] - mi[c] * zi[c]) + kcr[c] * cc + ksr[c] * ss + kgr[c];
+                zbi[c] = (mr[c] * zi[c] + mi[c] * zr[c]) + kci[c] * cc + ksi[c] * ss + kgi[c];
+            }
+        }
+        for (b, &fb) in f0[..m].iter().enumerate() {
+            axpy_c(
+                &self.kf.re[b * np..][..np],
+                &self.kf.im[b * np..][..np],
+                fb,
+                zb,
+            );
+        }
+        for a in 0..m {
+            let r = a * np..(a + 1) * np;
+            u_lin[a] = dot_re(
+                &basis.cq.re[r.clone()],
+                &basis.cq.im[r.clone()],
+                &zb.re,
+                &zb.im,
+            );
+            v_lin[a] = dot_re(&basis.cv.re[r.clone()], &basis.cv.im[r], &zb.re, &zb.im);
+        }
+    }
+
+    /// End state of a solved step: `zb = z̃ + κ w(P f₁)` from the
+    /// prediction `zt` (repeatable: a step may be solved twice).
+    pub fn finish<const M: usize>(&self, basis: &ModalBasis, f1: &[f64], zt: &CVec, zb: &mut CVec) {
+        dispatch(
+            #[inline(always)]
+            || {
+                let np = basis.np;
+                let m = if M > 0 { M } else { basis.m };
+                zb.re[..np].copy_from_slice(&zt.re[..np]);
+                zb.im[..np].copy_from_slice(&zt.im[..np]);
+                for (b, &fb) in f1[..m].iter().enumerate() {
+                    if fb != 0.0 {
+                        axpy_c(
+                            &self.kf.re[b * np..][..np],
+                            &self.kf.im[b * np..][..np],
+                            fb,
+                            zb,
+                        );
+                    }
+                }
+            },
+        )
+    }
+}
+
+/// The modal propagator's run state inside the integrator: the basis, the
+/// grid-step and scratch operators, the current and candidate coordinates.
+pub(crate) struct ModalEngine {
+    pub basis: ModalBasis,
+    /// `[grid step Δt, scratch (any length)]`, indexed like the physical
+    /// operators.
+    pub ops: [ModalOp; 2],
+    pub z: CVec,
+    /// The linear prediction z̃ of the sub-step being solved.
+    pub zt: CVec,
+    pub zb: CVec,
+    /// The nonlinear DOFs' accelerations in the integrator's state are
+    /// those of `z` (they are computed only when an event needs them).
+    pub accel_ok: bool,
+    /// State rows the energy integrals read besides the nonlinear DOFs'.
+    pub energy_rows: Vec<usize>,
+    /// Per state row of [q; q̇]: a nonlinear DOF's row, kept by the solver.
+    pub nl_row: Vec<bool>,
+}
+
+impl ModalEngine {
+    /// The engine for `model` stepping Δt = `h`, or why it does not apply.
+    pub fn new(model: &LinearModel, h: f64) -> Result<Self, String> {
+        let basis = ModalBasis::new(model)?;
+        let n = model.n;
+        let mut nl_row = vec![false; 2 * n];
+        for &d in &model.nl_dofs {
+            nl_row[d] = true;
+            nl_row[n + d] = true;
+        }
+        let mut energy_rows: Vec<usize> = model
+            .unb_nz
+            .iter()
+            .copied()
+            .chain(model.damp_nz.iter().flat_map(|&(i, j, _)| [i, n + j]))
+            .filter(|&r| !nl_row[r])
+            .collect();
+        energy_rows.sort_unstable();
+        energy_rows.dedup();
+        let ops = [ModalOp::new(&basis, h), ModalOp::new(&basis, h)];
+        Ok(Self {
+            z: basis.zero_state(),
+            zt: basis.zero_state(),
+            zb: basis.zero_state(),
+            ops,
+            accel_ok: false,
+            energy_rows,
+            nl_row,
+            basis,
+        })
+    }
+}
