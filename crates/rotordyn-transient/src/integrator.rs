@@ -508,7 +508,7 @@ impl<'e> Integrator<'e> {
     fn project_modal(&mut self) {
         if let Some(md) = self.modal.as_deref_mut() {
             let n = self.model.n;
-            md.basis.project(&self.x[..2 * n], &mut md.z);
+            md.project(&self.x[..2 * n]);
             md.accel_ok = true;
         }
     }
@@ -522,8 +522,9 @@ impl<'e> Integrator<'e> {
         let sc = self.sincos(self.t);
         let n = self.model.n;
         if let Some(md) = self.modal.as_deref_mut() {
-            md.basis
-                .nl_acceleration(&md.z, &self.f0, sc, &mut self.a_nl);
+            // events follow: the state in form z
+            md.make_form_z(&self.f0);
+            md.nl_acceleration(&self.f0, sc, &mut self.a_nl);
             for (&a, &d) in self.a_nl.iter().zip(&self.model.nl_dofs) {
                 self.x[2 * n + d] = a;
             }
@@ -670,13 +671,10 @@ impl<'e> Integrator<'e> {
             Some(md) => {
                 // q̃, ṽ of the nonlinear DOFs: the linear prediction, so that
                 // v(u) = ṽ + (2/h)(u − q̃) is the trapezoidal end velocity
-                let op = &md.ops[op_idx];
-                op.predict::<M>(
-                    &md.basis,
-                    &md.z,
+                md.predict::<M>(
+                    op_idx,
                     &self.f0,
                     (sc0.1 + sc1.1, sc0.0 + sc1.0),
-                    &mut md.zt,
                     &mut self.u_lin,
                     &mut self.v_lin,
                 );
@@ -684,6 +682,7 @@ impl<'e> Integrator<'e> {
                     self.q_t[d] = self.u_lin[b];
                     self.v_t[d] = self.v_lin[b];
                 }
+                let op = md.op(op_idx);
                 self.s_cur[..m * m].copy_from_slice(&op.s[..m * m]);
                 op.coef
             }
@@ -876,18 +875,17 @@ impl<'e> Integrator<'e> {
         if let Some(md) = self.modal.as_deref_mut() {
             // z₁ = z̃ + κ w(P f₁); the nonlinear DOFs at the Newton solution
             // with the trapezoidal velocity; the energy integrals' rows
-            let op = &md.ops[op_idx];
-            let c = op.coef;
-            op.finish::<M>(&md.basis, &self.fb, &md.zt, &mut md.zb);
+            let c = md.op(op_idx).coef;
+            md.finish(op_idx, &self.fb[..m]);
             for (b, &d) in self.model.nl_dofs.iter().enumerate() {
                 let u = self.u[b];
                 self.xb[d] = u;
                 self.xb[n + d] = self.v_t[d] + c.a1c * (u - self.q_t[d]);
             }
             if self.energy_check {
-                for &r in &md.energy_rows {
-                    self.xb[r] = md.basis.row(&md.zb, r);
-                }
+                let rows = std::mem::take(&mut md.energy_rows);
+                md.candidate_rows(&rows, &self.fb[..m], &mut self.xb);
+                md.energy_rows = rows;
             }
             return;
         }
@@ -1278,8 +1276,7 @@ impl<'e> Integrator<'e> {
         self.branch_affine = affine;
         std::mem::swap(&mut self.x, &mut self.xb);
         if let Some(md) = self.modal.as_deref_mut() {
-            std::mem::swap(&mut md.z, &mut md.zb);
-            md.accel_ok = false;
+            md.accept();
         }
         std::mem::swap(&mut self.sw0, &mut self.sw1);
         self.f_prev[..m].copy_from_slice(&self.f0[..m]);
@@ -1345,15 +1342,11 @@ impl<'e> Integrator<'e> {
     /// coordinates (the accelerations from the equilibrium with the current
     /// forces); nothing to do for the physical propagator.
     pub(crate) fn sync(&mut self) {
-        let Some(md) = self.modal.as_deref() else {
+        let Some(md) = self.modal.as_deref_mut() else {
             return;
         };
-        let n = self.model.n;
-        for r in 0..2 * n {
-            if !md.nl_row[r] {
-                self.x[r] = md.basis.row(&md.z, r);
-            }
-        }
+        let m = self.model.nl_dofs.len();
+        md.state_rows(&self.f0[..m], None, &mut self.x);
         self.equilibrium_acceleration();
         if let Some(md) = self.modal.as_deref_mut() {
             md.accel_ok = true;
@@ -1364,12 +1357,9 @@ impl<'e> Integrator<'e> {
     /// Reconstructs the rows `rows` of [q; q̇] only (modal propagator; the
     /// nonlinear DOFs' rows are always current).
     pub(crate) fn sync_rows(&mut self, rows: &[usize]) {
-        if let Some(md) = self.modal.as_deref() {
-            for &r in rows {
-                if !md.nl_row[r] {
-                    self.x[r] = md.basis.row(&md.z, r);
-                }
-            }
+        if let Some(md) = self.modal.as_deref_mut() {
+            let m = self.model.nl_dofs.len();
+            md.state_rows(&self.f0[..m], Some(rows), &mut self.x);
         }
     }
 
@@ -1379,7 +1369,7 @@ impl<'e> Integrator<'e> {
     pub(crate) fn q_bound(&self) -> f64 {
         self.modal
             .as_ref()
-            .map_or(f64::NAN, |md| md.basis.q_bound(&md.z))
+            .map_or(f64::NAN, |md| md.q_bound(&self.f0))
     }
 
     /// Whether only the nonlinear DOFs' rows stay current between syncs.
@@ -1623,9 +1613,8 @@ impl<'e> Integrator<'e> {
             let use_base = first && (try_len - self.h).abs() <= tiny;
             first = false;
             if let Some(md) = self.modal.as_deref_mut() {
-                let op = &mut md.ops[SCRATCH];
-                if !use_base && op.coef.h.to_bits() != try_len.to_bits() {
-                    op.set_length(&md.basis, try_len);
+                if !use_base {
+                    md.set_scratch_length(try_len);
                 }
             } else if !use_base
                 && try_len >= 1e-3 * self.h

@@ -88,8 +88,9 @@ pub fn lyapunov_two_trajectory(
     let mut reference = Integrator::new(sys, omega, &elements, settings, start)?;
     let spp = settings.steps_per_period as u64;
     for _ in 0..settings.discard_periods as u64 * spp {
-        reference.step()?;
+        reference.advance()?;
     }
+    reference.sync();
     let n = sys.dofs.len();
     let d0 = lyap.relative_separation * reference.length_scale;
     let state = Start::State {
@@ -121,9 +122,11 @@ pub fn lyapunov_two_trajectory(
     let steps_per_block = spp * lyap.renormalize_every as u64;
     for _ in 0..blocks {
         for _ in 0..steps_per_block {
-            reference.step()?;
-            pert.step()?;
+            reference.advance()?;
+            pert.advance()?;
         }
+        reference.sync();
+        pert.sync();
         let d = dist(&reference, &pert);
         if !(d.is_finite() && d > 0.0) {
             break;

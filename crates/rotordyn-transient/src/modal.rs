@@ -113,6 +113,8 @@ pub(crate) struct ModalOp {
     mu: CVec,
     /// κ·w of the nonlinear forces (`b·np`), of Fc, Fs and 2κ·w of F_g.
     kf: CVec,
+    /// (1 + μ) κ w of the nonlinear forces (the grid step from form y).
+    g: CVec,
     kc: CVec,
     ks: CVec,
     kg2: CVec,
@@ -422,11 +424,36 @@ fn dot_re(cr: &[f64], ci: &[f64], zr: &[f64], zi: &[f64]) -> f64 {
 #[inline(always)]
 fn axpy_c(kr: &[f64], ki: &[f64], x: f64, z: &mut CVec) {
     let np = kr.len();
-    let (zr, zi) = (&mut z.re[..np], &mut z.im[..np]);
-    let ki = &ki[..np];
+    axpy(&mut z.re[..np], kr, x);
+    axpy(&mut z.im[..np], &ki[..np], x);
+}
+
+/// `y += k·x` (separate slices, so the loop vectorises without alias checks).
+#[inline(always)]
+fn axpy(y: &mut [f64], k: &[f64], x: f64) {
+    for (yi, &ki) in y.iter_mut().zip(k) {
+        *yi += ki * x;
+    }
+}
+
+/// `o = μ z + k_c cc + k_s ss + k_g` elementwise (complex μ, z, k).
+#[inline(always)]
+fn rotate_and_force(
+    (or, oi): (&mut [f64], &mut [f64]),
+    (zr, zi): (&[f64], &[f64]),
+    (mr, mi): (&[f64], &[f64]),
+    [(kcr, kci), (ksr, ksi), (kgr, kgi)]: [(&[f64], &[f64]); 3],
+    (cc, ss): (f64, f64),
+) {
+    let np = or.len();
+    let (zr, zi, mr, mi) = (&zr[..np], &zi[..np], &mr[..np], &mi[..np]);
+    let (kcr, ksr, kgr) = (&kcr[..np], &ksr[..np], &kgr[..np]);
     for c in 0..np {
-        zr[c] += kr[c] * x;
-        zi[c] += ki[c] * x;
+        or[c] = (mr[c] * zr[c] - mi[c] * zi[c]) + kcr[c] * cc + ksr[c] * ss + kgr[c];
+    }
+    let (oi, kci, ksi, kgi) = (&mut oi[..np], &kci[..np], &ksi[..np], &kgi[..np]);
+    for c in 0..np {
+        oi[c] = (mr[c] * zi[c] + mi[c] * zr[c]) + kci[c] * cc + ksi[c] * ss + kgi[c];
     }
 }
 
@@ -438,6 +465,7 @@ impl ModalOp {
             coef: Coef::new(h, 0.5, 0.25, 0.0),
             mu: CVec::zeros(np),
             kf: CVec::zeros(m * np),
+            g: CVec::zeros(m * np),
             kc: CVec::zeros(np),
             ks: CVec::zeros(np),
             kg2: CVec::zeros(np),
@@ -465,7 +493,9 @@ impl ModalOp {
             (self.mu.re[c], self.mu.im[c]) = mu;
             for b in 0..m {
                 let i = b * np + c;
-                (self.kf.re[i], self.kf.im[i]) = cmul(kappa, (basis.wf.re[i], basis.wf.im[i]));
+                let kf = cmul(kappa, (basis.wf.re[i], basis.wf.im[i]));
+                (self.kf.re[i], self.kf.im[i]) = kf;
+                (self.g.re[i], self.g.im[i]) = cmul((1.0 + mu.0, mu.1), kf);
             }
             (self.kc.re[c], self.kc.im[c]) = cmul(kappa, (basis.wc.re[c], basis.wc.im[c]));
             (self.ks.re[c], self.ks.im[c]) = cmul(kappa, (basis.ws.re[c], basis.ws.im[c]));
@@ -481,118 +511,110 @@ impl ModalOp {
         }
     }
 
-    /// Linear prediction: `zb = μ z + κ(w(u₀) + w_forcing(t₁))` with the
-    /// start forces `f0` and the forcing phases (c₀ + c₁, s₀ + s₁); the
-    /// nonlinear DOFs' displacements and velocities of `zb` into `u_lin`,
-    /// `v_lin`.
+    /// Linear prediction `out = μ z + Σ_b inp_b f_b + κ(w_c (c₀ + c₁) +
+    /// w_s (s₀ + s₁) + 2 w_g)` with the force input vectors `inp` (κ w(P) or
+    /// (1 + μ) κ w(P), see [`ModalEngine`]); the nonlinear DOFs'
+    /// displacements and velocities of `out` into `u_lin`, `v_lin`.
     #[allow(clippy::too_many_arguments)]
-    pub fn predict<const M: usize>(
+    fn predict<const M: usize>(
         &self,
         basis: &ModalBasis,
         z: &CVec,
-        f0: &[f64],
+        inp: &CVec,
+        f: &[f64],
         (cc, ss): (f64, f64),
-        zb: &mut CVec,
+        out: &mut CVec,
         u_lin: &mut [f64],
         v_lin: &mut [f64],
     ) {
-        dispatch(
-            #[inline(always)]
-            || self.predict_kernel::<M>(basis, z, f0, (cc, ss), zb, u_lin, v_lin),
-        )
-    }
-
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn predict_kernel<const M: usize>(
-        &self,
-        basis: &ModalBasis,
-        z: &CVec,
-        f0: &[f64],
-        (cc, ss): (f64, f64),
-        zb: &mut CVec,
-        u_lin: &mut [f64],
-        v_lin: &mut [f64],
-    ) {
-        let np = basis.np;
-        let m = if M > 0 { M } else { basis.m };
-        {
-            // elementwise over the coordinates (bounds known: vectorised)
-            let (zbr, zbi) = (&mut zb.re[..np], &mut zb.im[..np]);
-            let (zr, zi) = (&z.re[..np], &z.im[..np]);
-            let (mr, mi) = (&self.mu.re[..np], &self.mu.im[..np]);
-            let (kcr, kci) = (&self.kc.re[..np], &self.kc.im[..np]);
-            let (ksr, ksi) = (&self.ks.re[..np], &self.ks.im[..np]);
-            let (kgr, kgi) = (&self.kg2.re[..np], &self.kg2.im[..np]);
-            for c in 0..np {
-                zbr[c] = (mr[c] * zr[c] - mi[c] * zi[c]) + kcr[c] * cc + ksr[c] * ss + kgr[c];
-                zbi[c] = (mr[c] * zi[c] + mi[c] * zr[c]) + kci[c] * cc + ksi[c] * ss + kgi[c];
-            }
-        }
-        for (b, &fb) in f0[..m].iter().enumerate() {
-            axpy_c(
-                &self.kf.re[b * np..][..np],
-                &self.kf.im[b * np..][..np],
-                fb,
-                zb,
-            );
-        }
-        for a in 0..m {
-            let r = a * np..(a + 1) * np;
-            u_lin[a] = dot_re(
-                &basis.cq.re[r.clone()],
-                &basis.cq.im[r.clone()],
-                &zb.re,
-                &zb.im,
-            );
-            v_lin[a] = dot_re(&basis.cv.re[r.clone()], &basis.cv.im[r], &zb.re, &zb.im);
-        }
-    }
-
-    /// End state of a solved step: `zb = z̃ + κ w(P f₁)` from the
-    /// prediction `zt` (repeatable: a step may be solved twice).
-    pub fn finish<const M: usize>(&self, basis: &ModalBasis, f1: &[f64], zt: &CVec, zb: &mut CVec) {
         dispatch(
             #[inline(always)]
             || {
-                let np = basis.np;
                 let m = if M > 0 { M } else { basis.m };
-                zb.re[..np].copy_from_slice(&zt.re[..np]);
-                zb.im[..np].copy_from_slice(&zt.im[..np]);
-                for (b, &fb) in f1[..m].iter().enumerate() {
-                    if fb != 0.0 {
-                        axpy_c(
-                            &self.kf.re[b * np..][..np],
-                            &self.kf.im[b * np..][..np],
-                            fb,
-                            zb,
-                        );
-                    }
+                let np = basis.np;
+                // elementwise passes (separate slices: no aliasing, vectorised)
+                rotate_and_force(
+                    (&mut out.re[..np], &mut out.im[..np]),
+                    (&z.re[..np], &z.im[..np]),
+                    (&self.mu.re[..np], &self.mu.im[..np]),
+                    [
+                        (&self.kc.re[..np], &self.kc.im[..np]),
+                        (&self.ks.re[..np], &self.ks.im[..np]),
+                        (&self.kg2.re[..np], &self.kg2.im[..np]),
+                    ],
+                    (cc, ss),
+                );
+                for (b, &fb) in f[..m].iter().enumerate() {
+                    axpy_c(&inp.re[b * np..][..np], &inp.im[b * np..][..np], fb, out);
+                }
+                for a in 0..m {
+                    let r = a * np..(a + 1) * np;
+                    let (qr, qi) = (&basis.cq.re[r.clone()], &basis.cq.im[r.clone()]);
+                    u_lin[a] = dot_re(qr, qi, &out.re, &out.im);
+                    v_lin[a] = dot_re(&basis.cv.re[r.clone()], &basis.cv.im[r], &out.re, &out.im);
                 }
             },
         )
     }
 }
 
+/// `out = z + Σ_b k_b f_b` for the m complex vectors `k` (at `b·np`).
+fn add_inputs(k: &CVec, f: &[f64], z: &CVec, out: &mut CVec) {
+    dispatch(
+        #[inline(always)]
+        || {
+            let np = z.re.len();
+            out.re.copy_from_slice(&z.re);
+            out.im.copy_from_slice(&z.im);
+            for (b, &fb) in f.iter().enumerate() {
+                if fb != 0.0 {
+                    axpy_c(&k.re[b * np..][..np], &k.im[b * np..][..np], fb, out);
+                }
+            }
+        },
+    )
+}
+
 /// The modal propagator's run state inside the integrator: the basis, the
 /// grid-step and scratch operators, the current and candidate coordinates.
+///
+/// After a grid step the state is kept as `y = z − κ w(P f)` (`form_y`),
+/// f the state's own nonlinear forces: then the next grid step is
+/// `y₁ = μ y₀ + (1 + μ) κ w(P f₀) + forcing` and `z₁ = y₁ + κ w(P f₁)`, so
+/// the end force enters through `S f₁` on the nonlinear DOFs only and no pass
+/// over the coordinates is needed once f₁ is known. A sub-step of another
+/// length first converts to `z` (events only), and so does every read of the
+/// physical state (into a scratch vector: reading does not change the
+/// trajectory's arithmetic).
 pub(crate) struct ModalEngine {
     pub basis: ModalBasis,
     /// `[grid step Δt, scratch (any length)]`, indexed like the physical
     /// operators.
-    pub ops: [ModalOp; 2],
-    pub z: CVec,
-    /// The linear prediction z̃ of the sub-step being solved.
-    pub zt: CVec,
-    pub zb: CVec,
+    ops: [ModalOp; 2],
+    /// The state (`y` when `form_y`, else `z`).
+    z: CVec,
+    form_y: bool,
+    /// The scratch sub-step's prediction z̃.
+    zt: CVec,
+    /// The candidate end state and its form.
+    zb: CVec,
+    zb_form_y: bool,
+    /// Scratch for the true z of a state.
+    zs: CVec,
+    /// Σⱼ maxᵢ|V_ij| (|Re kⱼ| + |Im kⱼ|) of the grid operator's κ w(P_b).
+    kf_bound: Vec<f64>,
     /// The nonlinear DOFs' accelerations in the integrator's state are
-    /// those of `z` (they are computed only when an event needs them).
+    /// those of the modal state (they are computed only when an event needs
+    /// them).
     pub accel_ok: bool,
     /// State rows the energy integrals read besides the nonlinear DOFs'.
     pub energy_rows: Vec<usize>,
     /// Per state row of [q; q̇]: a nonlinear DOF's row, kept by the solver.
     pub nl_row: Vec<bool>,
 }
+
+/// Index of the grid-step operator.
+const GRID: usize = 0;
 
 impl ModalEngine {
     /// The engine for `model` stepping Δt = `h`, or why it does not apply.
@@ -614,15 +636,186 @@ impl ModalEngine {
         energy_rows.sort_unstable();
         energy_rows.dedup();
         let ops = [ModalOp::new(&basis, h), ModalOp::new(&basis, h)];
+        let np = basis.np;
+        let kf_bound = (0..basis.m)
+            .map(|b| {
+                let k = CVec {
+                    re: ops[GRID].kf.re[b * np..(b + 1) * np].to_vec(),
+                    im: ops[GRID].kf.im[b * np..(b + 1) * np].to_vec(),
+                };
+                basis.q_bound(&k)
+            })
+            .collect();
         Ok(Self {
             z: basis.zero_state(),
+            form_y: false,
             zt: basis.zero_state(),
             zb: basis.zero_state(),
+            zb_form_y: false,
+            zs: basis.zero_state(),
+            kf_bound,
             ops,
             accel_ok: false,
             energy_rows,
             nl_row,
             basis,
         })
+    }
+
+    /// The operator `op_idx` (0: grid step, 1: scratch).
+    pub fn op(&self, op_idx: usize) -> &ModalOp {
+        &self.ops[op_idx]
+    }
+
+    /// Sets the scratch operator's length (kept when unchanged).
+    pub fn set_scratch_length(&mut self, h: f64) {
+        let op = &mut self.ops[1];
+        if op.coef.h.to_bits() != h.to_bits() {
+            op.set_length(&self.basis, h);
+        }
+    }
+
+    /// The state from the physical [q; q̇] (form z).
+    pub fn project(&mut self, qv: &[f64]) {
+        self.basis.project(qv, &mut self.z);
+        self.form_y = false;
+    }
+
+    /// Converts the state to form z (its forces `f0` are about to change,
+    /// or a sub-step of another length follows).
+    pub fn make_form_z(&mut self, f0: &[f64]) {
+        if self.form_y {
+            let np = self.basis.np;
+            for (b, &fb) in f0.iter().enumerate() {
+                if fb != 0.0 {
+                    let k = &self.ops[GRID].kf;
+                    axpy_c(
+                        &k.re[b * np..][..np],
+                        &k.im[b * np..][..np],
+                        fb,
+                        &mut self.z,
+                    );
+                }
+            }
+            self.form_y = false;
+        }
+    }
+
+    /// Linear prediction of sub-step `op_idx` from the state with forces
+    /// `f0` (see [`ModalOp::predict`]).
+    pub fn predict<const M: usize>(
+        &mut self,
+        op_idx: usize,
+        f0: &[f64],
+        phases: (f64, f64),
+        u_lin: &mut [f64],
+        v_lin: &mut [f64],
+    ) {
+        if op_idx == GRID {
+            // y₁ = μ (y₀ or z₀) + ((1 + μ) κ w or κ w)(P f₀) + forcing
+            let op = &self.ops[GRID];
+            let inp = if self.form_y { &op.g } else { &op.kf };
+            op.predict::<M>(
+                &self.basis,
+                &self.z,
+                inp,
+                f0,
+                phases,
+                &mut self.zb,
+                u_lin,
+                v_lin,
+            );
+            self.zb_form_y = true;
+        } else {
+            self.make_form_z(f0);
+            let op = &self.ops[op_idx];
+            op.predict::<M>(
+                &self.basis,
+                &self.z,
+                &op.kf,
+                f0,
+                phases,
+                &mut self.zt,
+                u_lin,
+                v_lin,
+            );
+            self.zb_form_y = false;
+        }
+    }
+
+    /// Candidate end state of a solved sub-step with end forces `f1`
+    /// (repeatable: a sub-step may be solved twice).
+    pub fn finish(&mut self, op_idx: usize, f1: &[f64]) {
+        if op_idx != GRID {
+            add_inputs(&self.ops[op_idx].kf, f1, &self.zt, &mut self.zb);
+        }
+    }
+
+    /// Rows `rows` of the candidate's physical state (end forces `f1`) into `x`.
+    pub fn candidate_rows(&mut self, rows: &[usize], f1: &[f64], x: &mut [f64]) {
+        let z = if self.zb_form_y {
+            add_inputs(&self.ops[GRID].kf, f1, &self.zb, &mut self.zs);
+            &self.zs
+        } else {
+            &self.zb
+        };
+        for &r in rows {
+            x[r] = self.basis.row(z, r);
+        }
+    }
+
+    /// The candidate becomes the state.
+    pub fn accept(&mut self) {
+        std::mem::swap(&mut self.z, &mut self.zb);
+        self.form_y = self.zb_form_y;
+        self.accel_ok = false;
+    }
+
+    /// The state's true modal coordinates z (forces `f0`), in `zs` when
+    /// the state is in form y.
+    fn true_state(&mut self, f0: &[f64]) -> (&ModalBasis, &CVec) {
+        if self.form_y {
+            add_inputs(&self.ops[GRID].kf, f0, &self.z, &mut self.zs);
+            (&self.basis, &self.zs)
+        } else {
+            (&self.basis, &self.z)
+        }
+    }
+
+    /// The state's physical rows [q; q̇] except the nonlinear DOFs' (which
+    /// the solver keeps) into `x`: all of them, or `only` those listed.
+    pub fn state_rows(&mut self, f0: &[f64], only: Option<&[usize]>, x: &mut [f64]) {
+        let nn = self.nl_row.len();
+        let nl_row = std::mem::take(&mut self.nl_row);
+        let (basis, z) = self.true_state(f0);
+        let mut put = |r: usize| {
+            if !nl_row[r] {
+                x[r] = basis.row(z, r);
+            }
+        };
+        match only {
+            Some(rows) => rows.iter().for_each(|&r| put(r)),
+            None => (0..nn).for_each(put),
+        }
+        self.nl_row = nl_row;
+    }
+
+    /// Accelerations of the nonlinear DOFs of the state (forces `f0`,
+    /// forcing phase (sin Ωt, cos Ωt)).
+    pub fn nl_acceleration(&mut self, f0: &[f64], sc: (f64, f64), out: &mut [f64]) {
+        let (basis, z) = self.true_state(f0);
+        basis.nl_acceleration(z, f0, sc, out);
+    }
+
+    /// Upper bound of max |q_i| of the state (forces `f0`), see
+    /// [`ModalBasis::q_bound`]; NaN when the state is not finite.
+    pub fn q_bound(&self, f0: &[f64]) -> f64 {
+        let mut b = self.basis.q_bound(&self.z);
+        if self.form_y {
+            for (&fb, &kb) in f0.iter().zip(&self.kf_bound) {
+                b += fb.abs() * kb;
+            }
+        }
+        b
     }
 }
