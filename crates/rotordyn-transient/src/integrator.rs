@@ -883,9 +883,7 @@ impl<'e> Integrator<'e> {
                 self.xb[n + d] = self.v_t[d] + c.a1c * (u - self.q_t[d]);
             }
             if self.energy_check {
-                let rows = std::mem::take(&mut md.energy_rows);
-                md.candidate_rows(&rows, &self.fb[..m], &mut self.xb);
-                md.energy_rows = rows;
+                md.candidate_energy_rows(&self.fb[..m], &mut self.xb);
             }
             return;
         }
@@ -1184,15 +1182,27 @@ impl<'e> Integrator<'e> {
         if self.energy_check {
             let (s0, c0) = self.sincos(self.t);
             let (s1, c1) = self.sincos(t_end);
+            // displacement increment of DOF i over the sub-step; the modal
+            // propagator keeps the velocity rows only: len·(q̇₀ + q̇₁)/2,
+            // the trapezoidal rule's own increment
+            let modal = self.modal.is_some();
+            let (x, xb) = (&self.x, &self.xb);
+            let dq = |i: usize| {
+                if modal {
+                    0.5 * len * (x[n + i] + xb[n + i])
+                } else {
+                    xb[i] - x[i]
+                }
+            };
             let mut wu = 0.0;
             for &i in &self.model.unb_nz {
                 let f0 = c0 * self.model.fc[i] + s0 * self.model.fs[i];
                 let f1 = c1 * self.model.fc[i] + s1 * self.model.fs[i];
-                wu += (self.xb[i] - self.x[i]) * 0.5 * (f0 + f1);
+                wu += dq(i) * 0.5 * (f0 + f1);
             }
             let mut d = 0.0;
             for &(i, j, cij) in &self.model.damp_nz {
-                d += (self.xb[i] - self.x[i]) * cij * 0.5 * (self.x[n + j] + self.xb[n + j]);
+                d += dq(i) * cij * 0.5 * (x[n + j] + xb[n + j]);
             }
             let mut wn = 0.0;
             for (b, &dd) in self.model.nl_dofs.iter().enumerate() {

@@ -111,6 +111,8 @@ pub(crate) struct ModalBasis {
 pub(crate) struct ModalOp {
     pub coef: Coef,
     mu: CVec,
+    /// κ = (h/2)/(1 − hλ/2).
+    kap: CVec,
     /// κ·w of the nonlinear forces (`b·np`), of Fc, Fs and 2κ·w of F_g.
     kf: CVec,
     /// (1 + μ) κ w of the nonlinear forces (the grid step from form y).
@@ -428,6 +430,22 @@ fn axpy_c(kr: &[f64], ki: &[f64], x: f64, z: &mut CVec) {
     axpy(&mut z.im[..np], &ki[..np], x);
 }
 
+/// `o = s·a·b` elementwise for complex `a`, `b` and a real `s`.
+#[inline(always)]
+fn cmul_into(
+    (or, oi): (&mut [f64], &mut [f64]),
+    (ar, ai): (&[f64], &[f64]),
+    (br, bi): (&[f64], &[f64]),
+    s: f64,
+) {
+    let np = or.len();
+    let (oi, ar, ai, br, bi) = (&mut oi[..np], &ar[..np], &ai[..np], &br[..np], &bi[..np]);
+    for c in 0..np {
+        or[c] = s * (ar[c] * br[c] - ai[c] * bi[c]);
+        oi[c] = s * (ar[c] * bi[c] + ai[c] * br[c]);
+    }
+}
+
 /// `y += k·x` (separate slices, so the loop vectorises without alias checks).
 #[inline(always)]
 fn axpy(y: &mut [f64], k: &[f64], x: f64) {
@@ -464,6 +482,7 @@ impl ModalOp {
         let mut op = Self {
             coef: Coef::new(h, 0.5, 0.25, 0.0),
             mu: CVec::zeros(np),
+            kap: CVec::zeros(np),
             kf: CVec::zeros(m * np),
             g: CVec::zeros(m * np),
             kc: CVec::zeros(np),
@@ -471,36 +490,63 @@ impl ModalOp {
             kg2: CVec::zeros(np),
             s: vec![0.0; m * m],
         };
-        op.set_length(basis, h);
+        op.set_length(basis, h, true);
         op
     }
 
-    /// Rebuilds the operator for the step length `h` (no allocation).
-    pub fn set_length(&mut self, basis: &ModalBasis, h: f64) {
-        let (np, m, nc) = (basis.np, basis.m, basis.nc);
+    /// Rebuilds the operator for the step length `h` (no allocation);
+    /// `with_g`: also the form-y inputs (1 + μ) κ w(P) (grid steps only).
+    pub fn set_length(&mut self, basis: &ModalBasis, h: f64, with_g: bool) {
+        let (np, m) = (basis.np, basis.m);
         self.coef = Coef::new(h, 0.5, 0.25, 0.0);
         let hh = 0.5 * h;
-        let cmul =
-            |(ar, ai): (f64, f64), (br, bi): (f64, f64)| (ar * br - ai * bi, ar * bi + ai * br);
-        for c in 0..nc {
-            let (lr, li) = (basis.lam.re[c], basis.lam.im[c]);
-            // 1/(1 − hλ/2)
-            let (dr, di) = (1.0 - hh * lr, -hh * li);
-            let den = dr * dr + di * di;
-            let inv = (dr / den, -di / den);
-            let mu = cmul((1.0 + hh * lr, hh * li), inv);
-            let kappa = (hh * inv.0, hh * inv.1);
-            (self.mu.re[c], self.mu.im[c]) = mu;
-            for b in 0..m {
-                let i = b * np + c;
-                let kf = cmul(kappa, (basis.wf.re[i], basis.wf.im[i]));
-                (self.kf.re[i], self.kf.im[i]) = kf;
-                (self.g.re[i], self.g.im[i]) = cmul((1.0 + mu.0, mu.1), kf);
+        // elementwise over the coordinates (padding: λ = 0, inputs 0)
+        {
+            let (lr, li) = (&basis.lam.re[..np], &basis.lam.im[..np]);
+            let (mr, mi) = (&mut self.mu.re[..np], &mut self.mu.im[..np]);
+            let (kr, ki) = (&mut self.kap.re[..np], &mut self.kap.im[..np]);
+            for c in 0..np {
+                // 1/(1 − hλ/2), μ = (1 + hλ/2)/(1 − hλ/2), κ = (h/2)/(1 − hλ/2)
+                let (dr, di) = (1.0 - hh * lr[c], -hh * li[c]);
+                let den = dr * dr + di * di;
+                let (ir, ii) = (dr / den, -di / den);
+                let (nr, ni) = (1.0 + hh * lr[c], hh * li[c]);
+                mr[c] = nr * ir - ni * ii;
+                mi[c] = nr * ii + ni * ir;
+                kr[c] = hh * ir;
+                ki[c] = hh * ii;
             }
-            (self.kc.re[c], self.kc.im[c]) = cmul(kappa, (basis.wc.re[c], basis.wc.im[c]));
-            (self.ks.re[c], self.ks.im[c]) = cmul(kappa, (basis.ws.re[c], basis.ws.im[c]));
-            let (gr, gi) = cmul(kappa, (basis.wg.re[c], basis.wg.im[c]));
-            (self.kg2.re[c], self.kg2.im[c]) = (2.0 * gr, 2.0 * gi);
+        }
+        let kap = (&self.kap.re[..np], &self.kap.im[..np]);
+        for b in 0..m {
+            let r = b * np..(b + 1) * np;
+            cmul_into(
+                (&mut self.kf.re[r.clone()], &mut self.kf.im[r.clone()]),
+                kap,
+                (&basis.wf.re[r.clone()], &basis.wf.im[r.clone()]),
+                1.0,
+            );
+            if with_g {
+                let (gr, gi) = (&mut self.g.re[r.clone()], &mut self.g.im[r.clone()]);
+                let (fr, fi) = (&self.kf.re[r.clone()], &self.kf.im[r]);
+                let (mr, mi) = (&self.mu.re[..np], &self.mu.im[..np]);
+                for c in 0..np {
+                    gr[c] = (1.0 + mr[c]) * fr[c] - mi[c] * fi[c];
+                    gi[c] = (1.0 + mr[c]) * fi[c] + mi[c] * fr[c];
+                }
+            }
+        }
+        for (out, w, scale) in [
+            (&mut self.kc, &basis.wc, 1.0),
+            (&mut self.ks, &basis.ws, 1.0),
+            (&mut self.kg2, &basis.wg, 2.0),
+        ] {
+            cmul_into(
+                (&mut out.re[..np], &mut out.im[..np]),
+                kap,
+                (&w.re[..np], &w.im[..np]),
+                scale,
+            );
         }
         for b in 0..m {
             let (kr, ki) = (&self.kf.re[b * np..][..np], &self.kf.im[b * np..][..np]);
@@ -607,8 +653,11 @@ pub(crate) struct ModalEngine {
     /// those of the modal state (they are computed only when an event needs
     /// them).
     pub accel_ok: bool,
-    /// State rows the energy integrals read besides the nonlinear DOFs'.
-    pub energy_rows: Vec<usize>,
+    /// State rows the energy integrals read besides the nonlinear DOFs'
+    /// (the velocities of the unbalance and damper DOFs).
+    energy_rows: Vec<usize>,
+    /// `Re(V_r κ w(P_b))` of the grid operator for those rows (`[k·m + b]`).
+    energy_kf: Vec<f64>,
     /// Per state row of [q; q̇]: a nonlinear DOF's row, kept by the solver.
     pub nl_row: Vec<bool>,
 }
@@ -626,11 +675,13 @@ impl ModalEngine {
             nl_row[d] = true;
             nl_row[n + d] = true;
         }
+        // velocities only: a trapezoidal sub-step moves q by len·(q̇₀ + q̇₁)/2
         let mut energy_rows: Vec<usize> = model
             .unb_nz
             .iter()
             .copied()
-            .chain(model.damp_nz.iter().flat_map(|&(i, j, _)| [i, n + j]))
+            .chain(model.damp_nz.iter().flat_map(|&(i, j, _)| [i, j]))
+            .map(|i| n + i)
             .filter(|&r| !nl_row[r])
             .collect();
         energy_rows.sort_unstable();
@@ -646,7 +697,22 @@ impl ModalEngine {
                 basis.q_bound(&k)
             })
             .collect();
+        let m = basis.m;
+        let mut energy_kf = vec![0.0; energy_rows.len() * m];
+        for (k, &r) in energy_rows.iter().enumerate() {
+            for b in 0..m {
+                let kf = &ops[GRID].kf;
+                let rr = r * np..(r + 1) * np;
+                energy_kf[k * m + b] = dot_re(
+                    &basis.rec.re[rr.clone()],
+                    &basis.rec.im[rr],
+                    &kf.re[b * np..(b + 1) * np],
+                    &kf.im[b * np..(b + 1) * np],
+                );
+            }
+        }
         Ok(Self {
+            energy_kf,
             z: basis.zero_state(),
             form_y: false,
             zt: basis.zero_state(),
@@ -671,7 +737,7 @@ impl ModalEngine {
     pub fn set_scratch_length(&mut self, h: f64) {
         let op = &mut self.ops[1];
         if op.coef.h.to_bits() != h.to_bits() {
-            op.set_length(&self.basis, h);
+            op.set_length(&self.basis, h, false);
         }
     }
 
@@ -751,16 +817,19 @@ impl ModalEngine {
         }
     }
 
-    /// Rows `rows` of the candidate's physical state (end forces `f1`) into `x`.
-    pub fn candidate_rows(&mut self, rows: &[usize], f1: &[f64], x: &mut [f64]) {
-        let z = if self.zb_form_y {
-            add_inputs(&self.ops[GRID].kf, f1, &self.zb, &mut self.zs);
-            &self.zs
-        } else {
-            &self.zb
-        };
-        for &r in rows {
-            x[r] = self.basis.row(z, r);
+    /// The energy integrals' rows of the candidate's physical state (end
+    /// forces `f1`) into `x`.
+    pub fn candidate_energy_rows(&self, f1: &[f64], x: &mut [f64]) {
+        let m = f1.len();
+        for (k, &r) in self.energy_rows.iter().enumerate() {
+            let mut v = self.basis.row(&self.zb, r);
+            if self.zb_form_y {
+                // z = y + κ w(P f₁): row r of V κ w(P) per unit force
+                for (b, &fb) in f1.iter().enumerate() {
+                    v += self.energy_kf[k * m + b] * fb;
+                }
+            }
+            x[r] = v;
         }
     }
 
