@@ -240,6 +240,8 @@ pub struct Integrator<'e> {
     v_lin: Vec<f64>,
     /// Accelerations of the nonlinear DOFs (m; modal).
     a_nl: Vec<f64>,
+    /// Displacements of the nonlinear DOFs (m; the affine solve's work).
+    q_nl: Vec<f64>,
 }
 
 impl<'e> Integrator<'e> {
@@ -386,6 +388,7 @@ impl<'e> Integrator<'e> {
             s_cur: vec![0.0; m * m],
             v_lin: vec![0.0; m],
             a_nl: vec![0.0; m],
+            q_nl: vec![0.0; m],
         };
         me.set_start(start)?;
         Ok(me)
@@ -984,30 +987,37 @@ impl<'e> Integrator<'e> {
             lin.key = Some(key);
         }
         // g = f₀ − F_q u₀ + F_v (ṽ − a₁ q̃ − v₀) on the nonlinear DOFs
-        let nl = &self.model.nl_dofs;
+        // (slices of the known lengths: no bounds checks in the loops)
+        let nl = &self.model.nl_dofs[..m];
+        let (du, res, q0) = (&mut self.du[..m], &mut self.res[..m], &mut self.q_nl[..m]);
         for (b, &d) in nl.iter().enumerate() {
-            self.du[b] = self.v_t[d] - c.a1c * self.q_t[d] - self.x[n + d];
+            du[b] = self.v_t[d] - c.a1c * self.q_t[d] - self.x[n + d];
+            q0[b] = self.x[d];
         }
+        let (fq0, fv0) = (&self.fq0[..m * m], &self.fv0[..m * m]);
+        let f0 = &self.f0[..m];
         for a in 0..m {
-            let mut g = self.f0[a];
-            for (b, &d) in nl.iter().enumerate() {
-                g += self.fv0[a + b * m] * self.du[b] - self.fq0[a + b * m] * self.x[d];
-            }
-            self.res[a] = g;
-        }
-        for a in 0..m {
-            let mut u = 0.0;
+            let mut g = f0[a];
             for b in 0..m {
-                u += lin.jinv[a + b * m] * self.u_lin[b] + lin.jinv_ws[a + b * m] * self.res[b];
+                g += fv0[a + b * m] * du[b] - fq0[a + b * m] * q0[b];
             }
-            self.u[a] = u;
+            res[a] = g;
+        }
+        let (jinv, jws, t) = (&lin.jinv[..m * m], &lin.jinv_ws[..m * m], &lin.t[..m * m]);
+        let (u, u_lin, fb) = (&mut self.u[..m], &self.u_lin[..m], &mut self.fb[..m]);
+        for a in 0..m {
+            let mut acc = 0.0;
+            for b in 0..m {
+                acc += jinv[a + b * m] * u_lin[b] + jws[a + b * m] * res[b];
+            }
+            u[a] = acc;
         }
         for a in 0..m {
-            let mut f = self.res[a];
+            let mut f = res[a];
             for b in 0..m {
-                f += lin.t[a + b * m] * self.u[b];
+                f += t[a + b * m] * u[b];
             }
-            self.fb[a] = f;
+            fb[a] = f;
         }
         true
     }

@@ -363,18 +363,23 @@ impl ModalBasis {
     /// `Σⱼ maxᵢ|V_ij| (|Re zⱼ| + |Im zⱼ|)` (NaN when `z` is not finite), so a
     /// runaway check needs no reconstruction while the bound holds.
     pub fn q_bound(&self, z: &CVec) -> f64 {
-        let mut acc = [0.0; LANES];
-        for ((w, zr), zi) in self
-            .q_weight
-            .chunks_exact(LANES)
-            .zip(z.re.chunks_exact(LANES))
-            .zip(z.im.chunks_exact(LANES))
-        {
-            for l in 0..LANES {
-                acc[l] += w[l] * (zr[l].abs() + zi[l].abs());
-            }
-        }
-        (acc[0] + acc[1]) + (acc[2] + acc[3])
+        dispatch(
+            #[inline(always)]
+            || {
+                let mut acc = [0.0; LANES];
+                for ((w, zr), zi) in self
+                    .q_weight
+                    .chunks_exact(LANES)
+                    .zip(z.re.chunks_exact(LANES))
+                    .zip(z.im.chunks_exact(LANES))
+                {
+                    for l in 0..LANES {
+                        acc[l] += w[l] * (zr[l].abs() + zi[l].abs());
+                    }
+                }
+                (acc[0] + acc[1]) + (acc[2] + acc[3])
+            },
+        )
     }
 
     /// Row `r` of the physical state [q; q̇] from `z`.
@@ -497,6 +502,14 @@ impl ModalOp {
     /// Rebuilds the operator for the step length `h` (no allocation);
     /// `with_g`: also the form-y inputs (1 + μ) κ w(P) (grid steps only).
     pub fn set_length(&mut self, basis: &ModalBasis, h: f64, with_g: bool) {
+        dispatch(
+            #[inline(always)]
+            || self.set_length_kernel(basis, h, with_g),
+        )
+    }
+
+    #[inline(always)]
+    fn set_length_kernel(&mut self, basis: &ModalBasis, h: f64, with_g: bool) {
         let (np, m) = (basis.np, basis.m);
         self.coef = Coef::new(h, 0.5, 0.25, 0.0);
         let hh = 0.5 * h;
@@ -573,6 +586,16 @@ impl ModalOp {
         u_lin: &mut [f64],
         v_lin: &mut [f64],
     ) {
+        #[cfg(target_arch = "x86_64")]
+        if M > 0 {
+            if let Some(simd) = pulp::x86::V3::try_new() {
+                simd.vectorize(
+                    #[inline(always)]
+                    || self.predict_v3::<M>(simd, basis, z, inp, f, (cc, ss), out, u_lin, v_lin),
+                );
+                return;
+            }
+        }
         dispatch(
             #[inline(always)]
             || {
@@ -602,6 +625,78 @@ impl ModalOp {
             },
         )
     }
+
+    /// [`Self::predict`] for M > 0 on AVX2 in one pass, four coordinates
+    /// per 256-bit vector: the same IEEE operations in the same order as
+    /// the portable kernel (no fused multiply–add), so the same bits.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn predict_v3<const M: usize>(
+        &self,
+        simd: pulp::x86::V3,
+        basis: &ModalBasis,
+        z: &CVec,
+        inp: &CVec,
+        f: &[f64],
+        (cc, ss): (f64, f64),
+        out: &mut CVec,
+        u_lin: &mut [f64],
+        v_lin: &mut [f64],
+    ) {
+        use pulp::{f64x4, Simd};
+        let np = basis.np;
+        let ld = |v: &[f64], off: usize| -> f64x4 { pulp::cast(*lanes(v, off)) };
+        let (add, sub, mul) = (
+            |a, b| simd.add_f64s(a, b),
+            |a, b| simd.sub_f64s(a, b),
+            |a, b| simd.mul_f64s(a, b),
+        );
+        let (vcc, vss) = (simd.splat_f64s(cc), simd.splat_f64s(ss));
+        let fv: [f64x4; M] = std::array::from_fn(|b| simd.splat_f64s(f[b]));
+        let zero = simd.splat_f64s(0.0);
+        let mut ua = [zero; M];
+        let mut va = [zero; M];
+        for c0 in (0..np).step_by(LANES) {
+            let (mr, mi) = (ld(&self.mu.re, c0), ld(&self.mu.im, c0));
+            let (zr, zi) = (ld(&z.re, c0), ld(&z.im, c0));
+            let mut re = sub(mul(mr, zr), mul(mi, zi));
+            re = add(re, mul(ld(&self.kc.re, c0), vcc));
+            re = add(re, mul(ld(&self.ks.re, c0), vss));
+            re = add(re, ld(&self.kg2.re, c0));
+            let mut im = add(mul(mr, zi), mul(mi, zr));
+            im = add(im, mul(ld(&self.kc.im, c0), vcc));
+            im = add(im, mul(ld(&self.ks.im, c0), vss));
+            im = add(im, ld(&self.kg2.im, c0));
+            for (b, &fb) in fv.iter().enumerate() {
+                re = add(re, mul(ld(&inp.re, b * np + c0), fb));
+                im = add(im, mul(ld(&inp.im, b * np + c0), fb));
+            }
+            let (rea, ima): ([f64; LANES], [f64; LANES]) = (pulp::cast(re), pulp::cast(im));
+            out.re[c0..c0 + LANES].copy_from_slice(&rea);
+            out.im[c0..c0 + LANES].copy_from_slice(&ima);
+            for a in 0..M {
+                let o = a * np + c0;
+                let (qr, qi) = (ld(&basis.cq.re, o), ld(&basis.cq.im, o));
+                ua[a] = add(ua[a], sub(mul(qr, re), mul(qi, im)));
+                let (vr, vi) = (ld(&basis.cv.re, o), ld(&basis.cv.im, o));
+                va[a] = add(va[a], sub(mul(vr, re), mul(vi, im)));
+            }
+        }
+        for a in 0..M {
+            let (u, v): ([f64; LANES], [f64; LANES]) = (pulp::cast(ua[a]), pulp::cast(va[a]));
+            u_lin[a] = (u[0] + u[1]) + (u[2] + u[3]);
+            v_lin[a] = (v[0] + v[1]) + (v[2] + v[3]);
+        }
+    }
+}
+
+/// Entries `off … off + LANES` of `v` (the arrays are padded to LANES).
+#[inline(always)]
+fn lanes(v: &[f64], off: usize) -> &[f64; LANES] {
+    v[off..off + LANES]
+        .try_into()
+        .expect("modal arrays are padded to whole lanes")
 }
 
 /// `out = z + Σ_b k_b f_b` for the m complex vectors `k` (at `b·np`).
