@@ -596,6 +596,23 @@ impl ModalOp {
                 return;
             }
         }
+        self.predict_portable::<M>(basis, z, inp, f, (cc, ss), out, u_lin, v_lin)
+    }
+
+    /// [`Self::predict`] in elementwise passes and separate dot products
+    /// (any instruction set; the reference for the AVX2 kernel's bits).
+    #[allow(clippy::too_many_arguments)]
+    fn predict_portable<const M: usize>(
+        &self,
+        basis: &ModalBasis,
+        z: &CVec,
+        inp: &CVec,
+        f: &[f64],
+        (cc, ss): (f64, f64),
+        out: &mut CVec,
+        u_lin: &mut [f64],
+        v_lin: &mut [f64],
+    ) {
         dispatch(
             #[inline(always)]
             || {
@@ -981,5 +998,95 @@ impl ModalEngine {
             }
         }
         b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paper_model() -> LinearModel {
+        let model = rotordyn_model::presets::get("paper").expect("paper preset");
+        let sys = rotordyn_fe::assemble(&model).expect("assembles");
+        let elements =
+            crate::elements::elements_from_faults(&sys.faults, &sys.dofs).expect("elements");
+        LinearModel::prepare(&sys, 4500.0 * std::f64::consts::PI / 30.0, &elements, None)
+            .expect("model")
+    }
+
+    /// Deterministic pseudo-random numbers in [−1, 1).
+    fn noise(seed: u64, len: usize) -> Vec<f64> {
+        let mut x = seed.wrapping_mul(6364136223846793005).wrapping_add(1);
+        (0..len)
+            .map(|_| {
+                x = x
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+            })
+            .collect()
+    }
+
+    /// Reconstructing the physical state of a projected one returns it
+    /// (to the eigenvector condition number × ε), and the eigenvalues come
+    /// in the model's count: one coordinate per pair or real root, 2n real
+    /// dimensions in all.
+    #[test]
+    fn projection_and_reconstruction_invert_each_other() {
+        let model = paper_model();
+        let basis = ModalBasis::new(&model).expect("diagonalisable");
+        let nn = 2 * model.n;
+        let pairs = (0..basis.nc).filter(|&c| basis.lam.im[c] != 0.0).count();
+        assert_eq!(2 * pairs + (basis.nc - pairs), nn);
+        let x = noise(7, nn);
+        let mut z = basis.zero_state();
+        basis.project(&x, &mut z);
+        let err = (0..nn)
+            .map(|r| (basis.row(&z, r) - x[r]).abs())
+            .fold(0.0, f64::max);
+        // rows mix m and m/s: compare with the largest entry
+        assert!(
+            err < 10.0 * basis.condition * f64::EPSILON,
+            "{err:e} (condition {:.1e})",
+            basis.condition
+        );
+    }
+
+    /// The AVX2 prediction kernel performs the portable kernel's operations
+    /// in the same order: identical bits, for both input forms.
+    #[test]
+    fn avx2_prediction_has_the_portable_bits() {
+        let model = paper_model();
+        let basis = ModalBasis::new(&model).expect("diagonalisable");
+        assert_eq!(basis.m, 3);
+        let op = ModalOp::new(&basis, 1e-4);
+        let np = basis.np;
+        let mut z = basis.zero_state();
+        z.re[..basis.nc].copy_from_slice(&noise(1, basis.nc));
+        z.im[..basis.nc].copy_from_slice(&noise(2, basis.nc));
+        let f = noise(3, 3);
+        let run = |portable: bool, inp: &CVec| {
+            let mut out = CVec::zeros(np);
+            let (mut u, mut v) = (vec![0.0; 3], vec![0.0; 3]);
+            if portable {
+                op.predict_portable::<3>(
+                    &basis,
+                    &z,
+                    inp,
+                    &f,
+                    (0.3, -0.7),
+                    &mut out,
+                    &mut u,
+                    &mut v,
+                );
+            } else {
+                op.predict::<3>(&basis, &z, inp, &f, (0.3, -0.7), &mut out, &mut u, &mut v);
+            }
+            let bits = |x: &[f64]| x.iter().map(|y| y.to_bits()).collect::<Vec<_>>();
+            (bits(&out.re), bits(&out.im), bits(&u), bits(&v))
+        };
+        for inp in [&op.kf, &op.g] {
+            assert_eq!(run(true, inp), run(false, inp));
+        }
     }
 }
