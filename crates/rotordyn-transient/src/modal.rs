@@ -98,6 +98,9 @@ pub(crate) struct ModalBasis {
     cq: CVec,
     cv: CVec,
     cvl: CVec,
+    /// `c_q,a ⊙ w(P_b)` (at `(a + b·m)·np`): S of any step length is
+    /// `Re Σⱼ (c_q,a w(P_b))ⱼ κⱼ`.
+    cw: CVec,
     /// M⁻¹P at the nonlinear DOFs (`[a + b·m]`) and M⁻¹Fc, M⁻¹Fs, M⁻¹F_g there.
     minv_p: Vec<f64>,
     minv_f: [Vec<f64>; 3],
@@ -123,6 +126,8 @@ pub(crate) struct ModalOp {
     /// S (m × m, column-major): the end displacement of the nonlinear DOFs
     /// per unit end force.
     pub s: Vec<f64>,
+    /// The input vectors are built (see [`ModalOp::set_length`]).
+    full: bool,
 }
 
 /// 1-norm (largest column sum) of a dense matrix.
@@ -266,6 +271,7 @@ impl ModalBasis {
             cq: CVec::zeros(m * np),
             cv: CVec::zeros(m * np),
             cvl: CVec::zeros(m * np),
+            cw: CVec::zeros(m * m * np),
             minv_p: vec![0.0; m * m],
             minv_f: [vec![0.0; m], vec![0.0; m], vec![0.0; m]],
             q_weight: vec![0.0; np],
@@ -312,6 +318,17 @@ impl ModalBasis {
         project(2 * n + m + 1, &mut ws.re, &mut ws.im);
         project(2 * n + m + 2, &mut wg.re, &mut wg.im);
         (me.wf, me.wc, me.ws, me.wg) = (wf, wc, ws, wg);
+        for a in 0..m {
+            for b in 0..m {
+                for c in 0..nc {
+                    let (qr, qi) = (me.rec.re[model.nl_dofs[a] * np + c], me.rec.im[model.nl_dofs[a] * np + c]);
+                    let (wr, wi) = (me.wf.re[b * np + c], me.wf.im[b * np + c]);
+                    let i = (a + b * m) * np + c;
+                    me.cw.re[i] = qr * wr - qi * wi;
+                    me.cw.im[i] = qr * wi + qi * wr;
+                }
+            }
+        }
         for c in 0..nc {
             me.q_weight[c] = (0..n)
                 .map(|r| me.rec.re[r * np + c].hypot(me.rec.im[r * np + c]))
@@ -451,6 +468,49 @@ fn cmul_into(
     }
 }
 
+/// `o = w_c cc + w_s ss + 2 w_g` elementwise.
+#[inline(always)]
+fn forcing_into(
+    (or, oi): (&mut [f64], &mut [f64]),
+    [(cr, ci), (sr, si), (gr, gi)]: [(&[f64], &[f64]); 3],
+    (cc, ss): (f64, f64),
+) {
+    let np = or.len();
+    let (cr, sr, gr) = (&cr[..np], &sr[..np], &gr[..np]);
+    for c in 0..np {
+        or[c] = cr[c] * cc + sr[c] * ss + 2.0 * gr[c];
+    }
+    let (oi, ci, si, gi) = (&mut oi[..np], &ci[..np], &si[..np], &gi[..np]);
+    for c in 0..np {
+        oi[c] = ci[c] * cc + si[c] * ss + 2.0 * gi[c];
+    }
+}
+
+/// `o = μ z + κ o` elementwise (complex).
+#[inline(always)]
+fn rotate_add_scaled(
+    (or, oi): (&mut [f64], &mut [f64]),
+    (zr, zi): (&[f64], &[f64]),
+    (mr, mi): (&[f64], &[f64]),
+    (kr, ki): (&[f64], &[f64]),
+) {
+    let np = or.len();
+    let (oi, zr, zi, mr, mi, kr, ki) = (
+        &mut oi[..np],
+        &zr[..np],
+        &zi[..np],
+        &mr[..np],
+        &mi[..np],
+        &kr[..np],
+        &ki[..np],
+    );
+    for c in 0..np {
+        let (ar, ai) = (or[c], oi[c]);
+        or[c] = (mr[c] * zr[c] - mi[c] * zi[c]) + (kr[c] * ar - ki[c] * ai);
+        oi[c] = (mr[c] * zi[c] + mi[c] * zr[c]) + (kr[c] * ai + ki[c] * ar);
+    }
+}
+
 /// `y += k·x` (separate slices, so the loop vectorises without alias checks).
 #[inline(always)]
 fn axpy(y: &mut [f64], k: &[f64], x: f64) {
@@ -494,22 +554,96 @@ impl ModalOp {
             ks: CVec::zeros(np),
             kg2: CVec::zeros(np),
             s: vec![0.0; m * m],
+            full: true,
         };
         op.set_length(basis, h, true);
         op
     }
 
-    /// Rebuilds the operator for the step length `h` (no allocation);
-    /// `with_g`: also the form-y inputs (1 + μ) κ w(P) (grid steps only).
-    pub fn set_length(&mut self, basis: &ModalBasis, h: f64, with_g: bool) {
+    /// The prediction of a scratch operator (κ applied here):
+    /// `out = μ z + κ ⊙ (w_c cc + w_s ss + 2 w_g + Σ_b w(P_b) f_b)` and the
+    /// nonlinear DOFs' displacements and velocities of `out`.
+    #[allow(clippy::too_many_arguments)]
+    fn predict_scratch(
+        &self,
+        basis: &ModalBasis,
+        z: &CVec,
+        f: &[f64],
+        (cc, ss): (f64, f64),
+        out: &mut CVec,
+        u_lin: &mut [f64],
+        v_lin: &mut [f64],
+    ) {
         dispatch(
             #[inline(always)]
-            || self.set_length_kernel(basis, h, with_g),
+            || {
+                let (np, m) = (basis.np, basis.m);
+                forcing_into(
+                    (&mut out.re[..np], &mut out.im[..np]),
+                    [
+                        (&basis.wc.re[..np], &basis.wc.im[..np]),
+                        (&basis.ws.re[..np], &basis.ws.im[..np]),
+                        (&basis.wg.re[..np], &basis.wg.im[..np]),
+                    ],
+                    (cc, ss),
+                );
+                for (b, &fb) in f[..m].iter().enumerate() {
+                    axpy_c(&basis.wf.re[b * np..][..np], &basis.wf.im[b * np..][..np], fb, out);
+                }
+                rotate_add_scaled(
+                    (&mut out.re[..np], &mut out.im[..np]),
+                    (&z.re[..np], &z.im[..np]),
+                    (&self.mu.re[..np], &self.mu.im[..np]),
+                    (&self.kap.re[..np], &self.kap.im[..np]),
+                );
+                for a in 0..m {
+                    let r = a * np..(a + 1) * np;
+                    let (qr, qi) = (&basis.cq.re[r.clone()], &basis.cq.im[r.clone()]);
+                    u_lin[a] = dot_re(qr, qi, &out.re, &out.im);
+                    v_lin[a] = dot_re(&basis.cv.re[r.clone()], &basis.cv.im[r], &out.re, &out.im);
+                }
+            },
+        )
+    }
+
+    /// End state of a scratch sub-step: `zb = zt + κ ⊙ Σ_b w(P_b) f_b`.
+    fn finish_scratch(&self, basis: &ModalBasis, f: &[f64], zt: &CVec, zb: &mut CVec) {
+        dispatch(
+            #[inline(always)]
+            || {
+                let np = basis.np;
+                zb.re.fill(0.0);
+                zb.im.fill(0.0);
+                for (b, &fb) in f.iter().enumerate() {
+                    axpy_c(&basis.wf.re[b * np..][..np], &basis.wf.im[b * np..][..np], fb, zb);
+                }
+                let (zbr, zbi) = (&mut zb.re[..np], &mut zb.im[..np]);
+                let (ztr, zti) = (&zt.re[..np], &zt.im[..np]);
+                let (kr, ki) = (&self.kap.re[..np], &self.kap.im[..np]);
+                for c in 0..np {
+                    let (ar, ai) = (zbr[c], zbi[c]);
+                    zbr[c] = ztr[c] + (kr[c] * ar - ki[c] * ai);
+                    zbi[c] = zti[c] + (kr[c] * ai + ki[c] * ar);
+                }
+            },
+        )
+    }
+
+    /// Rebuilds the operator for the step length `h` (no allocation).
+    /// `full`: also the input vectors κ w (forces and forcing) and the
+    /// form-y inputs (1 + μ) κ w(P), for the grid step, which runs every
+    /// step; a scratch (event) operator keeps μ, κ and S only and applies κ
+    /// in its prediction.
+    pub fn set_length(&mut self, basis: &ModalBasis, h: f64, full: bool) {
+        self.full = full;
+        dispatch(
+            #[inline(always)]
+            || self.set_length_kernel(basis, h, full),
         )
     }
 
     #[inline(always)]
-    fn set_length_kernel(&mut self, basis: &ModalBasis, h: f64, with_g: bool) {
+    fn set_length_kernel(&mut self, basis: &ModalBasis, h: f64, full: bool) {
         let (np, m) = (basis.np, basis.m);
         self.coef = Coef::new(h, 0.5, 0.25, 0.0);
         let hh = 0.5 * h;
@@ -531,6 +665,15 @@ impl ModalOp {
             }
         }
         let kap = (&self.kap.re[..np], &self.kap.im[..np]);
+        if !full {
+            for b in 0..m {
+                for a in 0..m {
+                    let r = (a + b * m) * np..(a + b * m + 1) * np;
+                    self.s[a + b * m] = dot_re(&basis.cw.re[r.clone()], &basis.cw.im[r], kap.0, kap.1);
+                }
+            }
+            return;
+        }
         for b in 0..m {
             let r = b * np..(b + 1) * np;
             cmul_into(
@@ -539,7 +682,7 @@ impl ModalOp {
                 (&basis.wf.re[r.clone()], &basis.wf.im[r.clone()]),
                 1.0,
             );
-            if with_g {
+            {
                 let (gr, gi) = (&mut self.g.re[r.clone()], &mut self.g.im[r.clone()]);
                 let (fr, fi) = (&self.kf.re[r.clone()], &self.kf.im[r]);
                 let (mr, mi) = (&self.mu.re[..np], &self.mu.im[..np]);
@@ -798,7 +941,9 @@ impl ModalEngine {
             .collect();
         energy_rows.sort_unstable();
         energy_rows.dedup();
-        let ops = [ModalOp::new(&basis, h), ModalOp::new(&basis, h)];
+        let mut scratch = ModalOp::new(&basis, h);
+        scratch.set_length(&basis, h, false);
+        let ops = [ModalOp::new(&basis, h), scratch];
         let np = basis.np;
         let kf_bound = (0..basis.m)
             .map(|b| {
@@ -907,16 +1052,7 @@ impl ModalEngine {
         } else {
             self.make_form_z(f0);
             let op = &self.ops[op_idx];
-            op.predict::<M>(
-                &self.basis,
-                &self.z,
-                &op.kf,
-                f0,
-                phases,
-                &mut self.zt,
-                u_lin,
-                v_lin,
-            );
+            op.predict_scratch(&self.basis, &self.z, f0, phases, &mut self.zt, u_lin, v_lin);
             self.zb_form_y = false;
         }
     }
@@ -925,7 +1061,7 @@ impl ModalEngine {
     /// (repeatable: a sub-step may be solved twice).
     pub fn finish(&mut self, op_idx: usize, f1: &[f64]) {
         if op_idx != GRID {
-            add_inputs(&self.ops[op_idx].kf, f1, &self.zt, &mut self.zb);
+            self.ops[op_idx].finish_scratch(&self.basis, f1, &self.zt, &mut self.zb);
         }
     }
 
