@@ -242,6 +242,8 @@ pub struct Integrator<'e> {
     a_nl: Vec<f64>,
     /// Displacements of the nonlinear DOFs (m; the affine solve's work).
     q_nl: Vec<f64>,
+    /// Per element: the state rows (model DOF indices) of its DOFs.
+    elem_rows: Vec<Vec<usize>>,
 }
 
 impl<'e> Integrator<'e> {
@@ -389,7 +391,14 @@ impl<'e> Integrator<'e> {
             v_lin: vec![0.0; m],
             a_nl: vec![0.0; m],
             q_nl: vec![0.0; m],
+            elem_rows: Vec::new(),
         };
+        me.elem_rows = me
+            .model
+            .elem_map
+            .iter()
+            .map(|map| map.iter().map(|&ia| me.model.nl_dofs[ia]).collect())
+            .collect();
         me.set_start(start)?;
         Ok(me)
     }
@@ -1223,20 +1232,21 @@ impl<'e> Integrator<'e> {
             self.energy.work_nl += wn;
         }
         let mut affine = true;
+        let mut crossed = false;
         // Output extrema at the end; the state over the sub-step is the
         // end state's unless a switching function changed sign in it (then
         // the state at its midpoint).
         let omega = self.model.omega;
-        for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
-            let k = map.len();
+        for (ei, (e, rows)) in self.elements.iter().zip(&self.elem_rows).enumerate() {
+            let k = rows.len();
             let (o0, o1) = (self.sw_off[ei], self.sw_off[ei + 1]);
             let switched = self.sw0[o0..o1]
                 .iter()
                 .zip(&self.sw1[o0..o1])
                 .any(|(a, b)| a * b < 0.0);
+            crossed |= switched;
             if switched {
-                for (a, &ia) in map.iter().enumerate() {
-                    let d = self.model.nl_dofs[ia];
+                for (a, &d) in rows.iter().enumerate() {
                     let (q, v) = hermite(
                         0.5,
                         len,
@@ -1253,32 +1263,32 @@ impl<'e> Integrator<'e> {
                     *slot += len;
                 }
             }
-            for (a, &ia) in map.iter().enumerate() {
-                let d = self.model.nl_dofs[ia];
-                self.eq[a] = self.xb[d];
-                self.ev[a] = self.xb[n + d];
+            let (eq, ev) = (&mut self.eq[..k], &mut self.ev[..k]);
+            for ((q, v), &d) in eq.iter_mut().zip(ev.iter_mut()).zip(rows) {
+                *q = self.xb[d];
+                *v = self.xb[n + d];
             }
-            let code = e.state_code(&self.eq[..k], &self.ev[..k]);
+            let code = e.state_code(eq, ev);
             if !switched {
                 if let Some(slot) = self.state_time[ei].get_mut(code) {
                     *slot += len;
                 }
             }
             affine &= e.affine_on_state(code);
-            let no = e.output_specs().len();
-            e.outputs(
-                t_end,
-                omega,
-                &self.eq[..k],
-                &self.ev[..k],
-                &mut self.out_local[..no],
-            );
-            for (slot, &val) in self.extrema[ei].iter_mut().zip(&self.out_local[..no]) {
-                slot.0 = slot.0.min(val);
-                slot.1 = slot.1.max(val);
+            let ext = &mut self.extrema[ei];
+            let out = &mut self.out_local[..ext.len()];
+            e.outputs(t_end, omega, eq, ev, out);
+            for (slot, &val) in ext.iter_mut().zip(out.iter()) {
+                // f64::min/max semantics (a NaN output is skipped)
+                if val < slot.0 {
+                    slot.0 = val;
+                }
+                if val > slot.1 {
+                    slot.1 = val;
+                }
             }
         }
-        if self.sw0.iter().zip(&self.sw1).any(|(a, b)| a * b < 0.0) {
+        if crossed {
             self.stats.crossings += 1;
         }
         match self.xb_tangents {

@@ -321,7 +321,10 @@ impl ModalBasis {
         for a in 0..m {
             for b in 0..m {
                 for c in 0..nc {
-                    let (qr, qi) = (me.rec.re[model.nl_dofs[a] * np + c], me.rec.im[model.nl_dofs[a] * np + c]);
+                    let (qr, qi) = (
+                        me.rec.re[model.nl_dofs[a] * np + c],
+                        me.rec.im[model.nl_dofs[a] * np + c],
+                    );
                     let (wr, wi) = (me.wf.re[b * np + c], me.wf.im[b * np + c]);
                     let i = (a + b * m) * np + c;
                     me.cw.re[i] = qr * wr - qi * wi;
@@ -588,7 +591,12 @@ impl ModalOp {
                     (cc, ss),
                 );
                 for (b, &fb) in f[..m].iter().enumerate() {
-                    axpy_c(&basis.wf.re[b * np..][..np], &basis.wf.im[b * np..][..np], fb, out);
+                    axpy_c(
+                        &basis.wf.re[b * np..][..np],
+                        &basis.wf.im[b * np..][..np],
+                        fb,
+                        out,
+                    );
                 }
                 rotate_add_scaled(
                     (&mut out.re[..np], &mut out.im[..np]),
@@ -615,7 +623,12 @@ impl ModalOp {
                 zb.re.fill(0.0);
                 zb.im.fill(0.0);
                 for (b, &fb) in f.iter().enumerate() {
-                    axpy_c(&basis.wf.re[b * np..][..np], &basis.wf.im[b * np..][..np], fb, zb);
+                    axpy_c(
+                        &basis.wf.re[b * np..][..np],
+                        &basis.wf.im[b * np..][..np],
+                        fb,
+                        zb,
+                    );
                 }
                 let (zbr, zbi) = (&mut zb.re[..np], &mut zb.im[..np]);
                 let (ztr, zti) = (&zt.re[..np], &zt.im[..np]);
@@ -669,7 +682,8 @@ impl ModalOp {
             for b in 0..m {
                 for a in 0..m {
                     let r = (a + b * m) * np..(a + b * m + 1) * np;
-                    self.s[a + b * m] = dot_re(&basis.cw.re[r.clone()], &basis.cw.im[r], kap.0, kap.1);
+                    self.s[a + b * m] =
+                        dot_re(&basis.cw.re[r.clone()], &basis.cw.im[r], kap.0, kap.1);
                 }
             }
             return;
