@@ -128,6 +128,12 @@ pub(crate) struct ModalOp {
     pub s: Vec<f64>,
     /// The input vectors are built (see [`ModalOp::set_length`]).
     full: bool,
+    /// The grid step's data chunk by chunk for the AVX2 kernel: per four
+    /// coordinates, 4-lane vectors of [Re μ, Im μ, κw_c, κw_s, 2κw_g (re, im
+    /// each), κw(P_b) (re, im; b = 0…m−1), (1+μ)κw(P_b) (re, im), then per
+    /// nonlinear DOF a: c_q,a and c_v,a (re, im)] — one pointer, fixed
+    /// offsets.
+    pack: Vec<f64>,
 }
 
 /// 1-norm (largest column sum) of a dense matrix.
@@ -558,6 +564,7 @@ impl ModalOp {
             kg2: CVec::zeros(np),
             s: vec![0.0; m * m],
             full: true,
+            pack: vec![0.0; np / LANES * pack_stride(m)],
         };
         op.set_length(basis, h, true);
         op
@@ -725,6 +732,41 @@ impl ModalOp {
                 self.s[a + b * m] = dot_re(cr, ci, kr, ki);
             }
         }
+        let stride = pack_stride(m);
+        for (ch, rec) in self.pack.chunks_exact_mut(stride).enumerate() {
+            let mut put = |k: usize, v: &[f64], off: usize| {
+                let c0 = off + ch * LANES;
+                rec[k * LANES..(k + 1) * LANES].copy_from_slice(&v[c0..c0 + LANES]);
+            };
+            for (k, v) in [
+                &self.mu.re,
+                &self.mu.im,
+                &self.kc.re,
+                &self.kc.im,
+                &self.ks.re,
+                &self.ks.im,
+                &self.kg2.re,
+                &self.kg2.im,
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                put(k, v, 0);
+            }
+            for b in 0..m {
+                put(8 + 2 * b, &self.kf.re, b * np);
+                put(9 + 2 * b, &self.kf.im, b * np);
+                put(8 + 2 * m + 2 * b, &self.g.re, b * np);
+                put(9 + 2 * m + 2 * b, &self.g.im, b * np);
+            }
+            for a in 0..m {
+                let o = 8 + 4 * m + 4 * a;
+                put(o, &basis.cq.re, a * np);
+                put(o + 1, &basis.cq.im, a * np);
+                put(o + 2, &basis.cv.re, a * np);
+                put(o + 3, &basis.cv.im, a * np);
+            }
+        }
     }
 
     /// Linear prediction `out = μ z + Σ_b inp_b f_b + κ(w_c (c₀ + c₁) +
@@ -744,11 +786,12 @@ impl ModalOp {
         v_lin: &mut [f64],
     ) {
         #[cfg(target_arch = "x86_64")]
-        if M > 0 {
+        if M > 0 && self.full {
             if let Some(simd) = pulp::x86::V3::try_new() {
+                let use_g = std::ptr::eq(inp, &self.g);
                 simd.vectorize(
                     #[inline(always)]
-                    || self.predict_v3::<M>(simd, basis, z, inp, f, (cc, ss), out, u_lin, v_lin),
+                    || self.predict_v3::<M>(simd, basis, z, use_g, f, (cc, ss), out, u_lin, v_lin),
                 );
                 return;
             }
@@ -811,7 +854,7 @@ impl ModalOp {
         simd: pulp::x86::V3,
         basis: &ModalBasis,
         z: &CVec,
-        inp: &CVec,
+        use_g: bool,
         f: &[f64],
         (cc, ss): (f64, f64),
         out: &mut CVec,
@@ -820,7 +863,10 @@ impl ModalOp {
     ) {
         use pulp::{f64x4, Simd};
         let np = basis.np;
-        let ld = |v: &[f64], off: usize| -> f64x4 { pulp::cast(*lanes(v, off)) };
+        debug_assert_eq!(basis.m, M);
+        let stride = pack_stride(M);
+        // which force inputs: κ w(P) or (1 + μ) κ w(P) (see the pack layout)
+        let inp0 = if use_g { 8 + 2 * M } else { 8 };
         let (add, sub, mul) = (
             |a, b| simd.add_f64s(a, b),
             |a, b| simd.sub_f64s(a, b),
@@ -831,30 +877,33 @@ impl ModalOp {
         let zero = simd.splat_f64s(0.0);
         let mut ua = [zero; M];
         let mut va = [zero; M];
-        for c0 in (0..np).step_by(LANES) {
-            let (mr, mi) = (ld(&self.mu.re, c0), ld(&self.mu.im, c0));
-            let (zr, zi) = (ld(&z.re, c0), ld(&z.im, c0));
+        let (zr_all, zi_all) = (&z.re[..np], &z.im[..np]);
+        let (or_all, oi_all) = (&mut out.re[..np], &mut out.im[..np]);
+        for (ch, rec) in self.pack.chunks_exact(stride).enumerate() {
+            let c0 = ch * LANES;
+            let ld = |k: usize| -> f64x4 { pulp::cast(*lanes(rec, k * LANES)) };
+            let (mr, mi) = (ld(0), ld(1));
+            let zr: f64x4 = pulp::cast(*lanes(zr_all, c0));
+            let zi: f64x4 = pulp::cast(*lanes(zi_all, c0));
             let mut re = sub(mul(mr, zr), mul(mi, zi));
-            re = add(re, mul(ld(&self.kc.re, c0), vcc));
-            re = add(re, mul(ld(&self.ks.re, c0), vss));
-            re = add(re, ld(&self.kg2.re, c0));
+            re = add(re, mul(ld(2), vcc));
+            re = add(re, mul(ld(4), vss));
+            re = add(re, ld(6));
             let mut im = add(mul(mr, zi), mul(mi, zr));
-            im = add(im, mul(ld(&self.kc.im, c0), vcc));
-            im = add(im, mul(ld(&self.ks.im, c0), vss));
-            im = add(im, ld(&self.kg2.im, c0));
+            im = add(im, mul(ld(3), vcc));
+            im = add(im, mul(ld(5), vss));
+            im = add(im, ld(7));
             for (b, &fb) in fv.iter().enumerate() {
-                re = add(re, mul(ld(&inp.re, b * np + c0), fb));
-                im = add(im, mul(ld(&inp.im, b * np + c0), fb));
+                re = add(re, mul(ld(inp0 + 2 * b), fb));
+                im = add(im, mul(ld(inp0 + 2 * b + 1), fb));
             }
             let (rea, ima): ([f64; LANES], [f64; LANES]) = (pulp::cast(re), pulp::cast(im));
-            out.re[c0..c0 + LANES].copy_from_slice(&rea);
-            out.im[c0..c0 + LANES].copy_from_slice(&ima);
+            or_all[c0..c0 + LANES].copy_from_slice(&rea);
+            oi_all[c0..c0 + LANES].copy_from_slice(&ima);
             for a in 0..M {
-                let o = a * np + c0;
-                let (qr, qi) = (ld(&basis.cq.re, o), ld(&basis.cq.im, o));
-                ua[a] = add(ua[a], sub(mul(qr, re), mul(qi, im)));
-                let (vr, vi) = (ld(&basis.cv.re, o), ld(&basis.cv.im, o));
-                va[a] = add(va[a], sub(mul(vr, re), mul(vi, im)));
+                let o = 8 + 4 * M + 4 * a;
+                ua[a] = add(ua[a], sub(mul(ld(o), re), mul(ld(o + 1), im)));
+                va[a] = add(va[a], sub(mul(ld(o + 2), re), mul(ld(o + 3), im)));
             }
         }
         for a in 0..M {
@@ -863,6 +912,11 @@ impl ModalOp {
             v_lin[a] = (v[0] + v[1]) + (v[2] + v[3]);
         }
     }
+}
+
+/// Doubles per coordinate chunk in [`ModalOp::pack`] for m nonlinear DOFs.
+const fn pack_stride(m: usize) -> usize {
+    (8 + 8 * m) * LANES
 }
 
 /// Entries `off … off + LANES` of `v` (the arrays are padded to LANES).
