@@ -134,6 +134,14 @@ enum Command {
         /// their amplitude, the pedestal within 7e-3 (below the Δt/2 change).
         #[arg(long, value_name = "N")]
         modes: Option<usize>,
+        /// Linear propagator: `auto` (default: modal where it applies —
+        /// average acceleration, no --modes, a well-conditioned eigenvector
+        /// matrix — else physical), `modal` (an error where it does not
+        /// apply) or `physical` (the step operator on q, q̇, q̈ with the event
+        /// lattice). Both solve the same Newmark equations; the summary says
+        /// which one ran.
+        #[arg(long, value_parser = parse_propagator, value_name = "auto|modal|physical")]
+        propagator: Option<rotordyn_transient::Propagator>,
     },
     /// Spectrum, orbit, Poincaré section and motion type of a measured signal (CSV with a header).
     Analyze {
@@ -241,6 +249,7 @@ fn run(cli: Cli) -> CliResult<()> {
             figure,
             verify_dt,
             modes,
+            propagator,
         } => {
             let o = commands::run::RunOptions {
                 speed_rpm: speed,
@@ -252,6 +261,7 @@ fn run(cli: Cli) -> CliResult<()> {
                 figure,
                 verify_dt,
                 modes,
+                propagator,
             };
             commands::run::run(&model, &out, &o)
         }
@@ -331,5 +341,16 @@ fn main() {
         // position adds the offending source line below it
         eprint!("{}", e.report(rotordyn_cli::diagnostic::color_for_stderr()));
         std::process::exit(e.exit_code());
+    }
+}
+
+/// `--propagator` values.
+fn parse_propagator(s: &str) -> Result<rotordyn_transient::Propagator, String> {
+    use rotordyn_transient::Propagator;
+    match s {
+        "auto" => Ok(Propagator::Auto),
+        "modal" => Ok(Propagator::Modal),
+        "physical" => Ok(Propagator::Physical),
+        _ => Err(format!("'{s}': allowed values are auto, modal, physical")),
     }
 }

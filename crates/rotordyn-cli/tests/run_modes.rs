@@ -138,3 +138,69 @@ fn sweep_passes_modes_to_every_point() {
     let _ = std::fs::remove_dir_all(&out);
     let _ = std::fs::remove_dir_all(&bad);
 }
+
+/// `--propagator`: the summary names the propagator that ran (modal by
+/// default on the paper preset, physical when asked, and physical with the
+/// reason under `--modes`); `--propagator modal --modes 5` is refused with
+/// the reason; an unknown value is a usage error naming the allowed ones.
+#[test]
+fn run_reports_and_honours_the_propagator() {
+    let propagator_of = |extra: &[&str], name: &str| -> String {
+        let out = scratch(name);
+        let dir = out.to_string_lossy();
+        let args = [&["run", "paper", "--out", &dir][..], extra].concat();
+        let o = rotordyn_cheap(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let stdout = String::from_utf8_lossy(&o.stdout);
+        let text = std::fs::read_to_string(out.join("summary.json")).expect("summary.json");
+        let v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+        let p = v["solver"]["propagator"]
+            .as_str()
+            .expect("propagator")
+            .to_string();
+        assert!(stdout.contains(&format!("propagator: {p}")), "{stdout}");
+        p
+    };
+    assert!(propagator_of(&[], "prop-auto").starts_with("modal ("));
+    assert_eq!(
+        propagator_of(&["--propagator", "physical"], "prop-phys"),
+        "physical (requested)"
+    );
+    let reduced = propagator_of(&["--modes", "5"], "prop-red");
+    assert!(
+        reduced.starts_with("physical") && reduced.contains("reduced"),
+        "{reduced}"
+    );
+    let out = scratch("prop-bad");
+    let o = rotordyn_cheap(&[
+        "run",
+        "paper",
+        "--out",
+        &out.to_string_lossy(),
+        "--propagator",
+        "modal",
+        "--modes",
+        "5",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(String::from_utf8_lossy(&o.stderr).contains("propagator"));
+    let o = rotordyn_cheap(&[
+        "run",
+        "paper",
+        "--out",
+        &out.to_string_lossy(),
+        "--propagator",
+        "fast",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("allowed values are auto, modal, physical"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}

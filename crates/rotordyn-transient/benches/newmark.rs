@@ -5,17 +5,21 @@
 //! Each measured iteration runs 20 revolutions at 256 and at 1024 steps/rev
 //! (the sanity check asks ≥ 512 for the paper's 4.8 kHz pedestal contact)
 //! from the steady contact state reached after a 40-revolution warm-up,
-//! without recording probes; throughput = steps / time. Variants:
-//! `events` (default settings: event location, energy balance) and `plain`
-//! (no event location, no energy balance: the pure step loop), and on the
-//! 69- and 133-DOF meshes `reduced20` (the `events` settings on the
-//! Craig–Bampton model with 20 fixed-interface modes: 9 physical + 20 modal
-//! coordinates; the full warm-up state projected onto the basis; physical
+//! without recording probes; throughput = steps / time. Variants, all with
+//! the default (modal, see `Propagator`) propagator where it applies:
+//! `events` (default settings: event location, energy balance), `sweep`
+//! (event location without the energy integrals: what a sweep point runs),
+//! `plain` (no event location, no energy balance: the pure step loop),
+//! `physical` (the `events` settings on the physical propagator with its
+//! event lattice, for comparison), and on the 69- and 133-DOF meshes
+//! `reduced20` (the `events` settings on the Craig–Bampton model with 20
+//! fixed-interface modes: 9 physical + 20 modal coordinates, physical
+//! propagator; the full warm-up state projected onto the basis; physical
 //! q, q̇, q̈ recovered after every step).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use rotordyn_model::{presets, Model};
-use rotordyn_transient::{simulate, Start, TransientSettings};
+use rotordyn_transient::{simulate, Propagator, Start, TransientSettings};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -61,19 +65,26 @@ fn bench(c: &mut Criterion) {
             "paper {elements} el ({n} DOF), {spr} steps/rev: contact time fraction in warm-up {:.3}",
             contact / r.summary.duration_s
         );
-        let mut variants = vec![("events", true, None), ("plain", false, None)];
+        // (label, event location, energy integrals, reduction, propagator)
+        let mut variants = vec![
+            ("events", true, true, None, Propagator::Auto),
+            ("sweep", true, false, None, Propagator::Auto),
+            ("plain", false, false, None, Propagator::Auto),
+            ("physical", true, true, None, Propagator::Physical),
+        ];
         if elements >= 16 {
-            variants.push(("reduced20", true, Some(20)));
+            variants.push(("reduced20", true, true, Some(20), Propagator::Auto));
         }
-        for (label, events, reduction) in variants {
+        for (label, events, energy, reduction, propagator) in variants {
             let settings = TransientSettings {
                 steps_per_period: spr,
                 periods: 21,
                 discard_periods: 20,
                 record_elements: false,
                 event_location: events,
-                energy_check: events,
+                energy_check: energy,
                 reduction,
+                propagator,
                 ..Default::default()
             };
             g.throughput(Throughput::Elements(21 * spr as u64));

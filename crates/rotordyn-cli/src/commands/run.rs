@@ -39,6 +39,8 @@ pub struct RunOptions {
     pub verify_dt: bool,
     /// Craig–Bampton reduction with this many fixed-interface modes (None: full model).
     pub modes: Option<usize>,
+    /// Linear propagator (None: automatic, modal where it applies).
+    pub propagator: Option<rotordyn_transient::Propagator>,
 }
 
 #[derive(Serialize)]
@@ -66,6 +68,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         discard: o.discard,
         steps_per_rev: o.steps_per_rev,
         modes: o.modes,
+        propagator: o.propagator,
     }
     .apply(&mut settings, &lm.name)?;
     let probes: Vec<String> = lm.model.output.probes.clone();
@@ -155,6 +158,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
             r.summary.events,
             out.display()
         );
+        println!("  propagator: {}", r.summary.propagator);
         if let Some(red) = &r.summary.reduction {
             println!(
                 "  reduction: {} with {} physical DOFs + {} fixed-interface modes ({:.1}–{:.1} Hz) = {} of {} DOFs",

@@ -181,6 +181,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         discard: args.discard,
         steps_per_rev: args.steps_per_rev,
         modes: args.modes,
+        propagator: None,
     };
     let setup = PointSetup {
         text: lm.text.clone(),

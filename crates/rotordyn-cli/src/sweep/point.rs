@@ -31,6 +31,9 @@ pub struct RunOverrides {
     /// (`TransientSettings::reduction`; None: the full model).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub modes: Option<usize>,
+    /// Linear propagator (`TransientSettings::propagator`; None: automatic).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub propagator: Option<rotordyn_transient::Propagator>,
 }
 
 impl RunOverrides {
@@ -57,6 +60,24 @@ impl RunOverrides {
                 ));
             }
             settings.reduction = Some(m);
+        }
+        if let Some(p) = self.propagator {
+            if p == rotordyn_transient::Propagator::Modal {
+                if settings.reduction.is_some() {
+                    return Err(CliError::input(
+                        "--propagator modal with --modes: the Craig–Bampton reduced model steps \
+                         with the physical propagator (drop one of the two)",
+                    ));
+                }
+                let (gamma, beta, alpha) = settings.scheme.coefficients();
+                if !(gamma == 0.5 && beta == 0.25 && alpha == 0.0) {
+                    return Err(CliError::input(format!(
+                        "--propagator modal needs average acceleration (γ = ½, β = ¼, α = 0); \
+                         {source} [integrator] has γ = {gamma}, β = {beta}, α = {alpha}"
+                    )));
+                }
+            }
+            settings.propagator = p;
         }
         crate::case::check_run_size(
             settings.steps_per_period,
