@@ -1396,10 +1396,11 @@ impl<'e> Integrator<'e> {
     /// Modal propagator: an upper bound of max |q_i| of the current state
     /// without reconstructing it (NaN when the state is not finite);
     /// physical: NaN.
-    pub(crate) fn q_bound(&self) -> f64 {
+    pub(crate) fn q_bound(&mut self) -> f64 {
+        let m = self.model.nl_dofs.len();
         self.modal
-            .as_ref()
-            .map_or(f64::NAN, |md| md.q_bound(&self.f0))
+            .as_deref_mut()
+            .map_or(f64::NAN, |md| md.q_bound(&self.f0[..m]))
     }
 
     /// Whether only the nonlinear DOFs' rows stay current between syncs.

@@ -970,8 +970,6 @@ pub(crate) struct ModalEngine {
     zb_form_y: bool,
     /// Scratch for the true z of a state.
     zs: CVec,
-    /// Σⱼ maxᵢ|V_ij| (|Re kⱼ| + |Im kⱼ|) of the grid operator's κ w(P_b).
-    kf_bound: Vec<f64>,
     /// The nonlinear DOFs' accelerations in the integrator's state are
     /// those of the modal state (they are computed only when an event needs
     /// them).
@@ -1013,15 +1011,7 @@ impl ModalEngine {
         scratch.set_length(&basis, h, false);
         let ops = [ModalOp::new(&basis, h), scratch];
         let np = basis.np;
-        let kf_bound = (0..basis.m)
-            .map(|b| {
-                let k = CVec {
-                    re: ops[GRID].kf.re[b * np..(b + 1) * np].to_vec(),
-                    im: ops[GRID].kf.im[b * np..(b + 1) * np].to_vec(),
-                };
-                basis.q_bound(&k)
-            })
-            .collect();
+
         let m = basis.m;
         let mut energy_kf = vec![0.0; energy_rows.len() * m];
         for (k, &r) in energy_rows.iter().enumerate() {
@@ -1044,7 +1034,6 @@ impl ModalEngine {
             zb: basis.zero_state(),
             zb_form_y: false,
             zs: basis.zero_state(),
-            kf_bound,
             ops,
             accel_ok: false,
             energy_rows,
@@ -1194,14 +1183,10 @@ impl ModalEngine {
 
     /// Upper bound of max |q_i| of the state (forces `f0`), see
     /// [`ModalBasis::q_bound`]; NaN when the state is not finite.
-    pub fn q_bound(&self, f0: &[f64]) -> f64 {
-        let mut b = self.basis.q_bound(&self.z);
-        if self.form_y {
-            for (&fb, &kb) in f0.iter().zip(&self.kf_bound) {
-                b += fb.abs() * kb;
-            }
-        }
-        b
+    pub fn q_bound(&mut self, f0: &[f64]) -> f64 {
+        // on the true z: in form y the parts y and κ w(P f) nearly cancel
+        let (basis, z) = self.true_state(f0);
+        basis.q_bound(z)
     }
 }
 

@@ -7,7 +7,9 @@
 //! Poincaré samples at `k = jN`, `j = D … P`.
 //!
 //! Divergence: after every step the state is checked for non-finite entries
-//! and `|q_i| > bound`; once per period the energy `½q̇ᵀMq̇ + ½qᵀKq` is
+//! and `|q_i| > bound` (under the modal propagator: the nonlinear DOFs after
+//! every step, the rest every 8 steps through a bound of max |q_i| from the
+//! modal coordinates, exactly once that bound is exceeded); once per period the energy `½q̇ᵀMq̇ + ½qᵀKq` is
 //! compared with its value over the first periods (growth by 1e12 stops the
 //! run). The diagnosis names the time, the DOF, the whirl direction at every
 //! lateral element (sign of x ẏ − y ẋ against Ω) and the growth rate of its
@@ -23,6 +25,10 @@ use crate::response::{
 };
 use crate::settings::{ProbeQuantity, Start, TransientSettings};
 use rotordyn_fe::RotorSystem;
+
+/// Steps between the modal propagator's bound checks of the whole state
+/// (the nonlinear DOFs are checked after every step).
+const MODAL_WATCH: u64 = 8;
 
 /// Runs a transient simulation of `sys` at spin speed `omega` (rad/s).
 ///
@@ -264,19 +270,21 @@ pub fn simulate_with_elements(
         // details when something is off (NaN fails `<=`) and once per
         // period for the energy check's diagnosis
         let suspect = if lean {
-            // the nonlinear DOFs' rows, and the modal bound of every |q_i|
-            // (NaN for a non-finite state): the state is reconstructed and
-            // checked row by row only when they fail (and once per period)
-            let x = &integ.x;
-            let qb = integ.q_bound();
-            qb.is_nan()
-                || qb > bound
-                || !nl_rows.iter().fold(true, |ok, &r| {
-                    ok & if r < n {
-                        x[r].abs() <= bound
-                    } else {
-                        x[r].is_finite()
-                    }
+            // the nonlinear DOFs' rows every step, and every MODAL_WATCH
+            // steps the modal bound of every |q_i| (NaN for a non-finite
+            // state): the state is reconstructed and checked row by row only
+            // when they fail (and once per period)
+            let nl_bad = !nl_rows.iter().fold(true, |ok, &r| {
+                ok & if r < n {
+                    integ.x[r].abs() <= bound
+                } else {
+                    integ.x[r].is_finite()
+                }
+            });
+            nl_bad
+                || (k % MODAL_WATCH == 0 && {
+                    let qb = integ.q_bound();
+                    qb.is_nan() || qb > bound
                 })
         } else {
             !integ
