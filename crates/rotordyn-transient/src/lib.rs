@@ -25,41 +25,65 @@
 //!
 //! ## Performance
 //!
-//! The linear effective matrix is factorised once per run; a step costs one
-//! dense n × 3n product (the step-transition map) plus the solve on the m
-//! nonlinear DOFs only (Woodbury/Schur correction). While every element is
-//! affine on its current branch ([`NonlinearElement::affine_on_state`]:
-//! looseness always, rub while free) that solve is one m × m linear solve
-//! with the current tangents, without evaluating the elements; otherwise
-//! full Newton (with backtracking and a time-extrapolated start). Events are
-//! approached on a lattice of 16–128 cells per step whose sub-step
-//! operators are factorised once each; the last approach to the switching
-//! surface inside one cell is an explicit central-difference drift, used
-//! when it is stable for the fastest eigenvalue of the linear model (else
-//! event sub-steps refactorise K_eff as a band in reverse Cuthill–McKee
-//! order, O(n·b²)). From ≈ 130 DOF the grid step uses banded factors
-//! (O(n·b) instead of 3n²). No allocation in the step loop after the
-//! lattice operators are built. Dense kernels are dispatched at run time to
-//! AVX2 without fused multiply–add: the same bits on every CPU.
+//! Two linear propagators solve the same Newmark equations
+//! ([`TransientSettings::propagator`], [`Propagator`]); the run's summary
+//! says which one ran.
 //!
-//! Measured (`cargo bench --bench newmark`: paper preset at 4500 rpm,
-//! k_r = 5e6, 20 revolutions from a warm contact state, one core of a
-//! shared 2-core VM), steps/s:
+//! - **Modal** (default wherever it applies: average acceleration, no
+//!   reduction, eigenvector condition ≤ 1e9). Average acceleration is the
+//!   trapezoidal rule on `ẋ = A x + B u`; in the eigenvector coordinates of
+//!   A (one complex coordinate per mode pair, `modal`) every coordinate
+//!   steps on its own, `z₁ = μ z₀ + κ (w₀ + w₁)`, for any step length. A grid
+//!   step is one pass over the n_c ≈ n coordinates (AVX2, packed data) and
+//!   2m dot products for the nonlinear DOFs' linear prediction; the end
+//!   force enters through the m × m matrix S only (the state is kept as
+//!   `y = z − κ w(P f)`). Event sub-steps of any length cost n_c complex
+//!   divisions, no factorisation. The physical state outside the nonlinear
+//!   DOFs is reconstructed only when it is read (recorded probes, once per
+//!   period, at the end); the energy integrals read only the velocity rows
+//!   of the dampers and unbalances. Set-up: one real eigen-decomposition
+//!   of the 2n × 2n state matrix (0.8 ms at 21 DOF, 11 ms at 69, 44 ms at
+//!   133).
+//! - **Physical**: the effective matrix is factorised once per run; a grid
+//!   step is one dense n × (2n + m + 5) product (the step map with the start
+//!   acceleration eliminated) plus the solve on the m nonlinear DOFs
+//!   (Woodbury/Schur correction). Events are approached on a lattice of
+//!   16–128 cells per step whose sub-step operators are factorised once
+//!   each, with an explicit central-difference drift inside the crossing's
+//!   cell when it is stable (else event sub-steps refactorise K_eff as a
+//!   band in reverse Cuthill–McKee order). Used for HHT-α, general Newmark
+//!   β, Craig–Bampton models and ill-conditioned eigenvector matrices.
 //!
-//! | DOF | steps/rev | event location (default) | no event location |
-//! |-----|-----------|--------------------------|-------------------|
-//! | 21  | 1024 | 0.79 M | 1.20 M |
-//! | 21  | 256  | 0.49 M | 1.00 M |
-//! | 69  | 1024 | 224 k  | 309 k  |
-//! | 69  | 256  | 61 k   | 287 k  |
-//! | 133 | 1024 | 74 k   | 105 k  |
-//! | 133 | 256  | 23 k   | 105 k  |
+//! Both: while every element is affine on its current branch
+//! ([`NonlinearElement::affine_on_state`]: looseness always, rub while free)
+//! the Newton solve is one m × m linear solve with the current tangents;
+//! otherwise full Newton (backtracking, time-extrapolated start). No
+//! allocation in the step loop; SIMD kernels without fused multiply–add, so
+//! the same bits on every CPU (a test checks the AVX2 kernel against the
+//! portable one bit for bit).
 //!
-//! (Previous revision at 21 DOF: 0.50 M / 0.78 M at 1024 and 0.17 M /
-//! 0.75 M at 256 steps/rev.) The 3 M steps/s target is not met: a plain
-//! 21-DOF step costs ≈ 0.8 µs, ≈ 30 % of it the step-map product, the rest
-//! Newton bookkeeping on m = 3, element outputs for the summary and the
-//! divergence watch.
+//! Measured (`cargo bench -p rotordyn-transient --bench newmark`: paper
+//! preset at 4500 rpm, k_r = 5e6 N/m, 20 revolutions from a warm contact
+//! state, one core of the 2-core VM, each iteration including the run's
+//! set-up), steps/s:
+//!
+//! | DOF | steps/rev | events + energy (default) | events, no energy (sweeps) | no events | physical propagator (default settings) |
+//! |-----|-----|--------|--------|--------|--------|
+//! | 21  | 1024 | 1.13 M | 1.58 M | 2.26 M | 1.01 M |
+//! | 21  | 256  | 439 k  | 541 k  | 1.55 M | 575 k  |
+//! | 69  | 1024 | 533 k  | 718 k  | 913 k  | 245 k  |
+//! | 69  | 256  | 175 k  | 208 k  | 372 k  | 67 k   |
+//! | 133 | 1024 | 235 k  | 285 k  | 321 k  | 70 k   |
+//! | 133 | 256  | 75 k   | 82 k   | 106 k  | 22 k   |
+//!
+//! Without set-up a plain step costs 0.44 µs at 21 DOF, 0.63 µs at 69 and
+//! 1.0 µs at 133: ≈ 0.35 µs of nonlinear-DOF work (Newton or affine solve,
+//! switching functions, state codes, output extrema, divergence watch) plus
+//! ≈ 5 ns per modal coordinate. Event location costs ≈ 4 µs per located
+//! crossing (the step is re-solved until its end lies on the surface within
+//! `event_tolerance`), ≈ 80 per revolution here: at 256 steps/rev on 21 DOF
+//! the physical lattice is faster (575 k vs 439 k). The 3 M steps/s target
+//! of the issue is not met (2.26 M without event location, 1.13 M with).
 
 //! ## Modal reduction for large meshes
 //!
