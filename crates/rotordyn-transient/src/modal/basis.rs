@@ -324,6 +324,18 @@ impl ModalBasis {
         )
     }
 
+    /// Displacements and velocities of the nonlinear DOFs of the state `z`
+    /// into `u`, `v` (m each).
+    #[inline(always)]
+    pub fn nl_displacements_velocities(&self, z: &CVec, u: &mut [f64], v: &mut [f64]) {
+        let np = self.np;
+        for (a, (ua, va)) in u[..self.m].iter_mut().zip(&mut v[..self.m]).enumerate() {
+            let r = a * np..(a + 1) * np;
+            *ua = dot_re(&self.cq.re[r.clone()], &self.cq.im[r.clone()], &z.re, &z.im);
+            *va = dot_re(&self.cv.re[r.clone()], &self.cv.im[r], &z.re, &z.im);
+        }
+    }
+
     /// Row `r` of the physical state [q; q̇] from `z`.
     #[inline]
     pub fn row(&self, z: &CVec, r: usize) -> f64 {

@@ -97,12 +97,7 @@ impl ModalOp {
                     (&self.mu.re[..np], &self.mu.im[..np]),
                     (&self.kap.re[..np], &self.kap.im[..np]),
                 );
-                for a in 0..m {
-                    let r = a * np..(a + 1) * np;
-                    let (qr, qi) = (&basis.cq.re[r.clone()], &basis.cq.im[r.clone()]);
-                    u_lin[a] = dot_re(qr, qi, &out.re, &out.im);
-                    v_lin[a] = dot_re(&basis.cv.re[r.clone()], &basis.cv.im[r], &out.re, &out.im);
-                }
+                basis.nl_displacements_velocities(out, u_lin, v_lin);
             },
         )
     }
@@ -319,12 +314,7 @@ impl ModalOp {
                 for (b, &fb) in f[..m].iter().enumerate() {
                     axpy_c(&inp.re[b * np..][..np], &inp.im[b * np..][..np], fb, out);
                 }
-                for a in 0..m {
-                    let r = a * np..(a + 1) * np;
-                    let (qr, qi) = (&basis.cq.re[r.clone()], &basis.cq.im[r.clone()]);
-                    u_lin[a] = dot_re(qr, qi, &out.re, &out.im);
-                    v_lin[a] = dot_re(&basis.cv.re[r.clone()], &basis.cv.im[r], &out.re, &out.im);
-                }
+                basis.nl_displacements_velocities(out, u_lin, v_lin);
             },
         )
     }
