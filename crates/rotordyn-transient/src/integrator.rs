@@ -1700,19 +1700,14 @@ impl<'e> Integrator<'e> {
                         if self.event_location && events_here < self.max_events {
                             if let Some(theta) = self.earliest_crossing(try_len) {
                                 let split = theta * try_len;
-                                if split > ev_tol && try_len - split <= ev_tol {
-                                    // the sub-step ends on the surface within the
-                                    // event tolerance (the implicit end state can lie
-                                    // a hair past the Hermite estimate it aimed at):
-                                    // located; accept it and re-initialise there
-                                    if !at_event {
-                                        events_here += 1;
-                                        self.stats.events += 1;
-                                        at_event = true;
-                                    }
-                                } else if split > ev_tol {
+                                if split > ev_tol {
                                     // end the sub-step just before the surface, so its
-                                    // end force is the old side's limit
+                                    // end force is the old side's limit (a sub-step
+                                    // ending past it, however little, would carry the
+                                    // new side's force over the whole sub-step in the
+                                    // trapezoidal average: an O(len·jump) error for a
+                                    // force jump); a crossing counts once however many
+                                    // re-solves it takes to end before it
                                     if !at_event {
                                         events_here += 1;
                                         self.stats.events += 1;
