@@ -1756,6 +1756,12 @@ impl<'e> Integrator<'e> {
     /// acceleration consistently, a ← a + M⁻¹P (f⁺ − f⁻). For a continuous
     /// law the change is O(dt) ≈ 1e-5 Δt (rounding-level in practice).
     fn reinit_after_event(&mut self, dt: f64) {
+        // the start forces change: the modal state must not be in form y
+        // (whose meaning depends on them), even when its accelerations are
+        // current (after a sync)
+        if let Some(md) = self.modal.as_deref_mut() {
+            md.make_form_z(&self.f0);
+        }
         self.ensure_nl_acceleration();
         self.f_prev_len = f64::NAN;
         self.tangents_ok = false;
