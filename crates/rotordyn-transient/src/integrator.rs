@@ -48,6 +48,17 @@ const MAX_CELLS: u32 = 128;
 /// and accurate. Otherwise (fine meshes, coarse steps) every event sub-step
 /// refactorises K_eff.
 const DRIFT_LIMIT: f64 = 1.0;
+/// Modal propagator, event approach: an implicit sub-step aimed at a located
+/// crossing ends this fraction of its length short of it (the implicit end
+/// state differs from the Hermite interpolant the crossing was located on
+/// by ≈ 4e-4 of a step), and the rest, at most a few thousandths of a step,
+/// is an explicit second-order Taylor drift of the modal state onto the
+/// surface (local error O(τ³)): one implicit re-solve per crossing instead
+/// of three or four.
+const APPROACH_MARGIN: f64 = 2e-3;
+/// Shortest located split (fraction of Δt) approached that way; shorter
+/// ones are re-solved implicitly.
+const APPROACH_MIN: f64 = 1e-3;
 /// Halvings of one Newton step whose residual did not decrease.
 const MAX_BACKTRACKS: u32 = 6;
 /// Index of the grid-step operator in `Integrator::ops`.
@@ -1145,6 +1156,41 @@ impl<'e> Integrator<'e> {
         self.trace.clear();
     }
 
+    /// Modal propagator: explicit second-order Taylor drift of the modal
+    /// state over τ ending at `t1` (`z + τż + ½τ²z̈`, see
+    /// `ModalEngine::drift`): the candidate end state with its forces, for
+    /// the final approach to a switching surface.
+    fn modal_drift(&mut self, tau: f64, t1: f64) {
+        self.sw1_ready = false;
+        self.xb_tangents = Tangents::None;
+        let n = self.model.n;
+        let m = self.model.nl_dofs.len();
+        let (s0, c0) = self.sincos(self.t);
+        let omega = self.model.omega;
+        let Some(md) = self.modal.as_deref_mut() else {
+            return;
+        };
+        md.drift(
+            tau,
+            &self.f0[..m],
+            (s0, c0),
+            omega,
+            &mut self.u_lin,
+            &mut self.v_lin,
+        );
+        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+            self.xb[d] = self.u_lin[b];
+            self.xb[n + d] = self.v_lin[b];
+            self.u[b] = self.u_lin[b];
+            self.vu[b] = self.v_lin[b];
+        }
+        if self.energy_check {
+            md.candidate_energy_rows(&self.fb[..m], &mut self.xb);
+        }
+        self.eval_forces(t1, false);
+        self.trace.clear();
+    }
+
     /// Earliest switching crossing fraction on the explicit Taylor trajectory
     /// `q + q̇τ + ½q̈τ²`, `q̇ + q̈τ`, τ = θ·len: where a sub-step whose
     /// Newton failed would cross, and where a drift inside a lattice cell
@@ -1633,10 +1679,39 @@ impl<'e> Integrator<'e> {
         let ev_tol = self.event_tol * self.h;
         let mut at_event = false;
         let mut start_reinit = false;
+        // modal propagator: the crossing time the sub-step being solved is
+        // aimed short of (`aim`), and after it is accepted (`approach`), see
+        // `APPROACH_MARGIN`
+        let mut aim: Option<f64> = None;
+        let mut approach: Option<f64> = None;
         loop {
             let rem = t_end - self.t;
             if rem <= tiny {
                 return Ok(());
+            }
+            if let Some(t_c) = approach.take() {
+                // the surface lies just ahead: drift onto it explicitly
+                let window = (2.0 * (t_c - self.t)).min(rem);
+                if window > ev_tol {
+                    self.ensure_nl_acceleration();
+                    if let Some(theta) = self.predicted_crossing(window) {
+                        let tau = theta * window - 0.5 * ev_tol;
+                        if tau > 0.5 * ev_tol {
+                            let t1 = self.t + tau;
+                            self.modal_drift(tau, t1);
+                            self.end_switching();
+                            self.accept(tau, t1);
+                            self.reinit_after_event(10.0 * ev_tol);
+                            self.stats.substeps += 1;
+                            start_reinit = true;
+                            try_len = t_end - self.t;
+                            continue;
+                        }
+                    }
+                }
+                // no crossing on the drift trajectory: step on implicitly
+                try_len = t_end - self.t;
+                continue;
             }
             if try_len > rem - tiny {
                 try_len = rem;
@@ -1672,6 +1747,8 @@ impl<'e> Integrator<'e> {
             };
             match result {
                 Err(fail) => {
+                    // the aimed-short sub-step did not solve: no approach
+                    aim = None;
                     if self.event_location && events_here < self.max_events {
                         self.ensure_nl_acceleration();
                         if let Some(theta) = self.predicted_crossing(try_len) {
@@ -1708,10 +1785,19 @@ impl<'e> Integrator<'e> {
                                     // trapezoidal average: an O(len·jump) error for a
                                     // force jump); a crossing counts once however many
                                     // re-solves it takes to end before it
-                                    if !at_event {
+                                    if !at_event && aim.is_none() {
                                         events_here += 1;
                                         self.stats.events += 1;
                                     }
+                                    if self.modal.is_some() && split > APPROACH_MIN * self.h {
+                                        // end the implicit sub-step a little short of
+                                        // the surface, then drift onto it
+                                        try_len = split * (1.0 - APPROACH_MARGIN);
+                                        aim = Some(self.t + split);
+                                        at_event = false;
+                                        continue;
+                                    }
+                                    aim = None;
                                     try_len = split - 0.5 * ev_tol;
                                     at_event = true;
                                     continue;
@@ -1734,6 +1820,7 @@ impl<'e> Integrator<'e> {
                     };
                     self.accept(done, t_done);
                     start_reinit = false;
+                    approach = aim.take();
                     if at_event {
                         self.reinit_after_event(10.0 * ev_tol);
                         at_event = false;

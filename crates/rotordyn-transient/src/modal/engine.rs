@@ -174,6 +174,51 @@ impl ModalEngine {
         }
     }
 
+    /// Explicit second-order Taylor drift of the state (forces `f0`,
+    /// forcing phase (sin Ωt, cos Ωt) at its start) over τ into the
+    /// candidate: `zb = z + τ ż + ½ τ² z̈` with `ż = λz + w(u)`,
+    /// `z̈ = λż + w(u̇)` (u̇: the forcing's rate; the nonlinear forces' rate is
+    /// not known, an O(τ²) term of the velocities only — the displacements
+    /// are exactly the Taylor polynomial q + τq̇ + ½τ²q̈ the crossing was
+    /// predicted on). The nonlinear DOFs' displacements and velocities of
+    /// the candidate into `u`, `v`.
+    pub fn drift(
+        &mut self,
+        tau: f64,
+        f0: &[f64],
+        (s0, c0): (f64, f64),
+        omega: f64,
+        u: &mut [f64],
+        v: &mut [f64],
+    ) {
+        self.make_form_z(f0);
+        let b = &self.basis;
+        let np = b.np;
+        let m = f0.len();
+        let (zr, zi) = (&self.z.re[..np], &self.z.im[..np]);
+        let (lr, li) = (&b.lam.re[..np], &b.lam.im[..np]);
+        for c in 0..np {
+            // w(u) and w(u̇) of coordinate c
+            let mut wr = b.wc.re[c] * c0 + b.ws.re[c] * s0 + b.wg.re[c];
+            let mut wi = b.wc.im[c] * c0 + b.ws.im[c] * s0 + b.wg.im[c];
+            for (k, &fk) in f0[..m].iter().enumerate() {
+                wr += b.wf.re[k * np + c] * fk;
+                wi += b.wf.im[k * np + c] * fk;
+            }
+            let dwr = omega * (b.ws.re[c] * c0 - b.wc.re[c] * s0);
+            let dwi = omega * (b.ws.im[c] * c0 - b.wc.im[c] * s0);
+            let (dr, di) = (
+                lr[c] * zr[c] - li[c] * zi[c] + wr,
+                lr[c] * zi[c] + li[c] * zr[c] + wi,
+            );
+            let (ar, ai) = (lr[c] * dr - li[c] * di + dwr, lr[c] * di + li[c] * dr + dwi);
+            self.zb.re[c] = zr[c] + tau * dr + 0.5 * tau * tau * ar;
+            self.zb.im[c] = zi[c] + tau * di + 0.5 * tau * tau * ai;
+        }
+        self.zb_form_y = false;
+        self.basis.nl_displacements_velocities(&self.zb, u, v);
+    }
+
     /// Candidate end state of a solved sub-step with end forces `f1`
     /// (repeatable: a sub-step may be solved twice).
     pub fn finish(&mut self, op_idx: usize, f1: &[f64]) {
