@@ -38,7 +38,9 @@
 //!   2m dot products for the nonlinear DOFs' linear prediction; the end
 //!   force enters through the m × m matrix S only (the state is kept as
 //!   `y = z − κ w(P f)`). Event sub-steps of any length cost n_c complex
-//!   divisions, no factorisation. The physical state outside the nonlinear
+//!   divisions, no factorisation; the implicit sub-step aimed at a located
+//!   crossing ends 2e-3 of its length short of it and an explicit
+//!   second-order Taylor drift of the modal state covers the rest. The physical state outside the nonlinear
 //!   DOFs is reconstructed only when it is read (recorded probes, once per
 //!   period, at the end); the energy integrals read only the velocity rows
 //!   of the dampers and unbalances. Set-up: one real eigen-decomposition
@@ -69,21 +71,22 @@
 //!
 //! | DOF | steps/rev | events + energy (default) | events, no energy (sweeps) | no events | physical propagator (default settings) |
 //! |-----|-----|--------|--------|--------|--------|
-//! | 21  | 1024 | 1.13 M | 1.58 M | 2.26 M | 1.01 M |
-//! | 21  | 256  | 439 k  | 541 k  | 1.55 M | 575 k  |
-//! | 69  | 1024 | 533 k  | 718 k  | 913 k  | 245 k  |
-//! | 69  | 256  | 175 k  | 208 k  | 372 k  | 67 k   |
-//! | 133 | 1024 | 235 k  | 285 k  | 321 k  | 70 k   |
-//! | 133 | 256  | 75 k   | 82 k   | 106 k  | 22 k   |
+//! | 21  | 1024 | 1.19 M | 1.68 M | 2.25 M | 1.11 M |
+//! | 21  | 256  | 538 k  | 668 k  | 1.52 M | 612 k  |
+//! | 69  | 1024 | 543 k  | 732 k  | 909 k  | 278 k  |
+//! | 69  | 256  | 193 k  | 231 k  | 366 k  | 70 k   |
+//! | 133 | 1024 | 246 k  | 294 k  | 325 k  | 72 k   |
+//! | 133 | 256  | 80 k   | 86 k   | 104 k  | 22 k   |
 //!
 //! Without set-up a plain step costs 0.44 µs at 21 DOF, 0.63 µs at 69 and
 //! 1.0 µs at 133: ≈ 0.35 µs of nonlinear-DOF work (Newton or affine solve,
 //! switching functions, state codes, output extrema, divergence watch) plus
-//! ≈ 5 ns per modal coordinate. Event location costs ≈ 4 µs per located
-//! crossing (the step is re-solved until its end lies on the surface within
-//! `event_tolerance`), ≈ 80 per revolution here: at 256 steps/rev on 21 DOF
-//! the physical lattice is faster (575 k vs 439 k). The 3 M steps/s target
-//! of the issue is not met (2.26 M without event location, 1.13 M with).
+//! ≈ 5 ns per modal coordinate. A located crossing (≈ 30 per revolution
+//! here) costs two extra implicit sub-steps and a drift; at 256 steps/rev on
+//! 21 DOF the physical lattice is still a little faster with the energy
+//! integrals on (612 k vs 538 k). The 3 M steps/s target of the issue is not
+//! met (2.25 M without event location, 1.68 M with it and without the
+//! energy integrals, 1.19 M with both).
 
 //! ## Modal reduction for large meshes
 //!
