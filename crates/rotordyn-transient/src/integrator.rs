@@ -286,7 +286,7 @@ impl<'e> Integrator<'e> {
         };
         let h = period / settings.steps_per_period as f64;
         let (gamma, beta, alpha) = settings.scheme.coefficients();
-        let (modal, propagator_note) = choose_propagator(&model, settings, h)?;
+        let (modal, propagator_note) = choose_propagator(&model, elements, settings, h)?;
         let base = StepOperator::grid(&model, h, gamma, beta, alpha)?;
         let scratch = StepOperator::scratch(&model, gamma, beta, alpha);
         let n = model.n;
@@ -2020,11 +2020,22 @@ fn spectral_radius(neg_mkc: &[f64], n: usize) -> f64 {
 /// with the summary's description of what runs.
 fn choose_propagator(
     model: &LinearModel,
+    elements: &[Box<dyn NonlinearElement>],
     settings: &TransientSettings,
     h: f64,
 ) -> Result<(Option<Box<ModalEngine>>, String), TransientError> {
     if settings.propagator == Propagator::Physical {
         return Ok((None, "physical (requested)".into()));
+    }
+    if settings.propagator == Propagator::Auto
+        && settings.event_location
+        && elements.iter().any(|e| e.has_force_jump())
+    {
+        return Ok((
+            None,
+            "physical (a force law jumps: its event lattice is the more accurate at the same step)"
+                .into(),
+        ));
     }
     let (gamma, beta, alpha) = settings.scheme.coefficients();
     let why_not = if !(gamma == 0.5 && beta == 0.25 && alpha == 0.0) {

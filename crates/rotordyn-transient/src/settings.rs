@@ -61,7 +61,9 @@ impl Scheme {
 pub enum Propagator {
     /// Modal when it applies (average acceleration γ = ½, β = ¼, no
     /// reduction, a well-conditioned eigenvector matrix of the state
-    /// matrix), else physical. The summary says which one ran.
+    /// matrix) and no located force law jumps
+    /// ([`crate::NonlinearElement::has_force_jump`]), else physical. The
+    /// summary says which one ran.
     #[default]
     Auto,
     /// The trapezoidal rule in the eigenvector coordinates of the state

@@ -89,3 +89,32 @@ fn modal_propagator_refuses_hht() {
         other => panic!("expected an InvalidSetting error, got {other:?}"),
     }
 }
+
+/// A force law that jumps (the secant looseness form) takes the physical
+/// propagator's event lattice under `Auto` (measured more accurate at the
+/// same step, see `NonlinearElement::has_force_jump`); the continuous form
+/// and an explicit `Modal` take the modal one.
+#[test]
+fn automatic_choice_takes_the_lattice_for_jump_laws() {
+    let propagator_of = |form: &str, propagator| {
+        let text = rotordyn_model::presets::toml("paper")
+            .expect("paper preset")
+            .replacen("form = \"continuous\"", &format!("form = \"{form}\""), 1);
+        let model = rotordyn_model::Model::from_toml_str(&text, "paper").expect("parses");
+        let sys = rotordyn_fe::assemble(&model).expect("assembles");
+        let settings = TransientSettings {
+            steps_per_period: 256,
+            periods: 2,
+            discard_periods: 1,
+            propagator,
+            ..Default::default()
+        };
+        simulate(&sys, 471.0, &settings, &Start::Rest)
+            .expect("runs")
+            .summary
+            .propagator
+    };
+    assert!(propagator_of("secant", Propagator::Auto).contains("force law jumps"));
+    assert!(propagator_of("continuous", Propagator::Auto).starts_with("modal"));
+    assert!(propagator_of("secant", Propagator::Modal).starts_with("modal"));
+}

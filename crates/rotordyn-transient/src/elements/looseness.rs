@@ -144,6 +144,11 @@ impl NonlinearElement for LoosenessElement {
         true
     }
 
+    /// The secant form jumps by (k_f3 − k_f2)·δ at the gap edges.
+    fn has_force_jump(&self) -> bool {
+        matches!(self.form, LoosenessForm::Secant)
+    }
+
     fn state_labels(&self) -> &'static [&'static str] {
         &["on_foundation", "in_gap", "above_gap"]
     }

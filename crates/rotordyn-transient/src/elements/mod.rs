@@ -105,6 +105,17 @@ pub trait NonlinearElement: Debug + Send + Sync {
         false
     }
 
+    /// Whether the force jumps across one of the switching surfaces (a
+    /// located event then re-initialises the start force on the new side).
+    /// The automatic propagator choice ([`crate::Propagator::Auto`]) takes
+    /// the physical propagator's event lattice for such laws: on the paper
+    /// model with the secant looseness law it is the more accurate of the
+    /// two at the same step (time in rub contact 0.111 s against 0.063 s at
+    /// 1024 steps/rev, both → 0.13 s at 4096). Default `false`.
+    fn has_force_jump(&self) -> bool {
+        false
+    }
+
     /// Local indices (x, y) of a lateral pair whose whirl direction is
     /// meaningful for divergence diagnosis, if any.
     fn whirl_pair(&self) -> Option<(usize, usize)> {

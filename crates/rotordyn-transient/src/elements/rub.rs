@@ -207,6 +207,12 @@ impl NonlinearElement for RubElement {
         }
     }
 
+    /// An exact friction sign (slip law without regularisation) jumps at
+    /// slip reversal.
+    fn has_force_jump(&self) -> bool {
+        matches!(self.friction, FrictionLaw::Slip { v_reg_m_s: 0.0 })
+    }
+
     fn n_switching(&self) -> usize {
         match self.friction {
             FrictionLaw::Slip { v_reg_m_s: 0.0 } => 2,
