@@ -17,6 +17,14 @@
 //!    lies inside a step, which keeps the method second order;
 //! 5. accept: `q₁ = q_lin + (1+α) Z f₁`, `a₁ = (q₁ − q̃)/(βh²)`, `v₁ = ṽ + γ h a₁`.
 //!
+//! The linear prediction `u_lin`, `S` and the end state come from the
+//! physical step operators (`operator`) or, for average acceleration, from
+//! the modal propagator (`modal`, see [`crate::Propagator`]); the Newton
+//! solve, event location and bookkeeping above are shared. Under the modal
+//! propagator only the nonlinear DOFs' rows of the state are kept current;
+//! [`Integrator::step`] reconstructs the rest after every step, the
+//! driver's `advance` / `sync` only when it reads them.
+//!
 //! Nothing allocates inside [`Integrator::step`].
 
 use crate::dense::{lu_in_place, lu_solve, matvec_acc};
