@@ -9,9 +9,9 @@
 //! Divergence: after every step the state is checked for non-finite entries
 //! and `|q_i| > bound` (under the modal propagator: the nonlinear DOFs after
 //! every step, the rest every 8 steps through a bound of max |q_i| from the
-//! modal coordinates, exactly once that bound is exceeded); once per period the energy `½q̇ᵀMq̇ + ½qᵀKq` is
-//! compared with its value over the first periods (growth by 1e12 stops the
-//! run). The diagnosis names the time, the DOF, the whirl direction at every
+//! modal coordinates, and row by row once that bound is exceeded); once per
+//! period the energy `½q̇ᵀMq̇ + ½qᵀKq` is compared with its value over the
+//! first periods (growth by 1e12 stops the run). The diagnosis names the time, the DOF, the whirl direction at every
 //! lateral element (sign of x ẏ − y ẋ against Ω) and the growth rate of its
 //! orbit radius, and asks the elements for a likely cause (dry whip under
 //! Eq. 8 friction).
