@@ -140,7 +140,11 @@ enum Command {
         /// apply) or `physical` (the step operator on q, q̇, q̈ with the event
         /// lattice). Both solve the same Newmark equations; the summary says
         /// which one ran.
-        #[arg(long, value_parser = parse_propagator, value_name = "auto|modal|physical")]
+        #[arg(
+            long,
+            value_parser = commands::run::parse_propagator,
+            value_name = "auto|modal|physical"
+        )]
         propagator: Option<rotordyn_transient::Propagator>,
     },
     /// Spectrum, orbit, Poincaré section and motion type of a measured signal (CSV with a header).
@@ -341,16 +345,5 @@ fn main() {
         // position adds the offending source line below it
         eprint!("{}", e.report(rotordyn_cli::diagnostic::color_for_stderr()));
         std::process::exit(e.exit_code());
-    }
-}
-
-/// `--propagator` values.
-fn parse_propagator(s: &str) -> Result<rotordyn_transient::Propagator, String> {
-    use rotordyn_transient::Propagator;
-    match s {
-        "auto" => Ok(Propagator::Auto),
-        "modal" => Ok(Propagator::Modal),
-        "physical" => Ok(Propagator::Physical),
-        _ => Err(format!("'{s}': allowed values are auto, modal, physical")),
     }
 }

@@ -114,6 +114,27 @@ fn sweep_passes_modes_to_every_point() {
     let v: serde_json::Value = serde_json::from_str(&manifest).expect("JSON");
     assert_eq!(v["settings"]["modes"], 12, "{}", v["settings"]);
     assert_eq!(v["settings"]["transient"]["reduction"], 12);
+    // the propagator reaches the points' settings (and so the sweep's identity)
+    let phys = scratch("sweep-phys");
+    let o = rotordyn_cheap(&[
+        "sweep",
+        "paper",
+        "--param",
+        "speed=4000,4500",
+        "--observe",
+        "node4.y",
+        "--figures",
+        "none",
+        "--quiet",
+        "--propagator",
+        "physical",
+        "--out",
+        &phys.to_string_lossy(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let manifest = std::fs::read_to_string(phys.join("sweep.json")).expect("sweep.json");
+    let v: serde_json::Value = serde_json::from_str(&manifest).expect("JSON");
+    assert_eq!(v["settings"]["transient"]["propagator"], "physical");
     // out of range for the sweep too, before any point runs
     let bad = scratch("sweep-bad");
     let o = rotordyn(&[

@@ -199,3 +199,14 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
     }
     Ok(())
 }
+
+/// Parses `--propagator` (`run`, `sweep`).
+pub fn parse_propagator(s: &str) -> Result<rotordyn_transient::Propagator, String> {
+    use rotordyn_transient::Propagator;
+    match s {
+        "auto" => Ok(Propagator::Auto),
+        "modal" => Ok(Propagator::Modal),
+        "physical" => Ok(Propagator::Physical),
+        _ => Err(format!("'{s}': allowed values are auto, modal, physical")),
+    }
+}

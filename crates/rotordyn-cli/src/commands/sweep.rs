@@ -85,6 +85,13 @@ pub struct SweepArgs {
     /// Craig–Bampton modal reduction with N fixed-interface modes (as `run --modes`); default: the full model.
     #[arg(long, value_name = "N")]
     pub modes: Option<usize>,
+    /// Linear propagator of every point, as `run --propagator` (default: auto).
+    #[arg(
+        long,
+        value_parser = crate::commands::run::parse_propagator,
+        value_name = "auto|modal|physical"
+    )]
+    pub propagator: Option<rotordyn_transient::Propagator>,
     /// Figures to write (bifurcation / motion map / waterfall).
     #[arg(long, value_enum, default_value = "both")]
     pub figures: FigureFormat,
@@ -181,7 +188,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         discard: args.discard,
         steps_per_rev: args.steps_per_rev,
         modes: args.modes,
-        propagator: None,
+        propagator: args.propagator,
     };
     let setup = PointSetup {
         text: lm.text.clone(),
