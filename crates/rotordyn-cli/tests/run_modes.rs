@@ -93,47 +93,34 @@ fn mode_counts_out_of_range_are_bad_input() {
 
 #[test]
 fn sweep_passes_modes_to_every_point() {
-    let out = scratch("sweep");
-    let o = rotordyn_cheap(&[
-        "sweep",
-        "paper",
-        "--param",
-        "speed=4000,4500",
-        "--observe",
-        "node4.y",
-        "--figures",
-        "none",
-        "--quiet",
-        "--modes",
-        "12",
-        "--out",
-        &out.to_string_lossy(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let manifest = std::fs::read_to_string(out.join("sweep.json")).expect("sweep.json");
-    let v: serde_json::Value = serde_json::from_str(&manifest).expect("JSON");
+    // the cheap two-point sweep with `extra`; its manifest (sweep.json)
+    let manifest_of = |extra: &[&str], name: &str| -> serde_json::Value {
+        let out = scratch(name);
+        let dir = out.to_string_lossy();
+        let base = [
+            "sweep",
+            "paper",
+            "--param",
+            "speed=4000,4500",
+            "--observe",
+            "node4.y",
+            "--figures",
+            "none",
+            "--quiet",
+            "--out",
+            &dir,
+        ];
+        let o = rotordyn_cheap(&[&base[..], extra].concat());
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let manifest = std::fs::read_to_string(out.join("sweep.json")).expect("sweep.json");
+        let _ = std::fs::remove_dir_all(&out);
+        serde_json::from_str(&manifest).expect("JSON")
+    };
+    let v = manifest_of(&["--modes", "12"], "sweep");
     assert_eq!(v["settings"]["modes"], 12, "{}", v["settings"]);
     assert_eq!(v["settings"]["transient"]["reduction"], 12);
     // the propagator reaches the points' settings (and so the sweep's identity)
-    let phys = scratch("sweep-phys");
-    let o = rotordyn_cheap(&[
-        "sweep",
-        "paper",
-        "--param",
-        "speed=4000,4500",
-        "--observe",
-        "node4.y",
-        "--figures",
-        "none",
-        "--quiet",
-        "--propagator",
-        "physical",
-        "--out",
-        &phys.to_string_lossy(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let manifest = std::fs::read_to_string(phys.join("sweep.json")).expect("sweep.json");
-    let v: serde_json::Value = serde_json::from_str(&manifest).expect("JSON");
+    let v = manifest_of(&["--propagator", "physical"], "sweep-phys");
     assert_eq!(v["settings"]["transient"]["propagator"], "physical");
     // out of range for the sweep too, before any point runs
     let bad = scratch("sweep-bad");
@@ -156,7 +143,6 @@ fn sweep_passes_modes_to_every_point() {
         "{}",
         String::from_utf8_lossy(&o.stderr)
     );
-    let _ = std::fs::remove_dir_all(&out);
     let _ = std::fs::remove_dir_all(&bad);
 }
 
