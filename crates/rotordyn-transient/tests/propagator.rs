@@ -5,10 +5,13 @@
 
 use rotordyn_transient::{simulate, Propagator, Scheme, Start, TransientError, TransientSettings};
 
-fn paper(elements: usize, faults: bool) -> (rotordyn_fe::RotorSystem, f64) {
+/// The paper preset with `elements` shaft elements and the looseness law in
+/// `form` (`continuous` or `secant`), faults on or off; Ω = 4500 rpm.
+fn paper(elements: usize, faults: bool, form: &str) -> (rotordyn_fe::RotorSystem, f64) {
     let text = rotordyn_model::presets::toml("paper")
         .expect("paper preset")
-        .replace("elements = 4", &format!("elements = {elements}"));
+        .replace("elements = 4", &format!("elements = {elements}"))
+        .replacen("form = \"continuous\"", &format!("form = \"{form}\""), 1);
     let model = rotordyn_model::Model::from_toml_str(&text, "paper").expect("parses");
     let mut sys = rotordyn_fe::assemble(&model).expect("assembles");
     if !faults {
@@ -24,7 +27,7 @@ fn paper(elements: usize, faults: bool) -> (rotordyn_fe::RotorSystem, f64) {
 #[test]
 fn modal_and_physical_propagators_agree_on_a_linear_run() {
     for (elements, tol) in [(4, 1e-10), (16, 1e-8)] {
-        let (sys, omega) = paper(elements, false);
+        let (sys, omega) = paper(elements, false, "continuous");
         let run = |propagator| {
             let settings = TransientSettings {
                 steps_per_period: 256,
@@ -68,7 +71,7 @@ fn modal_and_physical_propagators_agree_on_a_linear_run() {
 /// propagator and says why; an explicit `Modal` is an error naming the field.
 #[test]
 fn modal_propagator_refuses_hht() {
-    let (sys, omega) = paper(4, true);
+    let (sys, omega) = paper(4, true, "continuous");
     let settings = |propagator| TransientSettings {
         scheme: Scheme::Hht { alpha: -0.05 },
         steps_per_period: 256,
@@ -97,11 +100,7 @@ fn modal_propagator_refuses_hht() {
 #[test]
 fn automatic_choice_takes_the_lattice_for_jump_laws() {
     let propagator_of = |form: &str, propagator| {
-        let text = rotordyn_model::presets::toml("paper")
-            .expect("paper preset")
-            .replacen("form = \"continuous\"", &format!("form = \"{form}\""), 1);
-        let model = rotordyn_model::Model::from_toml_str(&text, "paper").expect("parses");
-        let sys = rotordyn_fe::assemble(&model).expect("assembles");
+        let (sys, omega) = paper(4, true, form);
         let settings = TransientSettings {
             steps_per_period: 256,
             periods: 2,
@@ -109,7 +108,7 @@ fn automatic_choice_takes_the_lattice_for_jump_laws() {
             propagator,
             ..Default::default()
         };
-        simulate(&sys, 471.0, &settings, &Start::Rest)
+        simulate(&sys, omega, &settings, &Start::Rest)
             .expect("runs")
             .summary
             .propagator
