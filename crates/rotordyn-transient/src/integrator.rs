@@ -1192,10 +1192,12 @@ impl<'e> Integrator<'e> {
             self.u[b] = self.u_lin[b];
             self.vu[b] = self.v_lin[b];
         }
-        if self.energy_check {
-            md.candidate_energy_rows(&self.fb[..m], &mut self.xb);
-        }
         self.eval_forces(t1, false);
+        if self.energy_check {
+            if let Some(md) = self.modal.as_deref() {
+                md.candidate_energy_rows(&self.fb[..m], &mut self.xb);
+            }
+        }
         self.trace.clear();
     }
 
