@@ -38,6 +38,8 @@ use crate::response::EnergyBalance;
 use crate::settings::{NewtonSettings, Propagator, Start, TransientSettings};
 use rotordyn_fe::RotorSystem;
 
+mod affine_grid;
+
 /// Fewest lattice cells per grid step (a power of two, so the step cuts
 /// Δt/2 … Δt/16 fall on the lattice too). An event sub-step runs from
 /// lattice point to lattice point with a pre-factorised operator of that
@@ -86,6 +88,8 @@ pub(crate) struct Stats {
     pub newton_max: u32,
     /// Accepted sub-steps whose end lies across a switching surface.
     pub crossings: u64,
+    /// Grid steps taken by the one-pass affine path (`affine_grid`).
+    pub affine_grid_steps: u64,
 }
 
 impl Stats {
@@ -203,7 +207,12 @@ pub struct Integrator<'e> {
     edq: Vec<f64>,
     edv: Vec<f64>,
     sw_local: Vec<f64>,
+    /// Outputs of every element (at `out_off[e]`).
     out_local: Vec<f64>,
+    out_off: Vec<usize>,
+    /// State code of every element at the candidate end state (the affine
+    /// grid step's).
+    obs_code: Vec<usize>,
     /// Offsets of each element's switching functions in `sw0`.
     sw_off: Vec<usize>,
     pub(crate) stats: Stats,
@@ -263,6 +272,9 @@ pub struct Integrator<'e> {
     q_nl: Vec<f64>,
     /// Per element: the state rows (model DOF indices) of its DOFs.
     elem_rows: Vec<Vec<usize>>,
+    /// Whether grid steps may take the one-pass affine path
+    /// (`affine_grid`; off only to compare it with the general path).
+    affine_grid: bool,
 }
 
 impl<'e> Integrator<'e> {
@@ -301,11 +313,10 @@ impl<'e> Integrator<'e> {
         let m = model.nl_dofs.len();
         let kmax = elements.iter().map(|e| e.dofs().len()).max().unwrap_or(0);
         let swmax = elements.iter().map(|e| e.n_switching()).max().unwrap_or(0);
-        let outmax = elements
-            .iter()
-            .map(|e| e.output_specs().len())
-            .max()
-            .unwrap_or(0);
+        let mut out_off = vec![0];
+        for e in elements {
+            out_off.push(out_off[out_off.len() - 1] + e.output_specs().len());
+        }
         let mut sw_off = Vec::with_capacity(elements.len() + 1);
         let mut acc = 0;
         for e in elements {
@@ -365,7 +376,9 @@ impl<'e> Integrator<'e> {
             edq: vec![0.0; kmax * kmax],
             edv: vec![0.0; kmax * kmax],
             sw_local: vec![0.0; swmax],
-            out_local: vec![0.0; outmax],
+            out_local: vec![0.0; out_off[elements.len()]],
+            out_off,
+            obs_code: vec![0; elements.len()],
             sw_off,
             stats: Stats::default(),
             energy: EnergyAcc::default(),
@@ -411,6 +424,7 @@ impl<'e> Integrator<'e> {
             a_nl: vec![0.0; m],
             q_nl: vec![0.0; m],
             elem_rows: Vec::new(),
+            affine_grid: true,
         };
         me.elem_rows = me
             .model
@@ -1253,39 +1267,8 @@ impl<'e> Integrator<'e> {
 
     fn accept_m<const M: usize>(&mut self, len: f64, t_end: f64) {
         let n = self.model.n;
-        let m = fixed_m::<M>(self.model.nl_dofs.len());
         if self.energy_check {
-            let (s0, c0) = self.sincos(self.t);
-            let (s1, c1) = self.sincos(t_end);
-            // displacement increment of DOF i over the sub-step; the modal
-            // propagator keeps the velocity rows only: len·(q̇₀ + q̇₁)/2,
-            // the trapezoidal rule's own increment
-            let modal = self.modal.is_some();
-            let (x, xb) = (&self.x, &self.xb);
-            let dq = |i: usize| {
-                if modal {
-                    0.5 * len * (x[n + i] + xb[n + i])
-                } else {
-                    xb[i] - x[i]
-                }
-            };
-            let mut wu = 0.0;
-            for &i in &self.model.unb_nz {
-                let f0 = c0 * self.model.fc[i] + s0 * self.model.fs[i];
-                let f1 = c1 * self.model.fc[i] + s1 * self.model.fs[i];
-                wu += dq(i) * 0.5 * (f0 + f1);
-            }
-            let mut d = 0.0;
-            for &(i, j, cij) in &self.model.damp_nz {
-                d += dq(i) * cij * 0.5 * (x[n + j] + xb[n + j]);
-            }
-            let mut wn = 0.0;
-            for (b, &dd) in self.model.nl_dofs.iter().enumerate() {
-                wn += (self.xb[dd] - self.x[dd]) * 0.5 * (self.f0[b] + self.fb[b]);
-            }
-            self.energy.work_unb += wu;
-            self.energy.dissipated += d;
-            self.energy.work_nl += wn;
+            self.accumulate_energy(len, t_end);
         }
         let mut affine = true;
         let mut crossed = false;
@@ -1331,22 +1314,58 @@ impl<'e> Integrator<'e> {
                 }
             }
             affine &= e.affine_on_state(code);
-            let ext = &mut self.extrema[ei];
-            let out = &mut self.out_local[..ext.len()];
+            let out = &mut self.out_local[..self.extrema[ei].len()];
             e.outputs(t_end, omega, eq, ev, out);
-            for (slot, &val) in ext.iter_mut().zip(out.iter()) {
-                // f64::min/max semantics (a NaN output is skipped)
-                if val < slot.0 {
-                    slot.0 = val;
-                }
-                if val > slot.1 {
-                    slot.1 = val;
-                }
-            }
+            widen(&mut self.extrema[ei], out);
         }
         if crossed {
             self.stats.crossings += 1;
         }
+        self.commit_accept::<M>(len, t_end, affine);
+    }
+
+    /// The energy integrals over the accepted sub-step of length `len`
+    /// ending at `t_end` (the candidate `xb`, `fb`).
+    fn accumulate_energy(&mut self, len: f64, t_end: f64) {
+        let n = self.model.n;
+        let (s0, c0) = self.sincos(self.t);
+        let (s1, c1) = self.sincos(t_end);
+        // displacement increment of DOF i over the sub-step; the modal
+        // propagator keeps the velocity rows only: len·(q̇₀ + q̇₁)/2,
+        // the trapezoidal rule's own increment
+        let modal = self.modal.is_some();
+        let (x, xb) = (&self.x, &self.xb);
+        let dq = |i: usize| {
+            if modal {
+                0.5 * len * (x[n + i] + xb[n + i])
+            } else {
+                xb[i] - x[i]
+            }
+        };
+        let mut wu = 0.0;
+        for &i in &self.model.unb_nz {
+            let f0 = c0 * self.model.fc[i] + s0 * self.model.fs[i];
+            let f1 = c1 * self.model.fc[i] + s1 * self.model.fs[i];
+            wu += dq(i) * 0.5 * (f0 + f1);
+        }
+        let mut d = 0.0;
+        for &(i, j, cij) in &self.model.damp_nz {
+            d += dq(i) * cij * 0.5 * (x[n + j] + xb[n + j]);
+        }
+        let mut wn = 0.0;
+        for (b, &dd) in self.model.nl_dofs.iter().enumerate() {
+            wn += (self.xb[dd] - self.x[dd]) * 0.5 * (self.f0[b] + self.fb[b]);
+        }
+        self.energy.work_unb += wu;
+        self.energy.dissipated += d;
+        self.energy.work_nl += wn;
+    }
+
+    /// Makes the candidate `xb` (forces `fb`, tangents per `xb_tangents`)
+    /// the state at `t_end` after a sub-step of length `len`; `affine`:
+    /// every element is affine on its branch there.
+    fn commit_accept<const M: usize>(&mut self, len: f64, t_end: f64, affine: bool) {
+        let m = fixed_m::<M>(self.model.nl_dofs.len());
         match self.xb_tangents {
             Tangents::None => self.tangents_ok = false,
             Tangents::Buffers => {
@@ -1412,7 +1431,7 @@ impl<'e> Integrator<'e> {
         }
         if self.drift.is_some() {
             self.walk_lattice(t_end)?;
-        } else {
+        } else if !(self.affine_grid && self.affine_grid_step(t_end)) {
             self.walk(t_end, self.h, 0, true, 0)?;
         }
         self.k += 1;
@@ -2053,7 +2072,7 @@ fn choose_propagator(
     } else if model.physical.is_some() {
         "a Craig–Bampton reduced model".to_string()
     } else {
-        match ModalEngine::new(model, h) {
+        match ModalEngine::new(model, h, settings.energy_check) {
             Ok(md) => {
                 let note = format!(
                     "modal ({} coordinates, eigenvector condition {:.1e})",
@@ -2073,4 +2092,18 @@ fn choose_propagator(
         });
     }
     Ok((None, format!("physical (modal not used: {why_not})")))
+}
+
+/// Widens the (min, max) of each output by its value `out` (f64::min/max
+/// semantics: a NaN output is skipped).
+#[inline]
+fn widen(ext: &mut [(f64, f64)], out: &[f64]) {
+    for (slot, &val) in ext.iter_mut().zip(out) {
+        if val < slot.0 {
+            slot.0 = val;
+        }
+        if val > slot.1 {
+            slot.1 = val;
+        }
+    }
 }

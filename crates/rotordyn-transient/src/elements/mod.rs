@@ -91,6 +91,26 @@ pub trait NonlinearElement: Debug + Send + Sync {
     /// [`output_specs`](Self::output_specs).
     fn outputs(&self, t: f64, omega: f64, q: &[f64], v: &[f64], out: &mut [f64]);
 
+    /// The switching functions (into `sw`), the outputs (into `out`) and
+    /// the state code at one state in one call: what the solver reads of
+    /// every accepted step. Must equal [`switching`](Self::switching),
+    /// [`outputs`](Self::outputs) and [`state_code`](Self::state_code)
+    /// (the default calls them; an element whose three share work, e.g. a
+    /// radius, computes it once).
+    #[allow(clippy::too_many_arguments)]
+    fn observe(
+        &self,
+        t: f64,
+        omega: f64,
+        q: &[f64],
+        v: &[f64],
+        sw: &mut [f64],
+        out: &mut [f64],
+    ) -> usize {
+        self.switching(omega, q, v, sw);
+        self.outputs(t, omega, q, v, out);
+        self.state_code(q, v)
+    }
     /// Characteristic length of the element (m): clearance, gap. Used to
     /// scale Newton tolerances and the runaway bound.
     fn length_scale(&self) -> f64;

@@ -151,6 +151,32 @@ impl RubElement {
             }
         }
     }
+
+    /// Switching functions from the kinematics: the penetration, and the
+    /// slip velocity for an exact friction sign.
+    fn switching_of(&self, k: &Kin, out: &mut [f64]) {
+        out[0] = k.pen;
+        if self.n_switching() > 1 {
+            out[1] = k.vs;
+        }
+    }
+
+    /// Outputs from the kinematics (see `OUTPUTS`).
+    fn outputs_of(&self, k: &Kin, out: &mut [f64]) {
+        let (fnn, ft) = if k.pen > 0.0 {
+            let (fnn, _) = self.normal_force(k.pen);
+            let (s, _) = self.friction_sign(k.vs);
+            (fnn, -self.mu * fnn * s)
+        } else {
+            (0.0, 0.0)
+        };
+        out[0] = fnn;
+        out[1] = ft;
+        // forces stay far below the range where the squares would overflow
+        out[2] = (fnn * fnn + ft * ft).sqrt();
+        out[3] = k.pen;
+        out[4] = k.vs;
+    }
 }
 
 impl NonlinearElement for RubElement {
@@ -221,11 +247,7 @@ impl NonlinearElement for RubElement {
     }
 
     fn switching(&self, omega: f64, q: &[f64], v: &[f64], out: &mut [f64]) {
-        let k = self.kin(omega, q, v);
-        out[0] = k.pen;
-        if self.n_switching() > 1 {
-            out[1] = k.vs;
-        }
+        self.switching_of(&self.kin(omega, q, v), out);
     }
 
     fn state_code(&self, q: &[f64], _v: &[f64]) -> usize {
@@ -246,20 +268,23 @@ impl NonlinearElement for RubElement {
     }
 
     fn outputs(&self, _t: f64, omega: f64, q: &[f64], v: &[f64], out: &mut [f64]) {
+        self.outputs_of(&self.kin(omega, q, v), out);
+    }
+
+    /// The kinematics computed once for all three.
+    fn observe(
+        &self,
+        _t: f64,
+        omega: f64,
+        q: &[f64],
+        v: &[f64],
+        sw: &mut [f64],
+        out: &mut [f64],
+    ) -> usize {
         let k = self.kin(omega, q, v);
-        let (fnn, ft) = if k.pen > 0.0 {
-            let (fnn, _) = self.normal_force(k.pen);
-            let (s, _) = self.friction_sign(k.vs);
-            (fnn, -self.mu * fnn * s)
-        } else {
-            (0.0, 0.0)
-        };
-        out[0] = fnn;
-        out[1] = ft;
-        // forces stay far below the range where the squares would overflow
-        out[2] = (fnn * fnn + ft * ft).sqrt();
-        out[3] = k.pen;
-        out[4] = k.vs;
+        self.switching_of(&k, sw);
+        self.outputs_of(&k, out);
+        self.state_code(q, v)
     }
 
     fn length_scale(&self) -> f64 {

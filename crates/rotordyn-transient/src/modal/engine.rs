@@ -1,6 +1,7 @@
 //! The modal propagator's run state inside the integrator.
 
 use super::kernels::{add_inputs, axpy_c, dot_re};
+use super::op::MAX_EXTRA_ROWS;
 use super::{CVec, ModalBasis, ModalOp};
 use crate::model::LinearModel;
 
@@ -39,6 +40,9 @@ pub(crate) struct ModalEngine {
     energy_rows: Vec<usize>,
     /// `Re(V_r κ w(P_b))` of the grid operator for those rows (`[k·m + b]`).
     energy_kf: Vec<f64>,
+    /// Those rows of the grid prediction (when the grid operator returns
+    /// them, see [`ModalOp::rows`]).
+    energy_lin: Vec<f64>,
     /// Per state row of [q; q̇]: a nonlinear DOF's row, kept by the solver.
     pub nl_row: Vec<bool>,
 }
@@ -47,8 +51,9 @@ pub(crate) struct ModalEngine {
 const GRID: usize = 0;
 
 impl ModalEngine {
-    /// The engine for `model` stepping Δt = `h`, or why it does not apply.
-    pub fn new(model: &LinearModel, h: f64) -> Result<Self, String> {
+    /// The engine for `model` stepping Δt = `h`, or why it does not apply;
+    /// `energy`: the energy integrals are kept.
+    pub fn new(model: &LinearModel, h: f64, energy: bool) -> Result<Self, String> {
         let basis = ModalBasis::new(model)?;
         let n = model.n;
         let mut nl_row = vec![false; 2 * n];
@@ -67,9 +72,18 @@ impl ModalEngine {
             .collect();
         energy_rows.sort_unstable();
         energy_rows.dedup();
-        let mut scratch = ModalOp::new(&basis, h);
+        if !energy {
+            energy_rows.clear();
+        }
+        let mut scratch = ModalOp::new(&basis, h, &[]);
         scratch.set_length(&basis, h, false);
-        let ops = [ModalOp::new(&basis, h), scratch];
+        // the grid prediction returns the energy rows when they are few
+        let grid_rows = if energy_rows.len() <= MAX_EXTRA_ROWS {
+            &energy_rows[..]
+        } else {
+            &[]
+        };
+        let ops = [ModalOp::new(&basis, h, grid_rows), scratch];
         let np = basis.np;
 
         let m = basis.m;
@@ -88,6 +102,8 @@ impl ModalEngine {
         }
         Ok(Self {
             energy_kf,
+            energy_lin: vec![0.0; ops[GRID].rows.len()],
+
             z: basis.zero_state(),
             form_y: false,
             zt: basis.zero_state(),
@@ -162,8 +178,7 @@ impl ModalEngine {
                 f0,
                 phases,
                 &mut self.zb,
-                u_lin,
-                v_lin,
+                (u_lin, v_lin, &mut self.energy_lin),
             );
             self.zb_form_y = true;
         } else {
@@ -231,8 +246,14 @@ impl ModalEngine {
     /// forces `f1`) into `x`.
     pub fn candidate_energy_rows(&self, f1: &[f64], x: &mut [f64]) {
         let m = f1.len();
+        // a grid prediction (form y) returned its rows
+        let returned = self.zb_form_y && !self.energy_lin.is_empty();
         for (k, &r) in self.energy_rows.iter().enumerate() {
-            let mut v = self.basis.row(&self.zb, r);
+            let mut v = if returned {
+                self.energy_lin[k]
+            } else {
+                self.basis.row(&self.zb, r)
+            };
             if self.zb_form_y {
                 // z = y + κ w(P f₁): row r of V κ w(P) per unit force
                 for (b, &fb) in f1.iter().enumerate() {

@@ -33,11 +33,23 @@ pub(crate) struct ModalOp {
     /// nonlinear DOF a: c_q,a and c_v,a (re, im)] — one pointer, fixed
     /// offsets.
     pub(super) pack: Vec<f64>,
+    /// The extra rows' reconstruction coefficients chunk by chunk: per four
+    /// coordinates, per row, 4-lane vectors of (re, im).
+    rows_pack: Vec<f64>,
+    /// Rows of [q; q̇] the grid prediction also returns (the energy
+    /// integrals'), at most [`MAX_EXTRA_ROWS`].
+    pub(super) rows: Vec<usize>,
 }
 
+/// Most extra rows the grid prediction returns (more: [`ModalEngine`]
+/// reconstructs them row by row).
+pub(crate) const MAX_EXTRA_ROWS: usize = 32;
+
 impl ModalOp {
-    /// The operator of step length `h` (s).
-    pub fn new(basis: &ModalBasis, h: f64) -> Self {
+    /// The operator of step length `h` (s) whose grid prediction also
+    /// returns the state rows `rows` (at most [`MAX_EXTRA_ROWS`]).
+    pub fn new(basis: &ModalBasis, h: f64, rows: &[usize]) -> Self {
+        assert!(rows.len() <= MAX_EXTRA_ROWS, "too many extra rows");
         let (np, m) = (basis.np, basis.m);
         let mut op = Self {
             coef: Coef::new(h, 0.5, 0.25, 0.0),
@@ -51,6 +63,8 @@ impl ModalOp {
             s: vec![0.0; m * m],
             full: true,
             pack: vec![0.0; np / LANES * pack_stride(m)],
+            rows_pack: vec![0.0; np * 2 * rows.len()],
+            rows: rows.to_vec(),
         };
         op.set_length(basis, h, true);
         op
@@ -248,12 +262,24 @@ impl ModalOp {
                 put(o + 3, &basis.cv.im, a * np);
             }
         }
+        let ne = self.rows.len();
+        if ne == 0 {
+            return;
+        }
+        for (ch, rec) in self.rows_pack.chunks_exact_mut(2 * ne * LANES).enumerate() {
+            for (k, &r) in self.rows.iter().enumerate() {
+                let c0 = r * np + ch * LANES;
+                rec[2 * k * LANES..][..LANES].copy_from_slice(&basis.rec.re[c0..c0 + LANES]);
+                rec[(2 * k + 1) * LANES..][..LANES].copy_from_slice(&basis.rec.im[c0..c0 + LANES]);
+            }
+        }
     }
 
     /// Linear prediction `out = μ z + Σ_b inp_b f_b + κ(w_c (c₀ + c₁) +
     /// w_s (s₀ + s₁) + 2 w_g)` with the force input vectors `inp` (κ w(P) or
     /// (1 + μ) κ w(P), see [`ModalEngine`]); the nonlinear DOFs'
-    /// displacements and velocities of `out` into `u_lin`, `v_lin`.
+    /// displacements and velocities of `out` into `u_lin`, `v_lin`, and
+    /// its extra rows ([`Self::rows`]) into `extra`.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn predict<const M: usize>(
         &self,
@@ -263,8 +289,7 @@ impl ModalOp {
         f: &[f64],
         (cc, ss): (f64, f64),
         out: &mut CVec,
-        u_lin: &mut [f64],
-        v_lin: &mut [f64],
+        (u_lin, v_lin, extra): (&mut [f64], &mut [f64], &mut [f64]),
     ) {
         #[cfg(target_arch = "x86_64")]
         if M > 0 && self.full {
@@ -272,12 +297,23 @@ impl ModalOp {
                 let use_g = std::ptr::eq(inp, &self.g);
                 simd.vectorize(
                     #[inline(always)]
-                    || self.predict_v3::<M>(simd, basis, z, use_g, f, (cc, ss), out, u_lin, v_lin),
+                    || {
+                        self.predict_v3::<M>(
+                            simd,
+                            basis,
+                            z,
+                            use_g,
+                            f,
+                            (cc, ss),
+                            out,
+                            (u_lin, v_lin, extra),
+                        )
+                    },
                 );
                 return;
             }
         }
-        self.predict_portable::<M>(basis, z, inp, f, (cc, ss), out, u_lin, v_lin)
+        self.predict_portable::<M>(basis, z, inp, f, (cc, ss), out, (u_lin, v_lin, extra))
     }
 
     /// [`Self::predict`] in elementwise passes and separate dot products
@@ -291,8 +327,7 @@ impl ModalOp {
         f: &[f64],
         (cc, ss): (f64, f64),
         out: &mut CVec,
-        u_lin: &mut [f64],
-        v_lin: &mut [f64],
+        (u_lin, v_lin, extra): (&mut [f64], &mut [f64], &mut [f64]),
     ) {
         dispatch(
             #[inline(always)]
@@ -315,6 +350,9 @@ impl ModalOp {
                     axpy_c(&inp.re[b * np..][..np], &inp.im[b * np..][..np], fb, out);
                 }
                 basis.nl_displacements_velocities(out, u_lin, v_lin);
+                for (e, &r) in extra.iter_mut().zip(&self.rows) {
+                    *e = basis.row(out, r);
+                }
             },
         )
     }
@@ -334,8 +372,7 @@ impl ModalOp {
         f: &[f64],
         (cc, ss): (f64, f64),
         out: &mut CVec,
-        u_lin: &mut [f64],
-        v_lin: &mut [f64],
+        (u_lin, v_lin, extra): (&mut [f64], &mut [f64], &mut [f64]),
     ) {
         use pulp::{f64x4, Simd};
         let np = basis.np;
@@ -382,10 +419,63 @@ impl ModalOp {
                 va[a] = add(va[a], sub(mul(ld(o + 2), re), mul(ld(o + 3), im)));
             }
         }
+        let sum = |x: f64x4| {
+            let x: [f64; LANES] = pulp::cast(x);
+            (x[0] + x[1]) + (x[2] + x[3])
+        };
         for a in 0..M {
-            let (u, v): ([f64; LANES], [f64; LANES]) = (pulp::cast(ua[a]), pulp::cast(va[a]));
-            u_lin[a] = (u[0] + u[1]) + (u[2] + u[3]);
-            v_lin[a] = (v[0] + v[1]) + (v[2] + v[3]);
+            u_lin[a] = sum(ua[a]);
+            v_lin[a] = sum(va[a]);
+        }
+        self.extra_rows_v3(simd, out, extra);
+    }
+
+    /// The extra rows ([`Self::rows`]) of the prediction `out` into
+    /// `extra`: two rows at a time over [`Self::rows_pack`], in the lane
+    /// order of [`dot_re`] (the same bits as [`ModalBasis::row`]).
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn extra_rows_v3(&self, simd: pulp::x86::V3, out: &CVec, extra: &mut [f64]) {
+        use pulp::{f64x4, Simd};
+        let ne = self.rows.len();
+        if ne == 0 {
+            return;
+        }
+        let np = out.re.len();
+        let (or_all, oi_all) = (&out.re[..np], &out.im[..np]);
+        let sum = |x: f64x4| {
+            let x: [f64; LANES] = pulp::cast(x);
+            (x[0] + x[1]) + (x[2] + x[3])
+        };
+        let zero = simd.splat_f64s(0.0);
+        let per_chunk = 2 * ne * LANES;
+        let mut k = 0;
+        while k < ne {
+            let pair = k + 1 < ne;
+            let (mut a0, mut a1) = (zero, zero);
+            for (ch, rec) in self.rows_pack.chunks_exact(per_chunk).enumerate() {
+                let c0 = ch * LANES;
+                let re: f64x4 = pulp::cast(*lanes(or_all, c0));
+                let im: f64x4 = pulp::cast(*lanes(oi_all, c0));
+                let ld = |j: usize| -> f64x4 { pulp::cast(*lanes(rec, j * LANES)) };
+                let t0 = simd.sub_f64s(
+                    simd.mul_f64s(ld(2 * k), re),
+                    simd.mul_f64s(ld(2 * k + 1), im),
+                );
+                a0 = simd.add_f64s(a0, t0);
+                if pair {
+                    let t1 = simd.sub_f64s(
+                        simd.mul_f64s(ld(2 * k + 2), re),
+                        simd.mul_f64s(ld(2 * k + 3), im),
+                    );
+                    a1 = simd.add_f64s(a1, t1);
+                }
+            }
+            extra[k] = sum(a0);
+            if pair {
+                extra[k + 1] = sum(a1);
+            }
+            k += 2;
         }
     }
 }
@@ -449,7 +539,9 @@ mod tests {
         let model = paper_model();
         let basis = ModalBasis::new(&model).expect("diagonalisable");
         assert_eq!(basis.m, 3);
-        let op = ModalOp::new(&basis, 1e-4);
+        // extra rows: a displacement and a velocity row outside the nonlinear DOFs
+        let rows = [0, model.n + 1];
+        let op = ModalOp::new(&basis, 1e-4, &rows);
         let np = basis.np;
         let mut z = basis.zero_state();
         z.re[..basis.nc].copy_from_slice(&noise(1, basis.nc));
@@ -457,23 +549,19 @@ mod tests {
         let f = noise(3, 3);
         let run = |portable: bool, inp: &CVec| {
             let mut out = CVec::zeros(np);
-            let (mut u, mut v) = (vec![0.0; 3], vec![0.0; 3]);
+            let (mut u, mut v, mut e) = (vec![0.0; 3], vec![0.0; 3], vec![0.0; 2]);
+            let rows = (&mut u[..], &mut v[..], &mut e[..]);
             if portable {
-                op.predict_portable::<3>(
-                    &basis,
-                    &z,
-                    inp,
-                    &f,
-                    (0.3, -0.7),
-                    &mut out,
-                    &mut u,
-                    &mut v,
-                );
+                op.predict_portable::<3>(&basis, &z, inp, &f, (0.3, -0.7), &mut out, rows);
             } else {
-                op.predict::<3>(&basis, &z, inp, &f, (0.3, -0.7), &mut out, &mut u, &mut v);
+                op.predict::<3>(&basis, &z, inp, &f, (0.3, -0.7), &mut out, rows);
             }
             let bits = |x: &[f64]| x.iter().map(|y| y.to_bits()).collect::<Vec<_>>();
-            (bits(&out.re), bits(&out.im), bits(&u), bits(&v))
+            // the extra rows are the rows of the prediction
+            for (k, &r) in op.rows.iter().enumerate() {
+                assert_eq!(e[k].to_bits(), basis.row(&out, r).to_bits());
+            }
+            (bits(&out.re), bits(&out.im), bits(&u), bits(&v), bits(&e))
         };
         for inp in [&op.kf, &op.g] {
             assert_eq!(run(true, inp), run(false, inp));
