@@ -109,6 +109,48 @@ struct EnergyAcc {
     t0: f64,
     v0: f64,
     q_start: Vec<f64>,
+    /// The DOFs the unbalance and damping integrals read, and those terms
+    /// in indices into it: (k, Fc_i, Fs_i) and (k_i, k_j, c_ij).
+    dofs: Vec<usize>,
+    unb: Vec<(usize, f64, f64)>,
+    damp: Vec<(usize, usize, f64)>,
+    /// Per DOF of `dofs`: the sub-step's displacement increment and mean
+    /// velocity (work).
+    dq: Vec<f64>,
+    v_mean: Vec<f64>,
+}
+
+impl EnergyAcc {
+    /// The accumulators for `model`'s unbalance and damping terms.
+    fn new(model: &LinearModel) -> Self {
+        let mut dofs: Vec<usize> = model
+            .unb_nz
+            .iter()
+            .copied()
+            .chain(model.damp_nz.iter().flat_map(|&(i, j, _)| [i, j]))
+            .collect();
+        dofs.sort_unstable();
+        dofs.dedup();
+        let at = |i: usize| dofs.binary_search(&i).unwrap_or_default();
+        let unb = model
+            .unb_nz
+            .iter()
+            .map(|&i| (at(i), model.fc[i], model.fs[i]))
+            .collect();
+        let damp = model
+            .damp_nz
+            .iter()
+            .map(|&(i, j, c)| (at(i), at(j), c))
+            .collect();
+        Self {
+            dq: vec![0.0; dofs.len()],
+            v_mean: vec![0.0; dofs.len()],
+            dofs,
+            unb,
+            damp,
+            ..Self::default()
+        }
+    }
 }
 
 /// Operators of the explicit central-difference drift (column-major):
@@ -158,9 +200,10 @@ struct NewtonFail {
 pub struct Integrator<'e> {
     pub(crate) model: LinearModel,
     pub(crate) elements: &'e [Box<dyn NonlinearElement>],
-    /// Step operators: `ops[BASE]` the grid step Δt, `ops[SCRATCH]` any
-    /// length (refactorised on demand), then the lattice operators of
-    /// ℓ·Δt/`cells` built on first use (`lattice_idx[ℓ]`, 0 = not built).
+    /// Physical step operators: `ops[BASE]` the grid step Δt,
+    /// `ops[SCRATCH]` any length (refactorised on demand), then the lattice
+    /// operators of ℓ·Δt/`cells` built on first use (`lattice_idx[ℓ]`, 0 =
+    /// not built). Empty under the modal propagator.
     ops: Vec<StepOperator>,
     lattice_idx: Vec<usize>,
     /// Lattice cells per grid step (0 until the drift check at set-up).
@@ -307,8 +350,15 @@ impl<'e> Integrator<'e> {
         let h = period / settings.steps_per_period as f64;
         let (gamma, beta, alpha) = settings.scheme.coefficients();
         let (modal, propagator_note) = choose_propagator(&model, elements, settings, h)?;
-        let base = StepOperator::grid(&model, h, gamma, beta, alpha)?;
-        let scratch = StepOperator::scratch(&model, gamma, beta, alpha);
+        // the physical step operators (the modal propagator needs none)
+        let ops = if modal.is_some() {
+            Vec::new()
+        } else {
+            vec![
+                StepOperator::grid(&model, h, gamma, beta, alpha)?,
+                StepOperator::scratch(&model, gamma, beta, alpha),
+            ]
+        };
         let n = model.n;
         let m = model.nl_dofs.len();
         let kmax = elements.iter().map(|e| e.dofs().len()).max().unwrap_or(0);
@@ -333,10 +383,11 @@ impl<'e> Integrator<'e> {
         } else {
             1.0
         };
+        let energy = EnergyAcc::new(&model);
         let mut me = Self {
             model,
             elements,
-            ops: vec![base, scratch],
+            ops,
             lattice_idx: Vec::new(),
             cells: 0,
             scheme: (gamma, beta, alpha),
@@ -381,7 +432,7 @@ impl<'e> Integrator<'e> {
             obs_code: vec![0; elements.len()],
             sw_off,
             stats: Stats::default(),
-            energy: EnergyAcc::default(),
+            energy,
             state_time: elements
                 .iter()
                 .map(|e| vec![0.0; e.state_labels().len()])
@@ -537,12 +588,10 @@ impl<'e> Integrator<'e> {
         self.x = x;
         self.sw0 = sw;
         let (t0, v0) = self.model.energies(&self.x[..n], &self.x[n..2 * n]);
-        self.energy = EnergyAcc {
-            t0,
-            v0,
-            q_start: self.x[..n].to_vec(),
-            ..Default::default()
-        };
+        let acc = &mut self.energy;
+        (acc.work_unb, acc.work_nl, acc.dissipated) = (0.0, 0.0, 0.0);
+        (acc.t0, acc.v0) = (t0, v0);
+        acc.q_start = self.x[..n].to_vec();
         self.project_modal();
         self.model.sync_physical(&self.x);
         Ok(())
@@ -981,16 +1030,11 @@ impl<'e> Integrator<'e> {
         }
     }
 
-    /// One sub-step on an affine branch: with every element affine on the
-    /// current state's branch, `f(u) = f₀ + F_q (u − u₀) + F_v (v(u) − v₀)`
-    /// exactly (tangents of the current state) with `v(u) = ṽ + a₁ (u − q̃)`
-    /// on the nonlinear DOFs, i.e. `f(u) = g + T u`, `T = F_q + a₁ F_v`.
-    /// The step equation `u − u_lin − (1+α) S f(u) = 0` is then linear:
-    /// `u = J⁻¹ u_lin + J⁻¹(1+α)S g` with `J = I − (1+α) S T`, whose inverse
-    /// products are kept while the operator and the tangents stay the same.
-    /// Leaves `u` and `fb`; returns false when J is singular.
-    fn affine_solve<const M: usize>(&mut self, op_idx: usize, c: Coef) -> bool {
-        let n = self.model.n;
+    /// The affine solve's matrices for the operator `op_idx` (coefficients
+    /// `c`, S in `s_cur`) and the current tangents: T = F_q + a₁F_v,
+    /// J = I − (1+α) S T factorised, J⁻¹ and J⁻¹(1+α)S (kept while the
+    /// operator and the tangents stay the same). False when J is singular.
+    fn affine_prepare<const M: usize>(&mut self, op_idx: usize, c: Coef) -> bool {
         let m = fixed_m::<M>(self.model.nl_dofs.len());
         let w = 1.0 + c.alpha;
         let key = (op_idx, c.h.to_bits(), self.tangent_gen);
@@ -1028,6 +1072,23 @@ impl<'e> Integrator<'e> {
             }
             lin.key = Some(key);
         }
+        true
+    }
+
+    /// One sub-step on an affine branch: with every element affine on the
+    /// current state's branch, `f(u) = f₀ + F_q (u − u₀) + F_v (v(u) − v₀)`
+    /// exactly (tangents of the current state) with `v(u) = ṽ + a₁ (u − q̃)`
+    /// on the nonlinear DOFs, i.e. `f(u) = g + T u`, `T = F_q + a₁ F_v`.
+    /// The step equation `u − u_lin − (1+α) S f(u) = 0` is then linear:
+    /// `u = J⁻¹ u_lin + J⁻¹(1+α)S g` with `J = I − (1+α) S T`, whose inverse
+    /// products are kept while the operator and the tangents stay the same.
+    /// Leaves `u` and `fb`; returns false when J is singular.
+    fn affine_solve<const M: usize>(&mut self, op_idx: usize, c: Coef) -> bool {
+        let n = self.model.n;
+        let m = fixed_m::<M>(self.model.nl_dofs.len());
+        if !self.affine_prepare::<M>(op_idx, c) {
+            return false;
+        }
         // g = f₀ − F_q u₀ + F_v (ṽ − a₁ q̃ − v₀) on the nonlinear DOFs
         // (slices of the known lengths: no bounds checks in the loops)
         let nl = &self.model.nl_dofs[..m];
@@ -1045,6 +1106,7 @@ impl<'e> Integrator<'e> {
             }
             res[a] = g;
         }
+        let lin = &self.affine;
         let (jinv, jws, t) = (&lin.jinv[..m * m], &lin.jinv_ws[..m * m], &lin.t[..m * m]);
         let (u, u_lin, fb) = (&mut self.u[..m], &self.u_lin[..m], &mut self.fb[..m]);
         for a in 0..m {
@@ -1330,35 +1392,39 @@ impl<'e> Integrator<'e> {
         let n = self.model.n;
         let (s0, c0) = self.sincos(self.t);
         let (s1, c1) = self.sincos(t_end);
-        // displacement increment of DOF i over the sub-step; the modal
-        // propagator keeps the velocity rows only: len·(q̇₀ + q̇₁)/2,
-        // the trapezoidal rule's own increment
+        // displacement increment and mean velocity of each DOF read; the
+        // modal propagator keeps the velocity rows only: the increment is
+        // len·(q̇₀ + q̇₁)/2, the trapezoidal rule's own
         let modal = self.modal.is_some();
         let (x, xb) = (&self.x, &self.xb);
-        let dq = |i: usize| {
-            if modal {
-                0.5 * len * (x[n + i] + xb[n + i])
+        let acc = &mut self.energy;
+        for ((&i, dq), vm) in acc.dofs.iter().zip(&mut acc.dq).zip(&mut acc.v_mean) {
+            let v_sum = x[n + i] + xb[n + i];
+            *dq = if modal {
+                0.5 * len * v_sum
             } else {
                 xb[i] - x[i]
-            }
-        };
-        let mut wu = 0.0;
-        for &i in &self.model.unb_nz {
-            let f0 = c0 * self.model.fc[i] + s0 * self.model.fs[i];
-            let f1 = c1 * self.model.fc[i] + s1 * self.model.fs[i];
-            wu += dq(i) * 0.5 * (f0 + f1);
+            };
+            *vm = 0.5 * v_sum;
         }
-        let mut d = 0.0;
-        for &(i, j, cij) in &self.model.damp_nz {
-            d += dq(i) * cij * 0.5 * (x[n + j] + xb[n + j]);
+        let (dq, v_mean) = (&acc.dq[..], &acc.v_mean[..]);
+        let mut wu = 0.0;
+        for &(k, fc, fs) in &acc.unb {
+            let (f0, f1) = (c0 * fc + s0 * fs, c1 * fc + s1 * fs);
+            wu += dq[k] * 0.5 * (f0 + f1);
+        }
+        // four partial sums: the terms are independent
+        let mut d = [0.0; 4];
+        for (l, &(k, kj, c)) in acc.damp.iter().enumerate() {
+            d[l % 4] += dq[k] * c * v_mean[kj];
         }
         let mut wn = 0.0;
         for (b, &dd) in self.model.nl_dofs.iter().enumerate() {
-            wn += (self.xb[dd] - self.x[dd]) * 0.5 * (self.f0[b] + self.fb[b]);
+            wn += (xb[dd] - x[dd]) * 0.5 * (self.f0[b] + self.fb[b]);
         }
-        self.energy.work_unb += wu;
-        self.energy.dissipated += d;
-        self.energy.work_nl += wn;
+        acc.work_unb += wu;
+        acc.dissipated += (d[0] + d[1]) + (d[2] + d[3]);
+        acc.work_nl += wn;
     }
 
     /// Makes the candidate `xb` (forces `fb`, tangents per `xb_tangents`)

@@ -7,9 +7,9 @@ use super::{widen, Integrator, Tangents, BASE};
 impl Integrator<'_> {
     /// One grid step Δt ending at `t_end` on the current affine branch
     /// (see [`Self::affine_solve`]) when it applies: the modal propagator,
-    /// every element affine on the current state's branch, the affine
-    /// solve's inverse products current for the grid operator, and no
-    /// switching function changing sign over the step. It performs the
+    /// every element affine on the current state's branch with its tangents
+    /// known (the affine solve's matrices are prepared when they changed),
+    /// and no switching function changing sign over the step. It performs the
     /// general path's operations in the same order (the same bits) without
     /// its bookkeeping. Returns false, having committed nothing, when it
     /// does not apply; the general path then takes the step.
@@ -23,11 +23,19 @@ impl Integrator<'_> {
     }
 
     fn affine_grid_step_m<const M: usize>(&mut self, t_end: f64) -> bool {
-        if !(self.branch_affine && self.tangents_ok)
-            || self.affine.key != Some((BASE, self.h.to_bits(), self.tangent_gen))
-            || self.modal.is_none()
-        {
+        if !(self.branch_affine && self.tangents_ok) {
             return false;
+        }
+        let Some(md) = self.modal.as_deref() else {
+            return false;
+        };
+        let c = md.op(BASE).coef;
+        if self.affine.key != Some((BASE, c.h.to_bits(), self.tangent_gen)) {
+            // new tangents: the affine solve's matrices first
+            self.s_cur[..M * M].copy_from_slice(&md.op(BASE).s[..M * M]);
+            if !self.affine_prepare::<M>(BASE, c) {
+                return false;
+            }
         }
         let (s0, c0) = self.sincos(self.t);
         let (s1, c1) = self.sincos(t_end);
@@ -42,7 +50,7 @@ impl Integrator<'_> {
             &mut self.u_lin,
             &mut self.v_lin,
         );
-        let a1c = md.op(BASE).coef.a1c;
+        let a1c = c.a1c;
         let nl = &self.model.nl_dofs[..M];
         let (u_lin, v_lin) = (&self.u_lin[..M], &self.v_lin[..M]);
         // g = f₀ − F_q u₀ + F_v (ṽ − a₁ q̃ − v₀), u = J⁻¹ u_lin + J⁻¹(1+α)S g,
