@@ -772,11 +772,20 @@ impl<'e> Integrator<'e> {
                     &mut self.u_lin,
                     &mut self.v_lin,
                 );
+                let op = md.op(op_idx);
+                if op_idx == BASE {
+                    grid_velocities(
+                        op.coef.a1c,
+                        (&self.x, self.model.n),
+                        nl,
+                        &self.u_lin,
+                        &mut self.v_lin,
+                    );
+                }
                 for (b, &d) in nl.iter().enumerate() {
                     self.q_t[d] = self.u_lin[b];
                     self.v_t[d] = self.v_lin[b];
                 }
-                let op = md.op(op_idx);
                 self.s_cur[..m * m].copy_from_slice(&op.s[..m * m]);
                 op.coef
             }
@@ -2171,5 +2180,21 @@ fn widen(ext: &mut [(f64, f64)], out: &[f64]) {
         if val > slot.1 {
             slot.1 = val;
         }
+    }
+}
+
+/// The grid prediction's velocities of the nonlinear DOFs `nl` from its
+/// displacements `u_lin` by the trapezoidal rule, `ṽ = a₁(q̃ − q₀) − v₀`
+/// (a₁ = 2/Δt; q₀, v₀ from the state `x` = [q; q̇; …] of n DOFs).
+#[inline]
+fn grid_velocities(
+    a1c: f64,
+    (x, n): (&[f64], usize),
+    nl: &[usize],
+    u_lin: &[f64],
+    v_lin: &mut [f64],
+) {
+    for ((v, &u), &d) in v_lin.iter_mut().zip(u_lin).zip(nl) {
+        *v = a1c * (u - x[d]) - x[n + d];
     }
 }

@@ -2,7 +2,7 @@
 //! element affine on the current branch, the affine solve's matrices
 //! current, and no switching function changing sign over the step.
 
-use super::{widen, Integrator, Tangents, BASE};
+use super::{grid_velocities, widen, Integrator, Tangents, BASE};
 
 impl Integrator<'_> {
     /// One grid step Δt ending at `t_end` on the current affine branch
@@ -52,6 +52,13 @@ impl Integrator<'_> {
         );
         let a1c = c.a1c;
         let nl = &self.model.nl_dofs[..M];
+        grid_velocities(
+            a1c,
+            (&self.x, n),
+            nl,
+            &self.u_lin[..M],
+            &mut self.v_lin[..M],
+        );
         let (u_lin, v_lin) = (&self.u_lin[..M], &self.v_lin[..M]);
         // g = f₀ − F_q u₀ + F_v (ṽ − a₁ q̃ − v₀), u = J⁻¹ u_lin + J⁻¹(1+α)S g,
         // f₁ = g + T u (as in `affine_solve`)

@@ -324,6 +324,16 @@ impl ModalBasis {
         )
     }
 
+    /// Displacements of the nonlinear DOFs of the state `z` into `u` (m).
+    #[inline(always)]
+    pub fn nl_displacements(&self, z: &CVec, u: &mut [f64]) {
+        let np = self.np;
+        for (a, ua) in u[..self.m].iter_mut().enumerate() {
+            let r = a * np..(a + 1) * np;
+            *ua = dot_re(&self.cq.re[r.clone()], &self.cq.im[r], &z.re, &z.im);
+        }
+    }
+
     /// Displacements and velocities of the nonlinear DOFs of the state `z`
     /// into `u`, `v` (m each).
     #[inline(always)]

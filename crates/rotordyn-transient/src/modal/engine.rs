@@ -158,7 +158,11 @@ impl ModalEngine {
     }
 
     /// Linear prediction of sub-step `op_idx` from the state with forces
-    /// `f0` (see [`ModalOp::predict`]).
+    /// `f0` (see [`ModalOp::predict`]): the nonlinear DOFs' displacements
+    /// into `u_lin`, and for a scratch sub-step their velocities into
+    /// `v_lin`. The grid step leaves `v_lin` to the caller: the trapezoidal
+    /// rule gives `ṽ = (2/Δt)(q̃ − q₀) − v₀` exactly (the velocity update of
+    /// the physical propagator), which saves the kernel m dot products.
     pub fn predict<const M: usize>(
         &mut self,
         op_idx: usize,
@@ -178,7 +182,7 @@ impl ModalEngine {
                 f0,
                 phases,
                 &mut self.zb,
-                (u_lin, v_lin, &mut self.energy_lin),
+                (u_lin, &mut self.energy_lin),
             );
             self.zb_form_y = true;
         } else {

@@ -119,7 +119,7 @@ pub(super) fn rotate_and_force(
 
 /// Doubles per coordinate chunk in [`ModalOp::pack`] for m nonlinear DOFs.
 pub(super) const fn pack_stride(m: usize) -> usize {
-    (8 + 8 * m) * LANES
+    (8 + 6 * m) * LANES
 }
 
 /// Entries `off … off + LANES` of `v` (the arrays are padded to LANES).

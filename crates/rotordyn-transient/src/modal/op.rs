@@ -30,8 +30,7 @@ pub(crate) struct ModalOp {
     /// The grid step's data chunk by chunk for the AVX2 kernel: per four
     /// coordinates, 4-lane vectors of [Re μ, Im μ, κw_c, κw_s, 2κw_g (re, im
     /// each), κw(P_b) (re, im; b = 0…m−1), (1+μ)κw(P_b) (re, im), then per
-    /// nonlinear DOF a: c_q,a and c_v,a (re, im)] — one pointer, fixed
-    /// offsets.
+    /// nonlinear DOF a: c_q,a (re, im)] — one pointer, fixed offsets.
     pub(super) pack: Vec<f64>,
     /// The extra rows' reconstruction coefficients chunk by chunk: per four
     /// coordinates, per row, 4-lane vectors of (re, im).
@@ -255,11 +254,9 @@ impl ModalOp {
                 put(9 + 2 * m + 2 * b, &self.g.im, b * np);
             }
             for a in 0..m {
-                let o = 8 + 4 * m + 4 * a;
+                let o = 8 + 4 * m + 2 * a;
                 put(o, &basis.cq.re, a * np);
                 put(o + 1, &basis.cq.im, a * np);
-                put(o + 2, &basis.cv.re, a * np);
-                put(o + 3, &basis.cv.im, a * np);
             }
         }
         let ne = self.rows.len();
@@ -278,8 +275,9 @@ impl ModalOp {
     /// Linear prediction `out = μ z + Σ_b inp_b f_b + κ(w_c (c₀ + c₁) +
     /// w_s (s₀ + s₁) + 2 w_g)` with the force input vectors `inp` (κ w(P) or
     /// (1 + μ) κ w(P), see [`ModalEngine`]); the nonlinear DOFs'
-    /// displacements and velocities of `out` into `u_lin`, `v_lin`, and
-    /// its extra rows ([`Self::rows`]) into `extra`.
+    /// displacements of `out` into `u_lin` (their velocities follow from
+    /// the trapezoidal rule, see [`ModalEngine::predict`]), and its extra
+    /// rows ([`Self::rows`]) into `extra`.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn predict<const M: usize>(
         &self,
@@ -289,7 +287,7 @@ impl ModalOp {
         f: &[f64],
         (cc, ss): (f64, f64),
         out: &mut CVec,
-        (u_lin, v_lin, extra): (&mut [f64], &mut [f64], &mut [f64]),
+        (u_lin, extra): (&mut [f64], &mut [f64]),
     ) {
         #[cfg(target_arch = "x86_64")]
         if M > 0 && self.full {
@@ -306,14 +304,14 @@ impl ModalOp {
                             f,
                             (cc, ss),
                             out,
-                            (u_lin, v_lin, extra),
+                            (u_lin, extra),
                         )
                     },
                 );
                 return;
             }
         }
-        self.predict_portable::<M>(basis, z, inp, f, (cc, ss), out, (u_lin, v_lin, extra))
+        self.predict_portable::<M>(basis, z, inp, f, (cc, ss), out, (u_lin, extra))
     }
 
     /// [`Self::predict`] in elementwise passes and separate dot products
@@ -327,7 +325,7 @@ impl ModalOp {
         f: &[f64],
         (cc, ss): (f64, f64),
         out: &mut CVec,
-        (u_lin, v_lin, extra): (&mut [f64], &mut [f64], &mut [f64]),
+        (u_lin, extra): (&mut [f64], &mut [f64]),
     ) {
         dispatch(
             #[inline(always)]
@@ -349,7 +347,7 @@ impl ModalOp {
                 for (b, &fb) in f[..m].iter().enumerate() {
                     axpy_c(&inp.re[b * np..][..np], &inp.im[b * np..][..np], fb, out);
                 }
-                basis.nl_displacements_velocities(out, u_lin, v_lin);
+                basis.nl_displacements(out, u_lin);
                 for (e, &r) in extra.iter_mut().zip(&self.rows) {
                     *e = basis.row(out, r);
                 }
@@ -372,7 +370,7 @@ impl ModalOp {
         f: &[f64],
         (cc, ss): (f64, f64),
         out: &mut CVec,
-        (u_lin, v_lin, extra): (&mut [f64], &mut [f64], &mut [f64]),
+        (u_lin, extra): (&mut [f64], &mut [f64]),
     ) {
         use pulp::{f64x4, Simd};
         let np = basis.np;
@@ -389,7 +387,6 @@ impl ModalOp {
         let fv: [f64x4; M] = std::array::from_fn(|b| simd.splat_f64s(f[b]));
         let zero = simd.splat_f64s(0.0);
         let mut ua = [zero; M];
-        let mut va = [zero; M];
         let (zr_all, zi_all) = (&z.re[..np], &z.im[..np]);
         let (or_all, oi_all) = (&mut out.re[..np], &mut out.im[..np]);
         for (ch, rec) in self.pack.chunks_exact(stride).enumerate() {
@@ -414,9 +411,8 @@ impl ModalOp {
             or_all[c0..c0 + LANES].copy_from_slice(&rea);
             oi_all[c0..c0 + LANES].copy_from_slice(&ima);
             for a in 0..M {
-                let o = 8 + 4 * M + 4 * a;
+                let o = 8 + 4 * M + 2 * a;
                 ua[a] = add(ua[a], sub(mul(ld(o), re), mul(ld(o + 1), im)));
-                va[a] = add(va[a], sub(mul(ld(o + 2), re), mul(ld(o + 3), im)));
             }
         }
         let sum = |x: f64x4| {
@@ -425,7 +421,6 @@ impl ModalOp {
         };
         for a in 0..M {
             u_lin[a] = sum(ua[a]);
-            v_lin[a] = sum(va[a]);
         }
         self.extra_rows_v3(simd, out, extra);
     }
@@ -549,8 +544,8 @@ mod tests {
         let f = noise(3, 3);
         let run = |portable: bool, inp: &CVec| {
             let mut out = CVec::zeros(np);
-            let (mut u, mut v, mut e) = (vec![0.0; 3], vec![0.0; 3], vec![0.0; 2]);
-            let rows = (&mut u[..], &mut v[..], &mut e[..]);
+            let (mut u, mut e) = (vec![0.0; 3], vec![0.0; 2]);
+            let rows = (&mut u[..], &mut e[..]);
             if portable {
                 op.predict_portable::<3>(&basis, &z, inp, &f, (0.3, -0.7), &mut out, rows);
             } else {
@@ -561,7 +556,7 @@ mod tests {
             for (k, &r) in op.rows.iter().enumerate() {
                 assert_eq!(e[k].to_bits(), basis.row(&out, r).to_bits());
             }
-            (bits(&out.re), bits(&out.im), bits(&u), bits(&v), bits(&e))
+            (bits(&out.re), bits(&out.im), bits(&u), bits(&e))
         };
         for inp in [&op.kf, &op.g] {
             assert_eq!(run(true, inp), run(false, inp));
