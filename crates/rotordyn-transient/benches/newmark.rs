@@ -2,10 +2,13 @@
 //! 4500 rpm, linear rub k_r = 5e6 N/m, continuous looseness) with 4, 16 and
 //! 32 shaft elements (21, 69, 133 DOFs).
 //!
-//! Each measured iteration runs 20 revolutions at 256 and at 1024 steps/rev
-//! (the sanity check asks ≥ 512 for the paper's 4.8 kHz pedestal contact)
-//! from the steady contact state reached after a 40-revolution warm-up,
-//! without recording probes; throughput = steps / time. Variants, all with
+//! Each measured iteration is one run of 100 revolutions (a short
+//! production run: `run` and sweep points keep 100–300) at 256 and at 1024
+//! steps/rev (the sanity check asks ≥ 512 for the paper's 4.8 kHz pedestal
+//! contact) from the steady contact state reached after a 40-revolution
+//! warm-up, without recording probes, set-up included (one eigen-
+//! decomposition under the modal propagator, ≈ 1 ms at 21 DOF: ≈ 2 % of
+//! such a run); throughput = steps / time. Variants, all with
 //! the default (modal, see `Propagator`) propagator where it applies:
 //! `events` (default settings: event location, energy balance), `sweep`
 //! (event location without the energy integrals: what a sweep point runs),
@@ -22,6 +25,9 @@ use rotordyn_model::{presets, Model};
 use rotordyn_transient::{simulate, Propagator, Start, TransientSettings};
 use std::hint::black_box;
 use std::time::Duration;
+
+/// Revolutions per measured run.
+const REVS: usize = 100;
 
 fn paper(elements: usize) -> (rotordyn_fe::RotorSystem, f64) {
     let text = presets::toml("paper")
@@ -78,8 +84,8 @@ fn bench(c: &mut Criterion) {
         for (label, events, energy, reduction, propagator) in variants {
             let settings = TransientSettings {
                 steps_per_period: spr,
-                periods: 21,
-                discard_periods: 20,
+                periods: REVS,
+                discard_periods: REVS - 1,
                 record_elements: false,
                 event_location: events,
                 energy_check: energy,
@@ -87,7 +93,7 @@ fn bench(c: &mut Criterion) {
                 propagator,
                 ..Default::default()
             };
-            g.throughput(Throughput::Elements(21 * spr as u64));
+            g.throughput(Throughput::Elements(REVS as u64 * spr as u64));
             g.bench_function(format!("{label}/{n}dof/{spr}spr"), |b| {
                 b.iter(|| {
                     black_box(
