@@ -1,11 +1,13 @@
 //! One nonlinear case, end to end: model → assembly → transient run →
 //! Poincaré section, spectrum, order table, motion classification, and the
-//! Δt/2 check of the verdict. Shared by `run`, `sweep` and `paper`.
+//! optional evidence for the verdict (the Δt/2 check, the largest Lyapunov
+//! exponent). Shared by `run`, `sweep` and `paper`.
 
 use crate::commands::common::rpm_to_rad_s;
 use crate::error::{CliError, CliResult};
 use rotordyn_fe::RotorSystem;
 use rotordyn_model::Model;
+use rotordyn_signals::chaos::LyapunovExponent;
 use rotordyn_signals::classify::{
     classify, compare_verdicts, Classification, ClassifyInput, ClassifyOptions, VerdictComparison,
 };
@@ -14,7 +16,8 @@ use rotordyn_signals::spectrum::{
     amplitude_spectra, order_table_of_spectrum, standard_orders, OrderTable, Spectrum, Window,
 };
 use rotordyn_transient::{
-    NewtonSettings, Probe, ProbeQuantity, Scheme, Start, TimeResponse, TransientSettings,
+    lyapunov_two_trajectory, LyapunovSettings, NewtonSettings, Probe, ProbeQuantity, Scheme, Start,
+    TimeResponse, TransientSettings,
 };
 use serde::{Deserialize, Serialize};
 
@@ -259,12 +262,14 @@ pub struct Analysis {
     pub classification: Option<Classification>,
 }
 
-/// Analyses a finished response at the observation.
+/// Analyses a finished response at the observation (`lyapunov`: the
+/// run's largest Lyapunov exponent, when estimated, for the classifier).
 pub fn analyse(
     r: &TimeResponse,
     observe: &Observe,
     settings: &TransientSettings,
     speed_rpm: f64,
+    lyapunov: Option<&LyapunovExponent>,
 ) -> CliResult<Analysis> {
     let y = series(r, &observe.dof)?.to_vec();
     let x = series(r, &observe.orbit_x)?.to_vec();
@@ -328,7 +333,7 @@ pub fn analyse(
         &ClassifyInput {
             section: &section,
             spectrum: hann.as_ref(),
-            lyapunov: None,
+            lyapunov,
             rev_hz,
             attractor_span: Some([span(&y), span(&vy)]),
         },
@@ -345,7 +350,48 @@ pub fn analyse(
     })
 }
 
-/// Runs one case on an assembled system.
+/// Optional evidence for a case's motion verdict, each costing runs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct VerdictChecks {
+    /// Re-run at Δt/2 and compare the verdicts (one more run at twice the
+    /// steps).
+    pub half_dt: bool,
+    /// Estimate the largest Lyapunov exponent over the kept revolutions
+    /// (two trajectories, see [`lyapunov_of`]) and give it to the
+    /// classifier (one more pair of runs; at Δt/2 too with `half_dt`).
+    pub lyapunov: bool,
+}
+
+/// The largest Lyapunov exponent of a case: two trajectories from the
+/// run's start with the run's settings (`rotordyn_transient::
+/// lyapunov_two_trajectory`: separation 1e-6 of the elements' length
+/// scale, renormalised every revolution), averaged over the kept
+/// revolutions. None when the estimate is not finite or a trajectory
+/// diverges (the run's own divergence is reported by the run).
+pub fn lyapunov_of(
+    sys: &RotorSystem,
+    omega: f64,
+    settings: &TransientSettings,
+    start: &Start,
+) -> Option<LyapunovExponent> {
+    let kept = settings.periods.saturating_sub(settings.discard_periods);
+    if kept == 0 {
+        return None;
+    }
+    let lyap = LyapunovSettings {
+        periods: kept,
+        ..LyapunovSettings::default()
+    };
+    let r = lyapunov_two_trajectory(sys, omega, settings, start, &lyap).ok()?;
+    let period = settings
+        .period_s
+        .unwrap_or(2.0 * std::f64::consts::PI / omega);
+    r.exponent_per_s
+        .is_finite()
+        .then(|| LyapunovExponent::two_trajectory(r.exponent_per_s, kept as f64 * period))
+}
+
+/// Runs one case on an assembled system, with the verdict `checks`.
 pub fn run_case(
     model: &Model,
     sys: &RotorSystem,
@@ -353,7 +399,7 @@ pub fn run_case(
     settings: &TransientSettings,
     observe: &Observe,
     start: Option<Start>,
-    verify_dt: bool,
+    checks: VerdictChecks,
 ) -> CliResult<CaseOutcome> {
     let omega = rpm_to_rad_s(speed_rpm);
     if omega.is_nan() || omega <= 0.0 {
@@ -369,15 +415,23 @@ pub fn run_case(
     };
     let response = rotordyn_transient::simulate(sys, omega, &settings, &start)
         .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm: {e}")))?;
-    let a = analyse(&response, observe, &settings, speed_rpm)?;
-    let (half_dt, dt_check) = match (&a.classification, verify_dt) {
+    // the exponent only of a run that stayed bounded
+    let lyapunov = |s: &TransientSettings, r: &TimeResponse| {
+        (checks.lyapunov && r.diverged.is_none())
+            .then(|| lyapunov_of(sys, omega, s, &start))
+            .flatten()
+    };
+    let lam = lyapunov(&settings, &response);
+    let a = analyse(&response, observe, &settings, speed_rpm, lam.as_ref())?;
+    let (half_dt, dt_check) = match (&a.classification, checks.half_dt) {
         (Some(c), true) => {
             let mut half = settings.clone();
             half.steps_per_period *= 2;
             half.decimation = settings.decimation.max(1) * 2;
             let r2 = rotordyn_transient::simulate(sys, omega, &half, &start)
                 .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm at Δt/2: {e}")))?;
-            let c2 = analyse(&r2, observe, &half, speed_rpm)?.classification;
+            let lam2 = lyapunov(&half, &r2);
+            let c2 = analyse(&r2, observe, &half, speed_rpm, lam2.as_ref())?.classification;
             let cmp = c2.as_ref().map(|c2| compare_verdicts(c, c2));
             (c2, cmp)
         }

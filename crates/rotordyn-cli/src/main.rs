@@ -125,6 +125,15 @@ enum Command {
         /// Re-run at Δt/2 and check the motion verdict.
         #[arg(long)]
         verify_dt: bool,
+        /// Estimate the largest Lyapunov exponent (two trajectories from the
+        /// run's start, separation 1e-6 of the fault length scale,
+        /// renormalised every revolution, averaged over the kept
+        /// revolutions) and give it to the motion classifier: chaos then
+        /// needs λ > 0.01 per revolution besides the 0-1 test, and
+        /// quasi-periodic motion λ ≤ 0.01. Costs two more runs (four with
+        /// --verify-dt).
+        #[arg(long)]
+        lyapunov: bool,
         /// Craig–Bampton modal reduction: keep the nonlinear elements' DOFs
         /// and the bearing dampers' DOFs physically plus the N lowest
         /// fixed-interface modes (boundary clamped, from K and M at the run's
@@ -252,6 +261,7 @@ fn run(cli: Cli) -> CliResult<()> {
             json,
             figure,
             verify_dt,
+            lyapunov,
             modes,
             propagator,
         } => {
@@ -264,6 +274,7 @@ fn run(cli: Cli) -> CliResult<()> {
                 json,
                 figure,
                 verify_dt,
+                lyapunov,
                 modes,
                 propagator,
             };

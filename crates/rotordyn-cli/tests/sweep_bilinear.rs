@@ -13,7 +13,7 @@
 //! bifurcation frequencies do not depend on the drive amplitude.
 
 use faer::Mat;
-use rotordyn_cli::case::{run_case, Observe};
+use rotordyn_cli::case::{run_case, Observe, VerdictChecks};
 use rotordyn_cli::sweep::grid::{Direction, Grid, IcPolicy, Param, Shard};
 use rotordyn_cli::sweep::journal::Journal;
 use rotordyn_cli::sweep::point::record_from_case;
@@ -214,7 +214,7 @@ fn project_sweep(ratios: &[f64]) -> Vec<PointRecord> {
             &settings,
             &observe,
             Some(Start::Rest),
-            false,
+            VerdictChecks::default(),
         )
         .unwrap();
         record_from_case(index, values, &case)

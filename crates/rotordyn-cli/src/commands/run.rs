@@ -3,8 +3,9 @@
 //! Writes `probes.parquet` (time and every probe after the discard; CSV too
 //! with `--csv`), `poincare.parquet` (once-per-revolution state of the probed
 //! DOFs), `summary.json` (solver summary, divergence diagnosis, motion
-//! classification at the observation, Δt/2 check) and, with `--figure NODE`,
-//! the 4-panel figure `figure-nodeN.svg/png`.
+//! classification at the observation, Δt/2 check; with `--lyapunov` the
+//! largest Lyapunov exponent among the classifier's numbers) and, with
+//! `--figure NODE`, the 4-panel figure `figure-nodeN.svg/png`.
 //!
 //! `--modes N` integrates the Craig–Bampton reduced model (see
 //! `rotordyn_transient::reduction`); the summary's `settings.reduction` and
@@ -12,7 +13,7 @@
 //! range). Everything written stays in physical DOFs.
 
 use super::common::{assemble, load_model, print_json};
-use crate::case::{add_probes, run_case, settings_from_model, Observe};
+use crate::case::{add_probes, run_case, settings_from_model, Observe, VerdictChecks};
 use crate::error::{CliError, CliResult};
 use rotordyn_io::{ColumnData, Table};
 use serde::Serialize;
@@ -37,6 +38,8 @@ pub struct RunOptions {
     pub figure: Option<String>,
     /// Check the verdict at Δt/2.
     pub verify_dt: bool,
+    /// Estimate the largest Lyapunov exponent for the classifier.
+    pub lyapunov: bool,
     /// Craig–Bampton reduction with this many fixed-interface modes (None: full model).
     pub modes: Option<usize>,
     /// Linear propagator (None: automatic, modal where it applies).
@@ -92,7 +95,10 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         &settings,
         &observe,
         None,
-        o.verify_dt,
+        VerdictChecks {
+            half_dt: o.verify_dt,
+            lyapunov: o.lyapunov,
+        },
     )?;
     let r = &case.response;
     // Probes table.
@@ -181,6 +187,12 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         }
         if let Some(c) = &case.classification {
             println!("  motion at {}: {} — {}", observe.dof, c.verdict, c.reason);
+            if let (Some(l), Some(per_rev)) = (&c.numbers.lyapunov, c.numbers.lyapunov_per_rev) {
+                println!(
+                    "  largest Lyapunov exponent: {:.4e} 1/s ({per_rev:.4} per revolution, over {:.3} s)",
+                    l.per_second, l.averaging_time_s
+                );
+            }
         }
         if let Some(chk) = &case.dt_check {
             println!("  Δt/2 check: {}", chk.message);

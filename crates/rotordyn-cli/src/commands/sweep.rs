@@ -73,6 +73,11 @@ pub struct SweepArgs {
     /// Re-run every point at Δt/2 and mark points whose verdict changes.
     #[arg(long)]
     pub verify_dt: bool,
+    /// Estimate every point's largest Lyapunov exponent (the `lyapunov`
+    /// column; see `run --lyapunov`) and give it to the motion classifier.
+    /// Triples the cost of a point.
+    #[arg(long)]
+    pub lyapunov: bool,
     /// Revolutions simulated in total (default: the model's `integrator.revs`).
     #[arg(long)]
     pub revs: Option<usize>,
@@ -130,6 +135,10 @@ pub fn manifest_of(
         "verify_dt": args.verify_dt,
         "transient": base_settings,
     });
+    // only when on, so the manifests of earlier sweeps are unchanged
+    if let (true, Some(obj)) = (args.lyapunov, settings.as_object_mut()) {
+        obj.insert("lyapunov".into(), true.into());
+    }
     // only when given, so the manifests of full-model sweeps are unchanged
     if let (Some(m), Some(obj)) = (args.modes, settings.as_object_mut()) {
         obj.insert("modes".into(), m.into());
@@ -196,7 +205,10 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         paths: grid.params.iter().map(|p| p.path.clone()).collect(),
         run: run_overrides.clone(),
         observe: args.observe.clone(),
-        verify_dt: args.verify_dt,
+        checks: crate::case::VerdictChecks {
+            half_dt: args.verify_dt,
+            lyapunov: args.lyapunov,
+        },
     };
     // Check paths, values and observation on the first point before any run.
     let first: Vec<f64> = grid

@@ -155,7 +155,10 @@ fn run_job(job: &Job) -> Result<CaseOutcome, String> {
         &settings,
         &observe,
         None,
-        job.verify,
+        crate::case::VerdictChecks {
+            half_dt: job.verify,
+            lyapunov: false,
+        },
     )
     .map_err(|e| e.message)?;
     if let Some(s) = &out.spectrum {

@@ -103,8 +103,8 @@ pub struct PointSetup {
     pub run: RunOverrides,
     /// Observed DOF or node (see [`Observe::parse`]).
     pub observe: String,
-    /// Re-run at Δt/2 and compare the verdicts.
-    pub verify_dt: bool,
+    /// Evidence for the verdicts (Δt/2 re-run, Lyapunov exponent).
+    pub checks: crate::case::VerdictChecks,
 }
 
 /// A point's model, assembled system, settings and observation.
@@ -166,7 +166,7 @@ impl PointSetup {
             &p.settings,
             &p.observe,
             start,
-            self.verify_dt,
+            self.checks,
         ) {
             Ok(case) => record_from_case(index, values, &case),
             Err(e) => fail(PointStatus::Failed, e.message),
