@@ -178,6 +178,51 @@ struct AffineSolve {
     jinv_ws: Vec<f64>,
 }
 
+impl AffineSolve {
+    /// The step's solution on an affine branch (m nonlinear DOFs, the
+    /// matrices prepared): with the tangents and forces `(F_q, F_v, f₀)` of
+    /// the start, `dv = ṽ − a₁ q̃ − v₀` and `q0 = q₀`, the intercept
+    /// `g = f₀ − F_q q₀ + F_v dv` (into `g`), then `u = J⁻¹ u_lin +
+    /// J⁻¹(1+α)S g` and `f₁ = g + T u` (into `u`, `f1`).
+    #[inline(always)]
+    fn step(
+        &self,
+        (fq0, fv0, f0): (&[f64], &[f64], &[f64]),
+        (dv, q0): (&[f64], &[f64]),
+        u_lin: &[f64],
+        g: &mut [f64],
+        (u, f1): (&mut [f64], &mut [f64]),
+    ) {
+        let m = u.len();
+        for a in 0..m {
+            let mut acc = f0[a];
+            for b in 0..m {
+                acc += fv0[a + b * m] * dv[b] - fq0[a + b * m] * q0[b];
+            }
+            g[a] = acc;
+        }
+        let (jinv, jws, t) = (
+            &self.jinv[..m * m],
+            &self.jinv_ws[..m * m],
+            &self.t[..m * m],
+        );
+        for a in 0..m {
+            let mut acc = 0.0;
+            for b in 0..m {
+                acc += jinv[a + b * m] * u_lin[b] + jws[a + b * m] * g[b];
+            }
+            u[a] = acc;
+        }
+        for a in 0..m {
+            let mut f = g[a];
+            for b in 0..m {
+                f += t[a + b * m] * u[b];
+            }
+            f1[a] = f;
+        }
+    }
+}
+
 /// Tangents of a candidate end state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Tangents {
@@ -1106,32 +1151,10 @@ impl<'e> Integrator<'e> {
             du[b] = self.v_t[d] - c.a1c * self.q_t[d] - self.x[n + d];
             q0[b] = self.x[d];
         }
-        let (fq0, fv0) = (&self.fq0[..m * m], &self.fv0[..m * m]);
-        let f0 = &self.f0[..m];
-        for a in 0..m {
-            let mut g = f0[a];
-            for b in 0..m {
-                g += fv0[a + b * m] * du[b] - fq0[a + b * m] * q0[b];
-            }
-            res[a] = g;
-        }
-        let lin = &self.affine;
-        let (jinv, jws, t) = (&lin.jinv[..m * m], &lin.jinv_ws[..m * m], &lin.t[..m * m]);
-        let (u, u_lin, fb) = (&mut self.u[..m], &self.u_lin[..m], &mut self.fb[..m]);
-        for a in 0..m {
-            let mut acc = 0.0;
-            for b in 0..m {
-                acc += jinv[a + b * m] * u_lin[b] + jws[a + b * m] * res[b];
-            }
-            u[a] = acc;
-        }
-        for a in 0..m {
-            let mut f = res[a];
-            for b in 0..m {
-                f += t[a + b * m] * u[b];
-            }
-            fb[a] = f;
-        }
+        let tangents = (&self.fq0[..m * m], &self.fv0[..m * m], &self.f0[..m]);
+        let (u, fb) = (&mut self.u[..m], &mut self.fb[..m]);
+        self.affine
+            .step(tangents, (du, q0), &self.u_lin[..m], res, (u, fb));
         true
     }
 

@@ -60,41 +60,19 @@ impl Integrator<'_> {
             &mut self.v_lin[..M],
         );
         let (u_lin, v_lin) = (&self.u_lin[..M], &self.v_lin[..M]);
-        // g = f₀ − F_q u₀ + F_v (ṽ − a₁ q̃ − v₀), u = J⁻¹ u_lin + J⁻¹(1+α)S g,
-        // f₁ = g + T u (as in `affine_solve`)
+        // the affine solve (see `AffineSolve::step`; q̃ = u_lin here)
         let mut dv = [0.0; M];
         let mut q0 = [0.0; M];
         for b in 0..M {
             dv[b] = v_lin[b] - a1c * u_lin[b] - self.x[n + nl[b]];
             q0[b] = self.x[nl[b]];
         }
-        let (fq0, fv0, f0) = (&self.fq0[..M * M], &self.fv0[..M * M], &self.f0[..M]);
-        let mut g = [0.0; M];
-        for a in 0..M {
-            let mut acc = f0[a];
-            for b in 0..M {
-                acc += fv0[a + b * M] * dv[b] - fq0[a + b * M] * q0[b];
-            }
-            g[a] = acc;
-        }
-        let lin = &self.affine;
-        let (jinv, jws, t) = (&lin.jinv[..M * M], &lin.jinv_ws[..M * M], &lin.t[..M * M]);
-        let mut u = [0.0; M];
-        for a in 0..M {
-            let mut acc = 0.0;
-            for b in 0..M {
-                acc += jinv[a + b * M] * u_lin[b] + jws[a + b * M] * g[b];
-            }
-            u[a] = acc;
-        }
+        let tangents = (&self.fq0[..M * M], &self.fv0[..M * M], &self.f0[..M]);
+        let (mut g, mut u, mut f1) = ([0.0; M], [0.0; M], [0.0; M]);
+        self.affine
+            .step(tangents, (&dv, &q0), u_lin, &mut g, (&mut u, &mut f1));
         let mut v = [0.0; M];
-        let mut f1 = [0.0; M];
         for a in 0..M {
-            let mut f = g[a];
-            for b in 0..M {
-                f += t[a + b * M] * u[b];
-            }
-            f1[a] = f;
             v[a] = v_lin[a] + a1c * (u[a] - u_lin[a]);
         }
         // switching functions, outputs and state codes at the end state in
