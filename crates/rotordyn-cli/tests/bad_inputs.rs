@@ -18,6 +18,9 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+mod common;
+use common::rotordyn;
+
 /// Corpus cases that currently fail, with the reason. These are reported on
 /// each run; fixing the parser should make them pass (and they should then be
 /// removed from this list).
@@ -25,14 +28,6 @@ const KNOWN_FAILURES: &[(&str, &str)] = &[];
 
 fn tests_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests")
-}
-
-fn rotordyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rotordyn"))
-        .args(args)
-        .env("RUST_BACKTRACE", "0")
-        .output()
-        .expect("the rotordyn binary built by cargo runs")
 }
 
 /// Checks one run: exit code, a first `error:` line naming `file_name` and

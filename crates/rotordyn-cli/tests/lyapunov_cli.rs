@@ -7,20 +7,12 @@
 //! Without the flag no exponent is computed.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
+
+mod common;
+use common::rotordyn;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("rotordyn-lyap-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
-
-fn rotordyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rotordyn"))
-        .args(args)
-        .env("RUST_BACKTRACE", "0")
-        .output()
-        .expect("the rotordyn binary built by cargo runs")
+    common::scratch("lyap", name)
 }
 
 /// The classification in `run`'s summary for `args` (after `run paper`).

@@ -5,20 +5,13 @@
 //! N ≤ 12.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
+
+mod common;
+use common::rotordyn;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("rotordyn-modes-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
-
-fn rotordyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rotordyn"))
-        .args(args)
-        .env("RUST_BACKTRACE", "0")
-        .output()
-        .expect("the rotordyn binary built by cargo runs")
+    common::scratch("modes", name)
 }
 
 const CHEAP: [&str; 6] = ["--revs", "6", "--discard", "2", "--steps-per-rev", "128"];

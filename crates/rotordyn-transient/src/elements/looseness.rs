@@ -161,21 +161,6 @@ impl NonlinearElement for LoosenessElement {
         out[0] = self.force(q[0]);
     }
 
-    /// One call for the three (no virtual calls between them).
-    fn observe(
-        &self,
-        t: f64,
-        omega: f64,
-        q: &[f64],
-        v: &[f64],
-        sw: &mut [f64],
-        out: &mut [f64],
-    ) -> usize {
-        self.switching(omega, q, v, sw);
-        self.outputs(t, omega, q, v, out);
-        self.state_code(q, v)
-    }
-
     fn length_scale(&self) -> f64 {
         self.gap
     }
