@@ -71,6 +71,8 @@ pub struct PaperOptions {
 /// Resolution of the nonlinear runs.
 #[derive(Clone, Copy, Debug, serde::Serialize)]
 pub struct Resolution {
+    /// The `--quick` resolution.
+    pub quick: bool,
     /// Steps per revolution at Δt.
     pub steps_per_rev: usize,
     /// Revolutions in total.
@@ -85,6 +87,9 @@ pub struct Resolution {
     pub kr_points: usize,
     /// Run the variants of the comparison table (full mode only).
     pub variants: bool,
+    /// Estimate the main cases' largest Lyapunov exponents for the
+    /// classifier (full mode only: two more runs per verdict).
+    pub lyapunov: bool,
     /// Speed step of the Campbell diagram (rpm).
     pub campbell_step_rpm: f64,
 }
@@ -94,6 +99,7 @@ impl Resolution {
     pub fn new(quick: bool) -> Resolution {
         if quick {
             Resolution {
+                quick: true,
                 steps_per_rev: 512,
                 revs: 200,
                 discard: 120,
@@ -101,10 +107,12 @@ impl Resolution {
                 speed_step_rpm: 1500.0,
                 kr_points: 4,
                 variants: false,
+                lyapunov: false,
                 campbell_step_rpm: 500.0,
             }
         } else {
             Resolution {
+                quick: false,
                 steps_per_rev: 512,
                 revs: 350,
                 discard: 150,
@@ -112,6 +120,7 @@ impl Resolution {
                 speed_step_rpm: 250.0,
                 kr_points: 31,
                 variants: true,
+                lyapunov: true,
                 campbell_step_rpm: 100.0,
             }
         }

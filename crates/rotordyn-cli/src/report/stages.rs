@@ -24,6 +24,9 @@ struct Job {
     model: Model,
     node: usize,
     verify: bool,
+    /// Give the classifier the largest Lyapunov exponent (at Δt/2 too
+    /// with `verify`).
+    lyapunov: bool,
     keep_series: bool,
 }
 
@@ -75,6 +78,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                     model: case_model(base, &case, v),
                     node: case.node,
                     verify: true,
+                    lyapunov: res.lyapunov,
                     keep_series: in_study && v == Variant::Base,
                 });
             }
@@ -86,6 +90,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                     model: case_model(base, &case, v),
                     node: case.node,
                     verify: false,
+                    lyapunov: false,
                     keep_series: false,
                 });
             }
@@ -104,6 +109,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                 model: m,
                 node: 4,
                 verify: false,
+                lyapunov: false,
                 keep_series: false,
             });
         }
@@ -117,6 +123,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                 model: m,
                 node: 4,
                 verify: false,
+                lyapunov: false,
                 keep_series: false,
             });
         }
@@ -130,6 +137,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                 model: m,
                 node: 4,
                 verify: false,
+                lyapunov: false,
                 keep_series: true,
             });
         }
@@ -157,7 +165,7 @@ fn run_job(job: &Job) -> Result<CaseOutcome, String> {
         None,
         crate::case::VerdictChecks {
             half_dt: job.verify,
-            lyapunov: false,
+            lyapunov: job.lyapunov,
         },
     )
     .map_err(|e| e.message)?;
@@ -548,8 +556,17 @@ fn study_section(
     };
     doc.push(Block::H2(title.into()));
     doc.push(Block::P(format!(
-        "{intro} Newmark average acceleration with Newton and event location, {} steps/rev, {} revolutions of which {} discarded; every verdict re-checked at Δt/2.",
-        res.steps_per_rev, res.revs, res.discard
+        "{intro} Newmark average acceleration with Newton and event location, {} steps/rev, {} revolutions of which {} discarded; every verdict re-checked at Δt/2.{}",
+        res.steps_per_rev,
+        res.revs,
+        res.discard,
+        if res.lyapunov && study != Study::RubStiffness {
+            " λ: the largest Lyapunov exponent per revolution, as in 3.1."
+        } else if res.lyapunov {
+            " λ is the largest Lyapunov exponent per revolution (two trajectories from the same start, separation 10⁻⁶ of the fault length scale, renormalised every revolution, averaged over the kept revolutions), given to the classifier: chaos needs λ > 0.01 besides the 0-1 test's K ≥ 0.8. λ near 13–14 = ln(attractor size / separation) means the separation reaches the attractor's size within one revolution: strong divergence whose rate one-revolution renormalisation cannot resolve."
+        } else {
+            " (λ, the Lyapunov exponent, is estimated in the full report only.)"
+        }
     )));
     let mut rows = Vec::new();
     for case in paper_cases().into_iter().filter(|c| c.study == study) {
@@ -571,12 +588,17 @@ fn study_section(
             let r = results.get(&format!("{}/{}", case.id, v.tag()));
             let Some(r) = r else { continue };
             let (a, b, agree) = verdict_of(r);
-            let (k, amps, cont, gap) = match r {
+            let (k, lam, amps, cont, gap) = match r {
                 Ok(c) => (
                     c.classification
                         .as_ref()
                         .and_then(|c| c.numbers.zero_one_k)
                         .map(|k| format!("{k:.2}"))
+                        .unwrap_or_else(|| "—".into()),
+                    c.classification
+                        .as_ref()
+                        .and_then(|c| c.numbers.lyapunov_per_rev)
+                        .map(|l| format!("{l:+.3}"))
                         .unwrap_or_else(|| "—".into()),
                     format!(
                         "{} / {} / {} / {} / {}",
@@ -589,7 +611,7 @@ fn study_section(
                     contact(c, "rub", "contact"),
                     contact(c, "looseness", "in_gap"),
                 ),
-                Err(_) => ("—".into(), "—".into(), "—".into(), "—".into()),
+                Err(_) => ("—".into(), "—".into(), "—".into(), "—".into(), "—".into()),
             };
             rows.push(vec![
                 case.label.to_string(),
@@ -602,6 +624,7 @@ fn study_section(
                     "**changes**".into()
                 },
                 k,
+                lam,
                 amps,
                 cont,
                 gap,
@@ -616,6 +639,7 @@ fn study_section(
             "at Δt/2",
             "Δt check",
             "0-1 K",
+            "λ per rev",
             "1X / 2X / ½X / ⅓X / ¼X [µm]",
             "time in rub contact",
             "pedestal in gap",
@@ -1059,10 +1083,10 @@ fn provenance(
     doc.push(Block::H2("How this report was produced".into()));
     let i = &base.integrator;
     doc.push(Block::List(vec![
-        format!("rotordyn {} — `rotordyn paper{}`", env!("CARGO_PKG_VERSION"), if res.steps_per_rev < 512 { " --quick" } else { "" }),
+        format!("rotordyn {} — `rotordyn paper{}`", env!("CARGO_PKG_VERSION"), if res.quick { " --quick" } else { "" }),
         format!("model: preset `paper`, hash `{}`", base.model_hash().unwrap_or_default()),
         format!("integrator: {:?}, γ = {}, β = {}, {} steps/rev (Δt/2 check at {}), {} revolutions, {} discarded, Newton tolerances {:.0e} (residual) / {:.0e} (increment), event location {}", i.scheme, i.gamma(), i.beta(), res.steps_per_rev, 2 * res.steps_per_rev, res.revs, res.discard, i.tol_residual, i.tol_increment, if i.event_location { "on" } else { "off" }),
-        format!("{jobs} nonlinear runs (+ their Δt/2 twins) in {run_secs:.1} s; report written in {total_secs:.1} s on {} threads", rayon::current_num_threads()),
+        format!("{jobs} nonlinear runs (+ their Δt/2 twins{}) in {run_secs:.1} s; report written in {total_secs:.1} s on {} threads", if res.lyapunov { " and the Lyapunov pairs of the main cases" } else { "" }, rayon::current_num_threads()),
         "data behind every figure: `data/` (CSV, Parquet)".into(),
     ]));
 }
