@@ -1,7 +1,6 @@
 //! The modal propagator's run state inside the integrator.
 
 use super::kernels::{add_inputs, axpy_c, dot_re};
-use super::op::MAX_EXTRA_ROWS;
 use super::{CVec, ModalBasis, ModalOp};
 use crate::model::LinearModel;
 
@@ -40,8 +39,7 @@ pub(crate) struct ModalEngine {
     energy_rows: Vec<usize>,
     /// `Re(V_r κ w(P_b))` of the grid operator for those rows (`[k·m + b]`).
     energy_kf: Vec<f64>,
-    /// Those rows of the grid prediction (when the grid operator returns
-    /// them, see [`ModalOp::rows`]).
+    /// Those rows of the grid prediction (see [`ModalOp::rows`]).
     energy_lin: Vec<f64>,
     /// Per state row of [q; q̇]: a nonlinear DOF's row, kept by the solver.
     pub nl_row: Vec<bool>,
@@ -77,13 +75,8 @@ impl ModalEngine {
         }
         let mut scratch = ModalOp::new(&basis, h, &[]);
         scratch.set_length(&basis, h, false);
-        // the grid prediction returns the energy rows when they are few
-        let grid_rows = if energy_rows.len() <= MAX_EXTRA_ROWS {
-            &energy_rows[..]
-        } else {
-            &[]
-        };
-        let ops = [ModalOp::new(&basis, h, grid_rows), scratch];
+        // the grid prediction returns the energy rows
+        let ops = [ModalOp::new(&basis, h, &energy_rows), scratch];
         let np = basis.np;
 
         let m = basis.m;
@@ -250,21 +243,18 @@ impl ModalEngine {
     /// forces `f1`) into `x`.
     pub fn candidate_energy_rows(&self, f1: &[f64], x: &mut [f64]) {
         let m = f1.len();
-        // a grid prediction (form y) returned its rows
-        let returned = self.zb_form_y && !self.energy_lin.is_empty();
         for (k, &r) in self.energy_rows.iter().enumerate() {
-            let mut v = if returned {
-                self.energy_lin[k]
-            } else {
-                self.basis.row(&self.zb, r)
-            };
-            if self.zb_form_y {
-                // z = y + κ w(P f₁): row r of V κ w(P) per unit force
+            x[r] = if self.zb_form_y {
+                // a grid prediction y (which returned its rows):
+                // z = y + κ w(P f₁), row r of V κ w(P) per unit force
+                let mut v = self.energy_lin[k];
                 for (b, &fb) in f1.iter().enumerate() {
                     v += self.energy_kf[k * m + b] * fb;
                 }
-            }
-            x[r] = v;
+                v
+            } else {
+                self.basis.row(&self.zb, r)
+            };
         }
     }
 

@@ -36,19 +36,14 @@ pub(crate) struct ModalOp {
     /// coordinates, per row, 4-lane vectors of (re, im).
     rows_pack: Vec<f64>,
     /// Rows of [q; q̇] the grid prediction also returns (the energy
-    /// integrals'), at most [`MAX_EXTRA_ROWS`].
+    /// integrals').
     pub(super) rows: Vec<usize>,
 }
 
-/// Most extra rows the grid prediction returns (more: [`ModalEngine`]
-/// reconstructs them row by row).
-pub(crate) const MAX_EXTRA_ROWS: usize = 32;
-
 impl ModalOp {
     /// The operator of step length `h` (s) whose grid prediction also
-    /// returns the state rows `rows` (at most [`MAX_EXTRA_ROWS`]).
+    /// returns the state rows `rows`.
     pub fn new(basis: &ModalBasis, h: f64, rows: &[usize]) -> Self {
-        assert!(rows.len() <= MAX_EXTRA_ROWS, "too many extra rows");
         let (np, m) = (basis.np, basis.m);
         let mut op = Self {
             coef: Coef::new(h, 0.5, 0.25, 0.0),
