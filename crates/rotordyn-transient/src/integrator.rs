@@ -123,14 +123,7 @@ struct EnergyAcc {
 impl EnergyAcc {
     /// The accumulators for `model`'s unbalance and damping terms.
     fn new(model: &LinearModel) -> Self {
-        let mut dofs: Vec<usize> = model
-            .unb_nz
-            .iter()
-            .copied()
-            .chain(model.damp_nz.iter().flat_map(|&(i, j, _)| [i, j]))
-            .collect();
-        dofs.sort_unstable();
-        dofs.dedup();
+        let dofs = model.energy_dofs();
         let at = |i: usize| dofs.binary_search(&i).unwrap_or_default();
         let unb = model
             .unb_nz

@@ -70,6 +70,20 @@ pub(crate) struct LinearModel {
 }
 
 impl LinearModel {
+    /// The DOFs the energy integrals read (sorted, once each): those of the
+    /// unbalance forces and of the damping matrix's nonzeros.
+    pub fn energy_dofs(&self) -> Vec<usize> {
+        let mut dofs: Vec<usize> = self
+            .unb_nz
+            .iter()
+            .copied()
+            .chain(self.damp_nz.iter().flat_map(|&(i, j, _)| [i, j]))
+            .collect();
+        dofs.sort_unstable();
+        dofs.dedup();
+        dofs
+    }
+
     pub fn new(
         sys: &RotorSystem,
         omega: f64,

@@ -60,19 +60,16 @@ impl ModalEngine {
             nl_row[n + d] = true;
         }
         // velocities only: a trapezoidal sub-step moves q by len·(q̇₀ + q̇₁)/2
-        let mut energy_rows: Vec<usize> = model
-            .unb_nz
-            .iter()
-            .copied()
-            .chain(model.damp_nz.iter().flat_map(|&(i, j, _)| [i, j]))
-            .map(|i| n + i)
-            .filter(|&r| !nl_row[r])
-            .collect();
-        energy_rows.sort_unstable();
-        energy_rows.dedup();
-        if !energy {
-            energy_rows.clear();
-        }
+        let energy_rows: Vec<usize> = if energy {
+            model
+                .energy_dofs()
+                .into_iter()
+                .map(|i| n + i)
+                .filter(|&r| !nl_row[r])
+                .collect()
+        } else {
+            Vec::new()
+        };
         let mut scratch = ModalOp::new(&basis, h, &[]);
         scratch.set_length(&basis, h, false);
         // the grid prediction returns the energy rows
@@ -96,7 +93,6 @@ impl ModalEngine {
         Ok(Self {
             energy_kf,
             energy_lin: vec![0.0; ops[GRID].rows.len()],
-
             z: basis.zero_state(),
             form_y: false,
             zt: basis.zero_state(),
