@@ -386,9 +386,12 @@ pub fn lyapunov_of(
     let period = settings
         .period_s
         .unwrap_or(2.0 * std::f64::consts::PI / omega);
+    // averaged over the renormalisation blocks completed (fewer than `kept`
+    // when the separation stopped being finite)
+    let averaged = r.running.len() as f64 * lyap.renormalize_every as f64 * period;
     r.exponent_per_s
         .is_finite()
-        .then(|| LyapunovExponent::two_trajectory(r.exponent_per_s, kept as f64 * period))
+        .then(|| LyapunovExponent::two_trajectory(r.exponent_per_s, averaged))
 }
 
 /// Runs one case on an assembled system, with the verdict `checks`.
