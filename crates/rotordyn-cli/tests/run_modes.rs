@@ -86,10 +86,10 @@ fn mode_counts_out_of_range_are_bad_input() {
 
 #[test]
 fn sweep_passes_modes_to_every_point() {
-    // the cheap two-point sweep with `extra`; its manifest (sweep.json)
-    let manifest_of = |extra: &[&str], name: &str| -> serde_json::Value {
+    // the cheap two-point sweep with `extra` into the folder `name`
+    let sweep = |extra: &[&str], name: &str| -> (Output, PathBuf) {
         let out = scratch(name);
-        let dir = out.to_string_lossy();
+        let dir = out.to_string_lossy().to_string();
         let base = [
             "sweep",
             "paper",
@@ -103,7 +103,11 @@ fn sweep_passes_modes_to_every_point() {
             "--out",
             &dir,
         ];
-        let o = rotordyn_cheap(&[&base[..], extra].concat());
+        (rotordyn_cheap(&[&base[..], extra].concat()), out)
+    };
+    // its manifest (sweep.json)
+    let manifest_of = |extra: &[&str], name: &str| -> serde_json::Value {
+        let (o, out) = sweep(extra, name);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         let manifest = std::fs::read_to_string(out.join("sweep.json")).expect("sweep.json");
         let _ = std::fs::remove_dir_all(&out);
@@ -116,20 +120,7 @@ fn sweep_passes_modes_to_every_point() {
     let v = manifest_of(&["--propagator", "physical"], "sweep-phys");
     assert_eq!(v["settings"]["transient"]["propagator"], "physical");
     // out of range for the sweep too, before any point runs
-    let bad = scratch("sweep-bad");
-    let o = rotordyn(&[
-        "sweep",
-        "paper",
-        "--param",
-        "speed=4000,4500",
-        "--observe",
-        "node4.y",
-        "--modes",
-        "40",
-        "--quiet",
-        "--out",
-        &bad.to_string_lossy(),
-    ]);
+    let (o, bad) = sweep(&["--modes", "40"], "sweep-bad");
     assert_eq!(
         o.status.code(),
         Some(2),
