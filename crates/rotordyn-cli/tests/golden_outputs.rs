@@ -1,0 +1,131 @@
+//! Bit-identity guard for whole commands: a `run` with its Δt/2 re-run and
+//! Lyapunov pair, a `run` of the secant looseness law on the physical
+//! lattice, and a three-point `sweep` with Δt/2 checks write files whose
+//! SHA-256 (first 16 hex digits) is pinned here.
+//!
+//! The pins were taken from the program before the transient engine's
+//! restructuring into plan, state and observers. A change of results that
+//! an issue asks for re-pins them, and its commit says which outputs
+//! changed and why. Set `ROTORDYN_GOLDEN_PRINT=1` to print the current
+//! digests.
+
+use sha2::{Digest, Sha256};
+use std::path::Path;
+use std::process::Command;
+
+mod common;
+
+const PINNED: &[(&str, &str)] = &[
+    ("g1/poincare.parquet", "c381926522f14ae1"),
+    ("g1/probes.parquet", "ea8dce32d1889774"),
+    ("g1/summary.json", "9b4c90cc31c4a7a5"),
+    ("g2/poincare.parquet", "909803ee22fb8a5e"),
+    ("g2/probes.parquet", "cfb1adba601eae5e"),
+    ("g2/summary.json", "357e4ee8db4b2ed0"),
+    ("g3/bifurcation.png", "f669ea539d920e02"),
+    ("g3/bifurcation.svg", "ee6c4a3cd479b168"),
+    ("g3/journal.jsonl", "d5f002b750d87d07"),
+    ("g3/poincare.parquet", "0bf6d1ecbbd8f880"),
+    ("g3/sweep.json", "a11c97a5ba990263"),
+    ("g3/sweep.parquet", "10483bfd0134ca11"),
+    ("g3/waterfall.png", "7ced6b1ec0b0825e"),
+    ("g3/waterfall.svg", "5349215cb7910936"),
+];
+
+/// Runs the binary in `dir` (relative paths keep the model name in the
+/// outputs independent of the scratch folder).
+fn run_in(dir: &Path, args: &[&str]) {
+    let o = Command::new(env!("CARGO_BIN_EXE_rotordyn"))
+        .args(args)
+        .current_dir(dir)
+        .env("RUST_BACKTRACE", "0")
+        .output()
+        .expect("the rotordyn binary runs");
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+#[test]
+fn whole_commands_write_the_pinned_bytes() {
+    let dir = common::scratch("golden", "outputs");
+    std::fs::create_dir_all(&dir).expect("scratch folder");
+    let preset = common::rotordyn(&["preset", "paper"]);
+    assert!(preset.status.success());
+    let secant = String::from_utf8(preset.stdout).expect("utf-8").replacen(
+        "form = \"continuous\"",
+        "form = \"secant\"",
+        1,
+    );
+    std::fs::write(dir.join("secant.toml"), secant).expect("model file");
+    let cheap = ["--discard", "10", "--steps-per-rev", "512", "--verify-dt"];
+    run_in(
+        &dir,
+        &[
+            &[
+                "run",
+                "paper",
+                "--speed",
+                "4500",
+                "--revs",
+                "80",
+                "--lyapunov",
+            ],
+            &cheap[..],
+            &["--out", "g1"],
+        ]
+        .concat(),
+    );
+    run_in(
+        &dir,
+        &[
+            &["run", "secant.toml", "--speed", "4000", "--revs", "40"],
+            &cheap[..],
+            &["--out", "g2"],
+        ]
+        .concat(),
+    );
+    run_in(
+        &dir,
+        &[
+            &[
+                "sweep",
+                "paper",
+                "--param",
+                "speed=3000:5000:3:lin",
+                "--observe",
+                "node4.y",
+                "--revs",
+                "40",
+                "--quiet",
+            ],
+            &cheap[..],
+            &["--out", "g3"],
+        ]
+        .concat(),
+    );
+    let print = std::env::var_os("ROTORDYN_GOLDEN_PRINT").is_some();
+    let mut changed = Vec::new();
+    for &(file, pin) in PINNED {
+        let bytes = std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let digest: String = Sha256::digest(&bytes)
+            .iter()
+            .take(8)
+            .map(|b| format!("{b:02x}"))
+            .collect();
+        if print {
+            println!("    (\"{file}\", \"{digest}\"),");
+        }
+        if digest != pin {
+            changed.push(format!("{file}: {digest} (pinned {pin})"));
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        changed.is_empty(),
+        "changed outputs:\n{}",
+        changed.join("\n")
+    );
+}
