@@ -13,9 +13,29 @@
 //! ## Usage
 //!
 //! Build a [`rotordyn_fe::RotorSystem`] (assembly crate), pick
-//! [`TransientSettings`] and call [`simulate`]; the [`TimeResponse`] holds the
+//! [`TransientSettings`] and call [`simulate`] (or see the engine's layers
+//! below); the [`TimeResponse`] holds the
 //! probes, Poincaré samples, solver statistics, energy balance, and a
 //! divergence diagnosis when the run had to stop.
+//!
+//! ## Engine: plan, state, observers
+//!
+//! [`simulate`] is three layers a caller can also use one by one:
+//!
+//! - a [`Plan`] — the prepared linear model at one speed, M's factors,
+//!   the event lattice's drift operators and the modal basis (built once,
+//!   immutable, shared through an `Arc`: the Lyapunov pair, the Δt/2 twin
+//!   and any other run at the same speed pay the set-up once;
+//!   [`simulate_with_plan`], [`lyapunov_with_plan`]);
+//! - an [`Integrator`] made from it ([`Integrator::with_plan`]) that steps
+//!   the grid: [`Integrator::step`] returns a [`StepOutcome`] (sub-steps,
+//!   located crossings with their element, surface and time in
+//!   [`Integrator::events`], cuts, Newton iterations); its state is a value,
+//!   [`Integrator::checkpoint`] / [`Integrator::restore`], so a period can be
+//!   integrated again from a corrected start (shooting) bit-reproducibly;
+//! - the driver [`observe::drive`] with observers ([`observe`]: probe
+//!   recording, Poincaré sampling, divergence watch, whirl tracking) over
+//!   any [`observe::Stepper`], not only this integrator.
 //!
 //! ## Elements
 //!
@@ -134,6 +154,7 @@ mod integrator;
 mod lyapunov;
 pub(crate) mod modal;
 pub(crate) mod model;
+pub mod observe;
 pub(crate) mod operator;
 pub mod reduction;
 mod response;
@@ -144,8 +165,8 @@ pub use elements::{
     elements_from_faults, LoosenessElement, NonlinearElement, OutputSpec, RubElement,
 };
 pub use error::TransientError;
-pub use integrator::Integrator;
-pub use lyapunov::{lyapunov_two_trajectory, LyapunovResult, LyapunovSettings};
+pub use integrator::{Checkpoint, Integrator, LocatedEvent, Plan, StepOutcome};
+pub use lyapunov::{lyapunov_two_trajectory, lyapunov_with_plan, LyapunovResult, LyapunovSettings};
 pub use reduction::{CraigBampton, ReductionSummary};
 pub use response::{
     Divergence, EnergyBalance, OutputExtremum, PoincareSection, ProbeSeries, StateTime,
@@ -154,4 +175,4 @@ pub use response::{
 pub use settings::{
     NewtonSettings, Probe, ProbeQuantity, Propagator, Scheme, Start, TransientSettings,
 };
-pub use simulate::{simulate, simulate_with_elements};
+pub use simulate::{simulate, simulate_with_elements, simulate_with_plan};

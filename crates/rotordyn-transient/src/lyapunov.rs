@@ -16,11 +16,13 @@
 //! periodic one (the rate of the slowest decaying mode).
 
 use crate::elements::elements_from_faults;
+use crate::elements::NonlinearElement;
 use crate::error::TransientError;
-use crate::integrator::Integrator;
+use crate::integrator::{Integrator, Plan};
 use crate::settings::{Start, TransientSettings};
 use rotordyn_fe::RotorSystem;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// Settings of [`lyapunov_two_trajectory`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -70,6 +72,22 @@ pub fn lyapunov_two_trajectory(
     start: &Start,
     lyap: &LyapunovSettings,
 ) -> Result<LyapunovResult, TransientError> {
+    let elements = elements_from_faults(&sys.faults, &sys.dofs)?;
+    settings.validate()?;
+    let plan = Plan::new(sys, omega, &elements, settings.reduction)?;
+    lyapunov_with_plan(&plan, &elements, settings, start, lyap)
+}
+
+/// As [`lyapunov_two_trajectory`] on a prepared [`Plan`] with its
+/// `elements` (both trajectories, and any other run of the plan, share its
+/// set-up).
+pub fn lyapunov_with_plan(
+    plan: &Arc<Plan>,
+    elements: &[Box<dyn NonlinearElement>],
+    settings: &TransientSettings,
+    start: &Start,
+    lyap: &LyapunovSettings,
+) -> Result<LyapunovResult, TransientError> {
     if !(lyap.relative_separation > 0.0 && lyap.relative_separation < 1.0) {
         return Err(TransientError::InvalidSetting {
             field: "relative_separation",
@@ -84,14 +102,13 @@ pub fn lyapunov_two_trajectory(
             allowed: "1 <= renormalize_every <= periods",
         });
     }
-    let elements = elements_from_faults(&sys.faults, &sys.dofs)?;
-    let mut reference = Integrator::new(sys, omega, &elements, settings, start)?;
+    let mut reference = Integrator::with_plan(plan, elements, settings, start)?;
     let spp = settings.steps_per_period as u64;
     for _ in 0..settings.discard_periods as u64 * spp {
         reference.advance()?;
     }
     reference.sync();
-    let n = sys.dofs.len();
+    let n = reference.q().len();
     let d0 = lyap.relative_separation * reference.length_scale;
     let state = Start::State {
         t0_s: reference.time(),
@@ -102,7 +119,7 @@ pub fn lyapunov_two_trajectory(
             .collect(),
         v: reference.v().to_vec(),
     };
-    let mut pert = Integrator::new(sys, omega, &elements, settings, &state)?;
+    let mut pert = Integrator::with_plan(plan, elements, settings, &state)?;
     let period = reference.dt() * spp as f64;
     let w_t = 2.0 * std::f64::consts::PI / period;
     let dist = |a: &Integrator<'_>, b: &Integrator<'_>| -> f64 {

@@ -2,7 +2,9 @@
 //! element affine on the current branch, the affine solve's matrices
 //! current, and no switching function changing sign over the step.
 
-use super::{grid_velocities, widen, Integrator, Tangents, BASE};
+use super::accept::widen;
+use super::newton::grid_velocities;
+use super::{Integrator, Tangents, BASE};
 
 impl Integrator<'_> {
     /// One grid step Δt ending at `t_end` on the current affine branch
@@ -14,7 +16,7 @@ impl Integrator<'_> {
     /// its bookkeeping. Returns false, having committed nothing, when it
     /// does not apply; the general path then takes the step.
     pub(super) fn affine_grid_step(&mut self, t_end: f64) -> bool {
-        match self.model.nl_dofs.len() {
+        match self.kernel_m() {
             2 => self.affine_grid_step_m::<2>(t_end),
             3 => self.affine_grid_step_m::<3>(t_end),
             4 => self.affine_grid_step_m::<4>(t_end),
@@ -26,7 +28,7 @@ impl Integrator<'_> {
         if !(self.branch_affine && self.tangents_ok) {
             return false;
         }
-        let Some(md) = self.modal.as_deref() else {
+        let Some(md) = self.linear.modal() else {
             return false;
         };
         let c = md.op(BASE).coef;
@@ -39,7 +41,7 @@ impl Integrator<'_> {
         }
         let (s0, c0) = self.sincos(self.t);
         let (s1, c1) = self.sincos(t_end);
-        let Some(md) = self.modal.as_deref_mut() else {
+        let Some(md) = self.linear.modal_mut() else {
             return false;
         };
         let n = self.model.n;

@@ -3,6 +3,7 @@
 use super::kernels::{add_inputs, axpy_c, dot_re};
 use super::{CVec, ModalBasis, ModalOp};
 use crate::model::LinearModel;
+use std::sync::Arc;
 
 /// The modal propagator's run state inside the integrator: the basis, the
 /// grid-step and scratch operators, the current and candidate coordinates.
@@ -16,7 +17,7 @@ use crate::model::LinearModel;
 /// physical state (into a scratch vector: reading does not change the
 /// trajectory's arithmetic).
 pub(crate) struct ModalEngine {
-    pub basis: ModalBasis,
+    pub basis: Arc<ModalBasis>,
     /// `[grid step Δt, scratch (any length)]`, indexed like the physical
     /// operators.
     ops: [ModalOp; 2],
@@ -45,14 +46,26 @@ pub(crate) struct ModalEngine {
     pub nl_row: Vec<bool>,
 }
 
+/// A saved run state of the engine (see [`ModalEngine::save`]).
+#[derive(Clone, Debug)]
+pub(crate) struct ModalState {
+    z: CVec,
+    form_y: bool,
+    accel_ok: bool,
+}
+
 /// Index of the grid-step operator.
 const GRID: usize = 0;
 
 impl ModalEngine {
-    /// The engine for `model` stepping Δt = `h`, or why it does not apply;
+    /// The engine on the eigenvector `basis` of `model` stepping Δt = `h`;
     /// `energy`: the energy integrals are kept.
-    pub fn new(model: &LinearModel, h: f64, energy: bool) -> Result<Self, String> {
-        let basis = ModalBasis::new(model)?;
+    pub fn new(
+        basis: Arc<ModalBasis>,
+        model: &LinearModel,
+        h: f64,
+        energy: bool,
+    ) -> Result<Self, String> {
         let n = model.n;
         let mut nl_row = vec![false; 2 * n];
         for &d in &model.nl_dofs {
@@ -252,6 +265,24 @@ impl ModalEngine {
                 self.basis.row(&self.zb, r)
             };
         }
+    }
+
+    /// The run state (coordinates, their form, whether the nonlinear DOFs'
+    /// accelerations are current) for a checkpoint.
+    pub fn save(&self) -> ModalState {
+        ModalState {
+            z: self.z.clone(),
+            form_y: self.form_y,
+            accel_ok: self.accel_ok,
+        }
+    }
+
+    /// Restores a state saved by [`Self::save`] on the same basis.
+    pub fn restore(&mut self, s: &ModalState) {
+        self.z.re.copy_from_slice(&s.z.re);
+        self.z.im.copy_from_slice(&s.z.im);
+        self.form_y = s.form_y;
+        self.accel_ok = s.accel_ok;
     }
 
     /// The candidate becomes the state.

@@ -46,7 +46,7 @@ mod kernels;
 mod op;
 
 pub(crate) use basis::ModalBasis;
-pub(crate) use engine::ModalEngine;
+pub(crate) use engine::{ModalEngine, ModalState};
 pub(crate) use op::ModalOp;
 
 /// Coordinates per kernel pass (the arrays are padded with zeros to it).
