@@ -157,6 +157,7 @@ pub(crate) mod model;
 pub mod observe;
 pub(crate) mod operator;
 pub mod reduction;
+pub mod reference;
 mod response;
 mod settings;
 mod simulate;
@@ -168,6 +169,7 @@ pub use error::TransientError;
 pub use integrator::{Checkpoint, Integrator, LocatedEvent, Plan, StepOutcome};
 pub use lyapunov::{lyapunov_two_trajectory, lyapunov_with_plan, LyapunovResult, LyapunovSettings};
 pub use reduction::{CraigBampton, ReductionSummary};
+pub use reference::{ReferenceIntegrator, ReferenceSettings, ReferenceStats};
 pub use response::{
     Divergence, EnergyBalance, OutputExtremum, PoincareSection, ProbeSeries, StateTime,
     StateVector, Summary, TimeResponse,
@@ -175,4 +177,4 @@ pub use response::{
 pub use settings::{
     NewtonSettings, Probe, ProbeQuantity, Propagator, Scheme, Start, TransientSettings,
 };
-pub use simulate::{simulate, simulate_with_elements, simulate_with_plan};
+pub use simulate::{simulate, simulate_reference, simulate_with_elements, simulate_with_plan};

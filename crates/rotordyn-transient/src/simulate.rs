@@ -9,7 +9,11 @@ use crate::observe::{
     diagnose, drive, DivergenceWatch, Observer, PoincareSampler, ProbeRecorder, Stepper,
     WhirlTracker,
 };
-use crate::response::{OutputExtremum, StateTime, StateVector, Summary, TimeResponse};
+use crate::reference::{ReferenceIntegrator, ReferenceSettings};
+use crate::response::{
+    Divergence, OutputExtremum, PoincareSection, ProbeSeries, StateTime, StateVector, Summary,
+    TimeResponse,
+};
 use crate::settings::{Start, TransientSettings};
 use rotordyn_fe::RotorSystem;
 use std::sync::Arc;
@@ -55,52 +59,8 @@ pub fn simulate_with_plan(
     start: &Start,
 ) -> Result<TimeResponse, TransientError> {
     let mut integ = Integrator::with_plan(plan, elements, settings, start)?;
-    let omega = plan.omega();
-    let n = sys.dofs.len();
-    for p in &settings.probes {
-        if p.dof >= n {
-            return Err(TransientError::DofOutOfRange {
-                what: "probe".into(),
-                index: p.dof,
-                n,
-            });
-        }
-    }
-    let spp = settings.steps_per_period as u64;
-    let total = settings.periods as u64 * spp;
-    let discard = settings.discard_periods as u64 * spp;
-
-    let mut recorder = ProbeRecorder::new(settings, elements, &sys.dofs);
-    let mut pc_dofs: Vec<usize> = Vec::new();
-    for p in &settings.probes {
-        if !pc_dofs.contains(&p.dof) {
-            pc_dofs.push(p.dof);
-        }
-    }
-    if pc_dofs.is_empty() {
-        pc_dofs = integ.nonlinear_dofs().to_vec();
-    }
-    let n_pc = settings.periods - settings.discard_periods + 1;
-    let mut poincare = PoincareSampler::new(pc_dofs, &sys.dofs, spp, discard, n_pc);
-    let bound = settings.divergence_bound.unwrap_or(if elements.is_empty() {
-        1.0
-    } else {
-        1e3 * integ.length_scale
-    });
-    let mut watch = DivergenceWatch::new(bound, spp);
-    let mut whirl = WhirlTracker::new(&integ, elements, spp);
-    {
-        let observers: &mut [&mut dyn Observer<Integrator<'_>>] =
-            &mut [&mut watch, &mut whirl, &mut recorder, &mut poincare];
-        drive(&mut integ, total, observers)?;
-    }
-    let diverged = watch
-        .trigger()
-        .map(|t| diagnose(t, &whirl, elements, &sys.dofs, omega));
-    let (times, series) = recorder.into_parts();
-    let poincare = poincare.into_section();
-
-    integ.sync();
+    let bound = divergence_bound(settings, elements, integ.length_scale);
+    let run = observed_run(&mut integ, sys, elements, settings, bound)?;
     let st = &integ.stats;
     let summary = Summary {
         steps: st.steps,
@@ -119,49 +79,193 @@ pub fn simulate_with_plan(
         },
         dt_s: integ.dt(),
         duration_s: integ.time() - integ.t_origin,
-        state_time: elements
-            .iter()
-            .zip(&integ.state_time)
-            .map(|(e, times)| StateTime {
-                element: e.name().to_string(),
-                time_s: e
-                    .state_labels()
-                    .iter()
-                    .zip(times)
-                    .map(|(l, &t)| (l.to_string(), t))
-                    .collect(),
-            })
-            .collect(),
-        output_extrema: elements
-            .iter()
-            .zip(&integ.extrema)
-            .flat_map(|(e, ex)| {
-                e.output_specs()
-                    .iter()
-                    .zip(ex)
-                    .map(|(o, &(mn, mx))| OutputExtremum {
-                        element: e.name().to_string(),
-                        output: o.name.to_string(),
-                        unit: o.unit.to_string(),
-                        max: mx,
-                        min: mn,
-                    })
-            })
-            .collect(),
+        state_time: state_times(elements, &integ.state_time),
+        output_extrema: output_extrema(elements, &integ.extrema),
         energy: integ.energy_balance(),
         reduction: integ.model.physical.as_ref().map(|p| p.basis.summary()),
     };
-    Ok(TimeResponse {
-        omega_rad_s: omega,
-        t: times,
-        probes: series,
-        poincare,
-        summary,
-        final_state: StateVector {
-            t_s: integ.time(),
-            q: integ.q().to_vec(),
-            v: integ.v().to_vec(),
-        },
+    Ok(run.response(plan.omega(), summary, &integ))
+}
+
+/// As [`simulate_with_plan`] with the [`ReferenceIntegrator`] (adaptive
+/// Dormand–Prince 5(4) with event location, see [`crate::reference`])
+/// instead of Newmark: the same grid, observers and outputs. The summary's
+/// `propagator` names the integrator and its tolerance; `substeps` counts
+/// its accepted internal steps, `step_cuts` its rejected ones; no Newton
+/// iterations and no energy balance.
+pub fn simulate_reference(
+    plan: &Arc<Plan>,
+    sys: &RotorSystem,
+    elements: &[Box<dyn NonlinearElement>],
+    settings: &TransientSettings,
+    start: &Start,
+    reference: &ReferenceSettings,
+) -> Result<TimeResponse, TransientError> {
+    let mut integ = ReferenceIntegrator::with_plan(plan, elements, settings, start, reference)?;
+    let scale = elements
+        .iter()
+        .map(|e| e.length_scale())
+        .fold(0.0_f64, f64::max);
+    let bound = divergence_bound(settings, elements, if scale > 0.0 { scale } else { 1.0 });
+    let run = observed_run(&mut integ, sys, elements, settings, bound)?;
+    let st = integ.stats();
+    let summary = Summary {
+        steps: st.grid_steps,
+        substeps: st.accepted,
+        step_cuts: st.rejected,
+        events: st.events,
+        crossings: st.events,
+        lattice_events: false,
+        propagator: format!(
+            "reference: Dormand–Prince 5(4), rtol {:e}, event location",
+            reference.rtol
+        ),
+        newton_iterations: 0,
+        newton_max: 0,
+        newton_mean: 0.0,
+        dt_s: integ.dt(),
+        duration_s: Stepper::time(&integ) - integ.start_time(),
+        state_time: state_times(elements, &integ.state_time),
+        output_extrema: output_extrema(elements, &integ.extrema),
+        energy: None,
+        reduction: None,
+    };
+    Ok(run.response(plan.omega(), summary, &integ))
+}
+
+/// The divergence bound: the settings' or 1e3 element length scales
+/// (1 m without elements).
+fn divergence_bound(
+    settings: &TransientSettings,
+    elements: &[Box<dyn NonlinearElement>],
+    length_scale: f64,
+) -> f64 {
+    settings.divergence_bound.unwrap_or(if elements.is_empty() {
+        1.0
+    } else {
+        1e3 * length_scale
+    })
+}
+
+/// What the observers of a run kept.
+struct ObservedRun {
+    times: Vec<f64>,
+    series: Vec<ProbeSeries>,
+    poincare: PoincareSection,
+    diverged: Option<Divergence>,
+}
+
+impl ObservedRun {
+    /// The response with the stepper's final state.
+    fn response<S: Stepper>(self, omega: f64, summary: Summary, s: &S) -> TimeResponse {
+        TimeResponse {
+            omega_rad_s: omega,
+            t: self.times,
+            probes: self.series,
+            poincare: self.poincare,
+            summary,
+            final_state: StateVector {
+                t_s: s.time(),
+                q: s.q().to_vec(),
+                v: s.v().to_vec(),
+            },
+            diverged: self.diverged,
+        }
+    }
+}
+
+/// Drives `s` over the run's grid with the divergence watch, the whirl
+/// tracker, the probe recorder and the Poincaré sampler (in that order),
+/// and leaves the whole physical state current.
+fn observed_run<S: Stepper>(
+    s: &mut S,
+    sys: &RotorSystem,
+    elements: &[Box<dyn NonlinearElement>],
+    settings: &TransientSettings,
+    bound: f64,
+) -> Result<ObservedRun, TransientError> {
+    let n = sys.dofs.len();
+    for p in &settings.probes {
+        if p.dof >= n {
+            return Err(TransientError::DofOutOfRange {
+                what: "probe".into(),
+                index: p.dof,
+                n,
+            });
+        }
+    }
+    let spp = settings.steps_per_period as u64;
+    let total = settings.periods as u64 * spp;
+    let discard = settings.discard_periods as u64 * spp;
+    let mut recorder = ProbeRecorder::new(settings, elements, &sys.dofs);
+    let mut pc_dofs: Vec<usize> = Vec::new();
+    for p in &settings.probes {
+        if !pc_dofs.contains(&p.dof) {
+            pc_dofs.push(p.dof);
+        }
+    }
+    if pc_dofs.is_empty() {
+        pc_dofs = s.nonlinear_dofs().to_vec();
+    }
+    let n_pc = settings.periods - settings.discard_periods + 1;
+    let mut poincare = PoincareSampler::new(pc_dofs, &sys.dofs, spp, discard, n_pc);
+    let mut watch = DivergenceWatch::new(bound, spp);
+    let mut whirl = WhirlTracker::new(&*s, elements, spp);
+    {
+        let observers: &mut [&mut dyn Observer<S>] =
+            &mut [&mut watch, &mut whirl, &mut recorder, &mut poincare];
+        drive(s, total, observers)?;
+    }
+    let omega = s.omega();
+    let diverged = watch
+        .trigger()
+        .map(|t| diagnose(t, &whirl, elements, &sys.dofs, omega));
+    let (times, series) = recorder.into_parts();
+    s.sync();
+    Ok(ObservedRun {
+        times,
+        series,
+        poincare: poincare.into_section(),
         diverged,
     })
+}
+
+/// The summary's per-element state times.
+fn state_times(elements: &[Box<dyn NonlinearElement>], times: &[Vec<f64>]) -> Vec<StateTime> {
+    elements
+        .iter()
+        .zip(times)
+        .map(|(e, times)| StateTime {
+            element: e.name().to_string(),
+            time_s: e
+                .state_labels()
+                .iter()
+                .zip(times)
+                .map(|(l, &t)| (l.to_string(), t))
+                .collect(),
+        })
+        .collect()
+}
+
+/// The summary's output extrema.
+fn output_extrema(
+    elements: &[Box<dyn NonlinearElement>],
+    extrema: &[Vec<(f64, f64)>],
+) -> Vec<OutputExtremum> {
+    elements
+        .iter()
+        .zip(extrema)
+        .flat_map(|(e, ex)| {
+            e.output_specs()
+                .iter()
+                .zip(ex)
+                .map(|(o, &(mn, mx))| OutputExtremum {
+                    element: e.name().to_string(),
+                    output: o.name.to_string(),
+                    unit: o.unit.to_string(),
+                    max: mx,
+                    min: mn,
+                })
+        })
+        .collect()
 }

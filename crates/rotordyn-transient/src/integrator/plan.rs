@@ -110,8 +110,23 @@ impl Plan {
         self.model.n
     }
 
+    /// The prepared linear model.
+    pub(crate) fn model(&self) -> &LinearModel {
+        &self.model
+    }
+
+    /// The Craig–Bampton reduction the plan was built for.
+    pub(crate) fn reduction(&self) -> Option<usize> {
+        self.reduction
+    }
+
+    /// LU factors of M (column-major) and their pivots.
+    pub(crate) fn mass_factors(&self) -> (&[f64], &[usize]) {
+        (&self.mass_lu, &self.mass_piv)
+    }
+
     /// Whether `elements` and `reduction` are those the plan was built for.
-    pub(super) fn check(
+    pub(crate) fn check(
         &self,
         elements: &[Box<dyn NonlinearElement>],
         reduction: Option<usize>,
