@@ -16,10 +16,11 @@ use rotordyn_signals::spectrum::{
     amplitude_spectra, order_table_of_spectrum, standard_orders, OrderTable, Spectrum, Window,
 };
 use rotordyn_transient::{
-    lyapunov_two_trajectory, LyapunovSettings, NewtonSettings, Probe, ProbeQuantity, Scheme, Start,
-    TimeResponse, TransientSettings,
+    elements_from_faults, lyapunov_with_plan, simulate_with_plan, LyapunovSettings, NewtonSettings,
+    NonlinearElement, Plan, Probe, ProbeQuantity, Scheme, Start, TimeResponse, TransientSettings,
 };
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// Where a case is observed: the Poincaré/spectrum DOF and the orbit pair.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -369,11 +370,12 @@ pub struct VerdictChecks {
 /// revolutions. None when the estimate is not finite or a trajectory
 /// diverges (the run's own divergence is reported by the run).
 pub fn lyapunov_of(
-    sys: &RotorSystem,
-    omega: f64,
+    plan: &Arc<Plan>,
+    elements: &[Box<dyn NonlinearElement>],
     settings: &TransientSettings,
     start: &Start,
 ) -> Option<LyapunovExponent> {
+    let omega = plan.omega();
     let kept = settings.periods.saturating_sub(settings.discard_periods);
     if kept == 0 {
         return None;
@@ -382,7 +384,7 @@ pub fn lyapunov_of(
         periods: kept,
         ..LyapunovSettings::default()
     };
-    let r = lyapunov_two_trajectory(sys, omega, settings, start, &lyap).ok()?;
+    let r = lyapunov_with_plan(plan, elements, settings, start, &lyap).ok()?;
     let period = settings
         .period_s
         .unwrap_or(2.0 * std::f64::consts::PI / omega);
@@ -416,12 +418,19 @@ pub fn run_case(
         Some(s) => s,
         None => start_state(model, sys, omega)?,
     };
-    let response = rotordyn_transient::simulate(sys, omega, &settings, &start)
+    // one plan for the run, its Δt/2 twin and their Lyapunov pairs
+    let elements = elements_from_faults(&sys.faults, &sys.dofs)
+        .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm: {e}")))?;
+    let plan = settings
+        .validate()
+        .and_then(|()| Plan::new(sys, omega, &elements, settings.reduction))
+        .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm: {e}")))?;
+    let response = simulate_with_plan(&plan, sys, &elements, &settings, &start)
         .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm: {e}")))?;
     // the exponent only of a run that stayed bounded
     let lyapunov = |s: &TransientSettings, r: &TimeResponse| {
         (checks.lyapunov && r.diverged.is_none())
-            .then(|| lyapunov_of(sys, omega, s, &start))
+            .then(|| lyapunov_of(&plan, &elements, s, &start))
             .flatten()
     };
     let lam = lyapunov(&settings, &response);
@@ -431,7 +440,7 @@ pub fn run_case(
             let mut half = settings.clone();
             half.steps_per_period *= 2;
             half.decimation = settings.decimation.max(1) * 2;
-            let r2 = rotordyn_transient::simulate(sys, omega, &half, &start)
+            let r2 = simulate_with_plan(&plan, sys, &elements, &half, &start)
                 .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm at Δt/2: {e}")))?;
             let lam2 = lyapunov(&half, &r2);
             let c2 = analyse(&r2, observe, &half, speed_rpm, lam2.as_ref())?.classification;

@@ -1,7 +1,8 @@
 //! Bit-identity guard for whole commands: a `run` with its Δt/2 re-run and
 //! Lyapunov pair, a `run` of the secant looseness law on the physical
 //! lattice, and a three-point `sweep` with Δt/2 checks write files whose
-//! SHA-256 (first 16 hex digits) is pinned here.
+//! SHA-256 (first 16 hex digits) is pinned here (the sweep journal's as a
+//! sorted set of lines: it is appended in the order points finish).
 //!
 //! The pins were taken from the program before the transient engine's
 //! restructuring into plan, state and observers. A change of results that
@@ -24,7 +25,7 @@ const PINNED: &[(&str, &str)] = &[
     ("g2/summary.json", "357e4ee8db4b2ed0"),
     ("g3/bifurcation.png", "f669ea539d920e02"),
     ("g3/bifurcation.svg", "ee6c4a3cd479b168"),
-    ("g3/journal.jsonl", "d5f002b750d87d07"),
+    ("g3/journal.jsonl", "bc21cbab1978a65b"),
     ("g3/poincare.parquet", "0bf6d1ecbbd8f880"),
     ("g3/sweep.json", "a11c97a5ba990263"),
     ("g3/sweep.parquet", "10483bfd0134ca11"),
@@ -109,7 +110,17 @@ fn whole_commands_write_the_pinned_bytes() {
     let print = std::env::var_os("ROTORDYN_GOLDEN_PRINT").is_some();
     let mut changed = Vec::new();
     for &(file, pin) in PINNED {
-        let bytes = std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let mut bytes = std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        if file.ends_with(".jsonl") {
+            // the journal lists points in the order they finished (threads):
+            // its lines as a sorted set are the deterministic part
+            let mut lines: Vec<&[u8]> = bytes
+                .split(|&b| b == b'\n')
+                .filter(|l| !l.is_empty())
+                .collect();
+            lines.sort();
+            bytes = lines.join(&b'\n');
+        }
         let digest: String = Sha256::digest(&bytes)
             .iter()
             .take(8)
