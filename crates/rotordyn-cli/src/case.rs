@@ -16,8 +16,9 @@ use rotordyn_signals::spectrum::{
     amplitude_spectra, order_table_of_spectrum, standard_orders, OrderTable, Spectrum, Window,
 };
 use rotordyn_transient::{
-    elements_from_faults, lyapunov_with_plan, simulate_with_plan, LyapunovSettings, NewtonSettings,
-    NonlinearElement, Plan, Probe, ProbeQuantity, Scheme, Start, TimeResponse, TransientSettings,
+    elements_from_faults, lyapunov_with_plan, simulate_reference, simulate_with_plan,
+    LyapunovSettings, NewtonSettings, NonlinearElement, Plan, Probe, ProbeQuantity,
+    ReferenceSettings, Scheme, Start, TimeResponse, TransientSettings,
 };
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -351,8 +352,19 @@ pub fn analyse(
     })
 }
 
+/// Which integrator a case runs on.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum CaseIntegrator {
+    /// Newmark-β / HHT-α with event location (the settings' scheme).
+    #[default]
+    Newmark,
+    /// The adaptive reference integrator (`rotordyn_transient::reference`)
+    /// on the same grid; its "Δt/2" check re-runs at rtol/100.
+    Reference(ReferenceSettings),
+}
+
 /// Optional evidence for a case's motion verdict, each costing runs.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct VerdictChecks {
     /// Re-run at Δt/2 and compare the verdicts (one more run at twice the
     /// steps).
@@ -361,6 +373,8 @@ pub struct VerdictChecks {
     /// (two trajectories, see [`lyapunov_of`]) and give it to the
     /// classifier (one more pair of runs; at Δt/2 too with `half_dt`).
     pub lyapunov: bool,
+    /// The integrator of the case's runs.
+    pub integrator: CaseIntegrator,
 }
 
 /// The largest Lyapunov exponent of a case: two trajectories from the
@@ -425,8 +439,22 @@ pub fn run_case(
         .validate()
         .and_then(|()| Plan::new(sys, omega, &elements, settings.reduction))
         .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm: {e}")))?;
-    let response = simulate_with_plan(&plan, sys, &elements, &settings, &start)
-        .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm: {e}")))?;
+    let run = |s: &TransientSettings, tighter: bool| match checks.integrator {
+        CaseIntegrator::Newmark => simulate_with_plan(&plan, sys, &elements, s, &start),
+        CaseIntegrator::Reference(r) => {
+            let r = ReferenceSettings {
+                rtol: if tighter {
+                    (r.rtol / 100.0).max(1e-13)
+                } else {
+                    r.rtol
+                },
+                ..r
+            };
+            simulate_reference(&plan, sys, &elements, s, &start, &r)
+        }
+    };
+    let response =
+        run(&settings, false).map_err(|e| CliError::runtime(format!("{speed_rpm} rpm: {e}")))?;
     // the exponent only of a run that stayed bounded
     let lyapunov = |s: &TransientSettings, r: &TimeResponse| {
         (checks.lyapunov && r.diverged.is_none())
@@ -440,7 +468,8 @@ pub fn run_case(
             let mut half = settings.clone();
             half.steps_per_period *= 2;
             half.decimation = settings.decimation.max(1) * 2;
-            let r2 = simulate_with_plan(&plan, sys, &elements, &half, &start)
+            let reference = matches!(checks.integrator, CaseIntegrator::Reference(_));
+            let r2 = run(if reference { &settings } else { &half }, reference)
                 .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm at Δt/2: {e}")))?;
             let lam2 = lyapunov(&half, &r2);
             let c2 = analyse(&r2, observe, &half, speed_rpm, lam2.as_ref())?.classification;

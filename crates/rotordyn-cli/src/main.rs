@@ -155,6 +155,18 @@ enum Command {
             value_name = "auto|modal|physical"
         )]
         propagator: Option<rotordyn_transient::Propagator>,
+        /// Time integrator: `newmark` (default: the model's Newmark-β /
+        /// HHT-α with event location) or `reference` (adaptive
+        /// Dormand–Prince 5(4) with event location, error-controlled to
+        /// --rtol: the independent check of Newmark's results; explicit, so
+        /// slow on stiff models; no --lyapunov). With `reference`,
+        /// --verify-dt re-runs at rtol/100 instead of Δt/2.
+        #[arg(long, value_name = "newmark|reference", default_value = "newmark")]
+        integrator: String,
+        /// Relative tolerance of the reference integrator's local error, in
+        /// [1e-13, 1e-3] (default 1e-10).
+        #[arg(long, value_name = "RTOL")]
+        rtol: Option<f64>,
     },
     /// Spectrum, orbit, Poincaré section and motion type of a measured signal (CSV with a header).
     Analyze {
@@ -264,7 +276,10 @@ fn run(cli: Cli) -> CliResult<()> {
             lyapunov,
             modes,
             propagator,
+            integrator,
+            rtol,
         } => {
+            let integrator = commands::run::parse_integrator(&integrator, rtol, lyapunov)?;
             let o = commands::run::RunOptions {
                 speed_rpm: speed,
                 revs,
@@ -277,6 +292,7 @@ fn run(cli: Cli) -> CliResult<()> {
                 lyapunov,
                 modes,
                 propagator,
+                integrator,
             };
             commands::run::run(&model, &out, &o)
         }

@@ -13,7 +13,9 @@
 //! range). Everything written stays in physical DOFs.
 
 use super::common::{assemble, load_model, print_json};
-use crate::case::{add_probes, run_case, settings_from_model, Observe, VerdictChecks};
+use crate::case::{
+    add_probes, run_case, settings_from_model, CaseIntegrator, Observe, VerdictChecks,
+};
 use crate::error::{CliError, CliResult};
 use rotordyn_io::{ColumnData, Table};
 use serde::Serialize;
@@ -44,6 +46,8 @@ pub struct RunOptions {
     pub modes: Option<usize>,
     /// Linear propagator (None: automatic, modal where it applies).
     pub propagator: Option<rotordyn_transient::Propagator>,
+    /// The time integrator.
+    pub integrator: CaseIntegrator,
 }
 
 #[derive(Serialize)]
@@ -98,6 +102,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         VerdictChecks {
             half_dt: o.verify_dt,
             lyapunov: o.lyapunov,
+            integrator: o.integrator,
         },
     )?;
     let r = &case.response;
@@ -210,6 +215,45 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         )));
     }
     Ok(())
+}
+
+/// The integrator of `run --integrator NAME [--rtol RTOL]` (bad input:
+/// an unknown name, --rtol without `reference` or outside [1e-13, 1e-3],
+/// --lyapunov with `reference`).
+pub fn parse_integrator(
+    name: &str,
+    rtol: Option<f64>,
+    lyapunov: bool,
+) -> CliResult<CaseIntegrator> {
+    match name {
+        "newmark" => match rtol {
+            None => Ok(CaseIntegrator::Newmark),
+            Some(_) => Err(CliError::input(
+                "--rtol applies to --integrator reference only".to_string(),
+            )),
+        },
+        "reference" => {
+            if lyapunov {
+                return Err(CliError::input(
+                    "--lyapunov runs on the Newmark integrator: drop it with --integrator reference"
+                        .to_string(),
+                ));
+            }
+            let mut r = rotordyn_transient::ReferenceSettings::default();
+            if let Some(rtol) = rtol {
+                if !(1e-13..=1e-3).contains(&rtol) {
+                    return Err(CliError::input(format!(
+                        "--rtol {rtol:e}: must be in [1e-13, 1e-3]"
+                    )));
+                }
+                r.rtol = rtol;
+            }
+            Ok(CaseIntegrator::Reference(r))
+        }
+        other => Err(CliError::input(format!(
+            "--integrator {other}: must be `newmark` or `reference`"
+        ))),
+    }
 }
 
 /// Parses `--propagator` (`run`, `sweep`).

@@ -208,6 +208,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         checks: crate::case::VerdictChecks {
             half_dt: args.verify_dt,
             lyapunov: args.lyapunov,
+            ..Default::default()
         },
     };
     // Check paths, values and observation on the first point before any run.

@@ -166,6 +166,7 @@ fn run_job(job: &Job) -> Result<CaseOutcome, String> {
         crate::case::VerdictChecks {
             half_dt: job.verify,
             lyapunov: job.lyapunov,
+            ..Default::default()
         },
     )
     .map_err(|e| e.message)?;
