@@ -50,6 +50,17 @@
 //! - Repeated roots (isotropic rotor at rest) are split into their
 //!   maximal-forward and maximal-backward members, flagged `degenerate`.
 //!
+//! # Eigen-solver routes
+//!
+//! Conservative systems (C(Ω) = 0, Ω·G = 0, symmetric K and M: an undamped
+//! rotor at rest, or one without gyroscopic terms) are solved as the symmetric
+//! K–M problem (roots ±i√μ, damping exactly 0); everything else as the
+//! state-space problem with faer's real Schur, run under a time limit
+//! ([`default_time_limit`]) with an unblocked, residual-checked retry, because
+//! faer 0.24's blocked real Schur can loop forever on exactly repeated roots.
+//! [`ModalSolver::last_method`] tells which route a solve took;
+//! [`EigenOptions`] switches the symmetric route off or sets the limit.
+//!
 //! # Errors
 //!
 //! One enum, [`LinearError`]: a massless DOF (no state-space form), a singular
@@ -69,6 +80,8 @@ mod campbell;
 mod complex;
 mod critical;
 mod eig;
+mod eig_guard;
+mod eig_sym;
 mod error;
 mod harmonic;
 mod modal;
@@ -83,6 +96,8 @@ pub use critical::{
     critical_speeds, critical_speeds_with, CriticalOptions, CriticalSpeed, CriticalSpeedsResult,
     MAX_RESIDUAL,
 };
+pub use eig::{EigenMethod, EigenOptions};
+pub use eig_guard::{default_time_limit, RESIDUAL_MAX as EIGEN_RESIDUAL_MAX};
 pub use error::LinearError;
 pub use faer::c64;
 pub use harmonic::{

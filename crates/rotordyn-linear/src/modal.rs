@@ -15,7 +15,7 @@
 //! Ω = 0.
 
 use crate::complex::ComplexValue;
-use crate::eig::{EigenWorkspace, RawMode};
+use crate::eig::{EigenMethod, EigenOptions, EigenWorkspace, RawMode};
 use crate::error::LinearError;
 use crate::whirl::{self, Whirl};
 use faer::c64;
@@ -144,7 +144,17 @@ impl<'a> ModalSolver<'a> {
     /// Validates the system and factors M (fails with
     /// [`LinearError::SingularMass`] for a massless DOF).
     pub fn new(sys: &'a RotorSystem, lin: Linearization) -> Result<Self, LinearError> {
-        let ws = EigenWorkspace::new(sys, lin)?;
+        Self::with_options(sys, lin, EigenOptions::default())
+    }
+
+    /// As [`new`](Self::new) with explicit eigen-solver options (route of the
+    /// conservative case, time limit of the general solve).
+    pub fn with_options(
+        sys: &'a RotorSystem,
+        lin: Linearization,
+        options: EigenOptions,
+    ) -> Result<Self, LinearError> {
+        let ws = EigenWorkspace::new(sys, lin, options)?;
         Ok(ModalSolver {
             sys,
             lin,
@@ -152,6 +162,11 @@ impl<'a> ModalSolver<'a> {
             pairs: whirl::shaft_xy_pairs(&sys.dofs),
             trans: whirl::translational(&sys.dofs),
         })
+    }
+
+    /// The eigen-solver route taken by the last solve.
+    pub fn last_method(&self) -> EigenMethod {
+        self.ws.last_method()
     }
 
     /// Translational DOF indices used for MAC.
