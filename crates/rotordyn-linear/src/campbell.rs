@@ -1,19 +1,19 @@
 //! Campbell diagram: natural frequencies against spin speed, with modes followed
 //! by shape rather than by index.
 //!
-//! At each speed the modes are matched to the tracks of the previous speed by the
-//! modal assurance criterion on the translational DOFs (see `whirl`). The
-//! assignment is greedy on the score MAC − 10⁻³·|Δf|/f: the small frequency term
-//! only breaks ties between shapes that are equally similar (repeated roots), it
-//! never overrides a clear shape match. Because forward and backward shapes are
-//! orthogonal, a forward and a backward mode that cross in frequency keep their
-//! tracks. Each track also records the MAC of every step, so a consumer can see
-//! where a match was weak (e.g. a mode turning overdamped). The eigenproblems of
-//! the different speeds are independent and solved in parallel (rayon); the
-//! matching is sequential.
+//! At each speed the modes are matched to the tracks of the previous speed by
+//! shape (MAC on the translational DOFs) and frequency continuity together,
+//! with the speed step bisected where the best MAC drops (see `tracking`).
+//! Because forward and backward shapes are orthogonal, a forward and a backward
+//! mode that cross in frequency keep their tracks. Each track records the
+//! (worst) MAC of every step; tracks that cannot be continued are listed in
+//! [`CampbellResult::warnings`]. The eigenproblems of the given speeds are
+//! independent and solved in parallel (rayon); the matching and the refinement
+//! solves are sequential.
 
 use crate::error::LinearError;
-use crate::modal::{ModalSolver, ModeCore};
+use crate::modal::ModeCore;
+use crate::tracking::track;
 use crate::whirl::{self, Whirl};
 use rotordyn_fe::{Linearization, RotorSystem};
 use serde::{Deserialize, Serialize};
@@ -36,7 +36,8 @@ pub struct CampbellTrack {
     pub whirl: Vec<Whirl>,
     /// Forward share per speed (–).
     pub forward_share: Vec<f64>,
-    /// MAC with the track's shape at the previous speed (1 at the first speed).
+    /// MAC with the track's shape at the previous speed (1 at the first speed;
+    /// the worst along the intermediate speeds where the step was refined).
     pub mac: Vec<f64>,
 }
 
@@ -51,113 +52,20 @@ pub struct CampbellResult {
     pub linearization: Linearization,
     /// Tracks, by rank at the first speed.
     pub tracks: Vec<CampbellTrack>,
+    /// Tracks that could not be followed reliably (weak MAC after refining the
+    /// step, or no mode left), one sentence each; empty when all went well.
+    #[serde(default)]
+    pub warnings: Vec<String>,
 }
 
-/// Internal tracking output: per track, per speed, the matched mode.
-pub(crate) struct Tracked {
-    pub modes: Vec<Vec<ModeCore>>, // [track][speed]
-    pub mac: Vec<Vec<f64>>,
-}
-
-/// How many candidate modes are considered for `n` tracks.
-fn n_candidates(n: usize) -> usize {
-    2 * n + 4
-}
-
-/// Index of the candidate best matching a reference shape (greedy score).
+/// Greedy score MAC − 10⁻³·|Δf|/f of a candidate against a reference shape
+/// (critical-speed refinement inside a bracket: the small frequency term only
+/// breaks ties between equally similar shapes). Returns (score, MAC).
 pub(crate) fn score(reference: &ModeCore, cand: &ModeCore, trans: &[usize]) -> (f64, f64) {
     let m = whirl::mac(&reference.shape, &cand.shape, trans);
     let f0 = reference.lambda.im.abs().max(1e-12);
     let df = ((cand.lambda.im - reference.lambda.im) / f0).abs().min(1.0);
     (m - 1e-3 * df, m)
-}
-
-/// Modes at every speed, solved in parallel (one [`ModalSolver`] per worker
-/// thread, rayon), each list cut to the candidates tracking needs.
-fn solve_all(
-    sys: &RotorSystem,
-    lin: Linearization,
-    speeds: &[f64],
-    keep: usize,
-) -> Result<Vec<Vec<ModeCore>>, LinearError> {
-    use rayon::prelude::*;
-    // Validate and factor once up front, so errors surface before the pool starts.
-    ModalSolver::new(sys, lin)?;
-    speeds
-        .par_iter()
-        .map_init(
-            || ModalSolver::new(sys, lin),
-            |solver, &w| match solver {
-                Ok(s) => s.cores(w).map(|(mut c, _, _)| {
-                    c.truncate(keep);
-                    c
-                }),
-                Err(e) => Err(e.clone()),
-            },
-        )
-        .collect()
-}
-
-/// Follows `n_modes` modes over `speeds` by MAC.
-pub(crate) fn track(
-    sys: &RotorSystem,
-    lin: Linearization,
-    speeds: &[f64],
-    n_modes: usize,
-) -> Result<Tracked, LinearError> {
-    let trans = crate::whirl::translational(&sys.dofs);
-    let all = solve_all(sys, lin, speeds, n_candidates(n_modes))?;
-    let mut modes: Vec<Vec<ModeCore>> = Vec::new();
-    let mut macs: Vec<Vec<f64>> = Vec::new();
-    for (k, mut cores) in all.into_iter().enumerate() {
-        if k == 0 {
-            cores.truncate(n_modes);
-            for c in cores {
-                modes.push(vec![c]);
-                macs.push(vec![1.0]);
-            }
-            continue;
-        }
-        let nt = modes.len();
-        let mut pairs: Vec<(f64, f64, usize, usize)> = Vec::with_capacity(nt * cores.len());
-        for (t, hist) in modes.iter().enumerate() {
-            let Some(last) = hist.last() else { continue };
-            for (c, cand) in cores.iter().enumerate() {
-                let (s, m) = score(last, cand, &trans);
-                pairs.push((s, m, t, c));
-            }
-        }
-        pairs.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let mut t_done = vec![false; nt];
-        let mut c_done = vec![false; cores.len()];
-        let mut chosen: Vec<Option<(usize, f64)>> = vec![None; nt];
-        for (_, m, t, c) in pairs {
-            if t_done[t] || c_done[c] {
-                continue;
-            }
-            t_done[t] = true;
-            c_done[c] = true;
-            chosen[t] = Some((c, m));
-        }
-        for t in 0..nt {
-            match chosen[t] {
-                Some((c, m)) => {
-                    modes[t].push(cores[c].clone());
-                    macs[t].push(m);
-                }
-                None => {
-                    // Fewer modes than tracks: the mode vanished (overdamped). Repeat the
-                    // previous record with MAC 0 so that the track stays aligned.
-                    let prev = modes[t].last().cloned();
-                    if let Some(p) = prev {
-                        modes[t].push(p);
-                    }
-                    macs[t].push(0.0);
-                }
-            }
-        }
-    }
-    Ok(Tracked { modes, mac: macs })
 }
 
 /// Campbell diagram over `speeds_rad_s` for the `n_modes` lowest modes at the first
@@ -202,5 +110,6 @@ pub fn campbell(
         speeds_rpm: speeds_rad_s.iter().map(|w| w * 30.0 / PI).collect(),
         linearization: lin,
         tracks,
+        warnings: tr.warnings,
     })
 }

@@ -9,11 +9,12 @@
 //! reported with the whirl of the mode at the critical speed (forward critical
 //! speeds are the ones a synchronous unbalance excites in an isotropic rotor).
 
-use crate::campbell::{score, track};
+use crate::campbell::score;
 use crate::error::LinearError;
 use crate::modal::{ModalSolver, ModeCore};
 use crate::operators;
 use crate::root::brent;
+use crate::tracking::{n_candidates, track};
 use crate::whirl::Whirl;
 use rotordyn_fe::{Linearization, RotorSystem};
 use serde::{Deserialize, Serialize};
@@ -173,7 +174,7 @@ fn crossings(
     let tracked = track(sys, lin, &grid, opt.n_modes)?;
     let mut solver = ModalSolver::new(sys, lin)?;
     let k = opt.harmonic;
-    let n_cand = 2 * opt.n_modes + 4;
+    let n_cand = n_candidates(opt.n_modes);
     let mut out = Vec::new();
     for (t, hist) in tracked.modes.iter().enumerate() {
         for i in 0..hist.len().saturating_sub(1) {

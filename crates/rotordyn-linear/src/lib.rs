@@ -18,7 +18,8 @@
 //!
 //! - [`modal`] / [`ModalSolver`]: eigenvalues, frequencies (Hz), damping ratio,
 //!   log decrement, whirl and shapes at one speed;
-//! - [`campbell`]: modes followed across speed by shape (MAC);
+//! - [`campbell`]: modes followed across speed by shape (MAC) and frequency
+//!   continuity, with the step refined where the MAC drops;
 //! - [`critical_speeds`]: crossings ω_d(Ω) = kΩ by bracketing and Brent, for the
 //!   damped and the [`undamped`] system;
 //! - [`unbalance_response`], [`harmonic_response`], [`forced_response`]: steady
@@ -88,6 +89,7 @@ mod modal;
 mod operators;
 mod root;
 mod statics;
+mod tracking;
 mod whirl;
 
 pub use campbell::{campbell, CampbellResult, CampbellTrack};
@@ -113,4 +115,5 @@ pub use rotordyn_fe::Linearization;
 pub use statics::{
     static_deflection, static_deflection_under, StaticResult, SupportReaction, STATIC_RCOND_MIN,
 };
+pub use tracking::{MAC_REFINE, MAX_REFINE_DEPTH};
 pub use whirl::{Whirl, MIXED_BAND};
