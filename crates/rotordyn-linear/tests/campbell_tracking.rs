@@ -141,7 +141,7 @@ fn ross_example_tracks_follow_their_modes() {
 /// form ω_d = ωn√(1 − ζ²) (1e-10 relative).
 #[test]
 fn vanishing_mode_is_warned() {
-    let (m, k) = (10.0, 5e5);
+    let (m, k): (f64, f64) = (10.0, 5e5);
     let c_end = 1.6 * 2.0 * (k * m).sqrt();
     let mut map = DofMap::new();
     let ix = push_node(&mut map, 1, &[Direction::X, Direction::Y]);
