@@ -4,8 +4,9 @@
 //! order `[x, y, rx, ry]`; pedestal DOFs follow all shaft DOFs, pedestal by
 //! pedestal, `x` before `y`.
 //!
-//! - Shaft elements ([`crate::element`]) add M, K, G (G only when the theory
-//!   has rotary inertia and `shaft.gyroscopic` is on).
+//! - Shaft elements ([`crate::element`]) add M, K, G (rotary inertia and G as
+//!   [`Shaft::has_rotary_inertia`](rotordyn_model::Shaft::has_rotary_inertia) and
+//!   [`Shaft::has_gyroscopic`](rotordyn_model::Shaft::has_gyroscopic) say).
 //! - Disks: m on x, y; Id on rx, ry; `G[rx, ry] += Ip`, `G[ry, rx] −= Ip`.
 //! - Point masses: m on x, y.
 //! - Bearings: f_inner = −K_b (q_inner − q_outer) − C_b (q̇_inner − q̇_outer),
@@ -172,8 +173,8 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
             area: el.area(),
             inertia: el.second_moment(),
             kappa,
-            rotary_inertia: shaft.theory != ElementTheory::EulerBernoulli,
-            gyroscopic: shaft.gyroscopic,
+            rotary_inertia: shaft.has_rotary_inertia(),
+            gyroscopic: shaft.has_gyroscopic(),
         };
         let em = shaft_element(&data);
         let base = 4 * (el.left_node - 1);

@@ -37,9 +37,10 @@ pub struct ElementData {
     pub inertia: f64,
     /// Shear coefficient κ; `None` = no shear deformation (φ = 0).
     pub kappa: Option<f64>,
-    /// Include rotary inertia MR.
+    /// Include rotary inertia MR in M.
     pub rotary_inertia: bool,
-    /// Include the gyroscopic matrix (requires rotary inertia).
+    /// Include the gyroscopic matrix (built from MR whether or not MR is in M:
+    /// ROSS's `rotary_inertia=False, gyroscopic=True`).
     pub gyroscopic: bool,
 }
 
@@ -135,14 +136,12 @@ pub fn shaft_element(d: &ElementData) -> ElementMatrices {
     };
     let kp = planar_stiffness(d.e * d.inertia, l, phi);
     let mut mp = planar_translational_mass(d.rho * d.area, l, phi);
-    let mr = if d.rotary_inertia {
-        planar_rotary_mass(d.rho * d.inertia, l, phi)
-    } else {
-        [[0.0; 4]; 4]
-    };
-    for i in 0..4 {
-        for j in 0..4 {
-            mp[i][j] += mr[i][j];
+    let mr = planar_rotary_mass(d.rho * d.inertia, l, phi);
+    if d.rotary_inertia {
+        for i in 0..4 {
+            for j in 0..4 {
+                mp[i][j] += mr[i][j];
+            }
         }
     }
     let mut m = [[0.0; 8]; 8];
@@ -155,7 +154,7 @@ pub fn shaft_element(d: &ElementData) -> ElementMatrices {
             let s = S_YZ[i] * S_YZ[j];
             m[YZ[i]][YZ[j]] = s * mp[i][j];
             k[YZ[i]][YZ[j]] = s * kp[i][j];
-            if d.gyroscopic && d.rotary_inertia {
+            if d.gyroscopic {
                 let gij = -S_YZ[i] * 2.0 * mr[i][j];
                 g[YZ[i]][XZ[j]] = gij;
                 g[XZ[j]][YZ[i]] = -gij;
@@ -204,6 +203,41 @@ mod tests {
                 assert!(f.abs() < 1e-12 * kmax, "K q = {f}");
             }
         }
+    }
+
+    /// ROSS's `rotary_inertia=False, gyroscopic=True` (Euler–Bernoulli with
+    /// shaft gyroscopics): M has no rotary part, G keeps it. Hand-derived
+    /// entries (φ = 0): G[α1][β1] = −s₁·2·MR[ψ1][ψ1] = 2·4ρIL/30 = 8ρIL/30;
+    /// M[β1][β1] = ρAL·8L²/840 (translational only); G = −Gᵀ.
+    #[test]
+    fn euler_bernoulli_with_gyroscopics() {
+        let mut d = data();
+        d.kappa = None;
+        d.rotary_inertia = false;
+        let e = shaft_element(&d);
+        let l = d.length;
+        let g_ab = 8.0 * d.rho * d.inertia * l / 30.0;
+        assert!(
+            (e.g[2][3] / g_ab - 1.0).abs() < 1e-14,
+            "{} vs {g_ab}",
+            e.g[2][3]
+        );
+        assert_eq!(e.g[3][2], -e.g[2][3]);
+        let m_bb = d.rho * d.area * l * 8.0 * l * l / 840.0;
+        assert!(
+            (e.m[3][3] / m_bb - 1.0).abs() < 1e-14,
+            "{} vs {m_bb}",
+            e.m[3][3]
+        );
+        // and G equals that of the Rayleigh element (same MR), M differs.
+        let mut r = d;
+        r.rotary_inertia = true;
+        let er = shaft_element(&r);
+        assert_eq!(e.g, er.g);
+        assert!(er.m[3][3] > e.m[3][3]);
+        // gyroscopic off: G = 0.
+        d.gyroscopic = false;
+        assert!(shaft_element(&d).g.iter().flatten().all(|&x| x == 0.0));
     }
 
     /// A rigid translation carries the element mass ρAL: qᵀMq = ρAL

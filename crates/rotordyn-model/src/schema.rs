@@ -191,12 +191,36 @@ pub struct Shaft {
     /// Shear coefficient (default `cowper`); used by `timoshenko` only.
     #[serde(default)]
     pub shear_coefficient: ShearCoefficient,
-    /// Shaft gyroscopic terms (rotary inertia × 2, when the theory has rotary
-    /// inertia); default on. Disks always carry their polar inertia.
+    /// Shaft gyroscopic terms (polar inertia 2ρI per unit length, i.e. twice
+    /// the rotary inertia's ρI); default on. Without an explicit
+    /// [`rotary_inertia`](Self::rotary_inertia) they apply only when the theory
+    /// has rotary inertia (so `euler-bernoulli` alone has none); with it the
+    /// two switches are independent, as ROSS's `rotary_inertia` and
+    /// `gyroscopic`. Disks always carry their polar inertia.
     #[serde(default = "default_true")]
     pub gyroscopic: bool,
+    /// Shaft rotary inertia ρI per unit length in M (default: from `theory`,
+    /// on for `timoshenko` and `rayleigh`, off for `euler-bernoulli`). Giving
+    /// it explicitly makes `gyroscopic` independent of it: ROSS's
+    /// `rotary_inertia=False, gyroscopic=True` is `theory = "euler-bernoulli"`,
+    /// `rotary_inertia = false`, `gyroscopic = true`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotary_inertia: Option<bool>,
     /// Sections (stations are their boundaries), ≥ 1.
     pub sections: Vec<Section>,
+}
+
+impl Shaft {
+    /// Whether the shaft elements carry rotary inertia ρI in M.
+    pub fn has_rotary_inertia(&self) -> bool {
+        self.rotary_inertia
+            .unwrap_or(self.theory != ElementTheory::EulerBernoulli)
+    }
+
+    /// Whether the shaft elements carry gyroscopic terms (2ρI per length).
+    pub fn has_gyroscopic(&self) -> bool {
+        self.gyroscopic && (self.has_rotary_inertia() || self.rotary_inertia.is_some())
+    }
 }
 
 /// A uniform, possibly hollow, shaft section subdivided into equal elements.
