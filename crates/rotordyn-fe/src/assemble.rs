@@ -14,11 +14,13 @@
 //!   ground). Tabulated bearings go to `RotorSystem::tabulated`, not to K, C.
 //! - Pedestals: mass on their DOFs, c_f to ground, linear support k into K;
 //!   a looseness support adds nothing to K (its `k_other` on the other
-//!   direction does) and becomes a [`FaultSpec::Looseness`].
+//!   direction does) and becomes a [`FaultSpec::Looseness`]; with `enabled =
+//!   false` it is the linear spring kf3 instead (no fault). A `rigid` pedestal
+//!   has no DOFs and no node: its bearings act to ground.
 //! - Unbalance U at phase φ; gravity F = −g·M·e_y (consistent load, e_y = 1
 //!   on every y DOF) when enabled.
 //! - Rubs become [`FaultSpec::Rub`] with the resolved Hertz constant and
-//!   contact radius.
+//!   contact radius; rubs with `enabled = false` are left out.
 
 use crate::dofs::{Direction, Dof, DofMap, NodeKind};
 use crate::element::{shaft_element, ElementData};
@@ -126,6 +128,11 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
     for (i, p) in model.pedestals.iter().enumerate() {
         let node = model.pedestal_node(i);
         let mut pair = (None, None);
+        if p.support == Support::Rigid {
+            // No DOFs: the bearings on this pedestal act to ground.
+            ped_dofs.push(pair);
+            continue;
+        }
         if p.directions.contains(&PedestalDirection::X) {
             pair.0 = Some(dofs.push(Dof {
                 node,
@@ -341,12 +348,30 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
     for (i, p) in model.pedestals.iter().enumerate() {
         let node = model.pedestal_node(i);
         let pd = ped_dofs[i];
+        if p.support == Support::Rigid {
+            continue;
+        }
         for d in [pd.0, pd.1].into_iter().flatten() {
             m[(d, d)] += p.mass;
             c[(d, d)] += p.c_f;
         }
         let (kx, ky) = match &p.support {
             Support::Linear { k: ks } => (*ks, *ks),
+            Support::Rigid => (0.0, 0.0),
+            Support::Looseness {
+                kf3,
+                direction,
+                k_other,
+                enabled: false,
+                ..
+            } => {
+                // Looseness off: the pedestal rests on its foundation (kf3).
+                let ko = k_other.unwrap_or(*kf3);
+                match direction {
+                    PedestalDirection::X => (*kf3, ko),
+                    PedestalDirection::Y => (ko, *kf3),
+                }
+            }
             Support::Looseness {
                 pieces,
                 form,
@@ -356,6 +381,7 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
                 kf3,
                 direction,
                 k_other,
+                enabled: true,
             } => {
                 let (dof, other) = match direction {
                     PedestalDirection::X => (pd.0, pd.1),
@@ -418,6 +444,9 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
 
     // rubs
     for (i, r) in model.faults.rub.iter().enumerate() {
+        if !r.enabled {
+            continue;
+        }
         let item = format!("faults.rub[{i}]");
         let node = model
             .locate(&mesh, r.z, r.node)
@@ -475,7 +504,10 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
             label: labels[node - 1].join(", "),
         });
     }
-    for (i, _) in model.pedestals.iter().enumerate() {
+    for (i, p) in model.pedestals.iter().enumerate() {
+        if p.support == Support::Rigid {
+            continue;
+        }
         let node = model.pedestal_node(i);
         nodes.push(NodeInfo {
             number: node,

@@ -17,6 +17,10 @@ use serde::{Deserialize, Serialize};
 fn is_zero(x: &f64) -> bool {
     *x == 0.0
 }
+fn is_true(b: &bool) -> bool {
+    *b
+}
+
 fn default_true() -> bool {
     true
 }
@@ -410,6 +414,10 @@ pub enum Support {
         /// Stiffness (N/m).
         k: f64,
     },
+    /// The pedestal does not move: it has no DOFs, its bearings act to
+    /// ground (its `mass` and `c_f` are not used). The ROSS models' middle
+    /// bearing.
+    Rigid,
     /// Piecewise-linear looseness support (paper Eq. 1/2, MODEL.md §3) on one
     /// direction; the other pedestal direction (if any) rests on `k_other`.
     Looseness {
@@ -435,6 +443,11 @@ pub enum Support {
         /// has both; default kf3.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         k_other: Option<f64>,
+        /// `false` switches the looseness off: the bolts hold, the pedestal
+        /// rests on its foundation, a linear spring kf3 in the loose direction
+        /// (the `closed` linearisation). Default `true`.
+        #[serde(default = "default_true", skip_serializing_if = "is_true")]
+        enabled: bool,
     },
 }
 
@@ -494,6 +507,24 @@ impl Faults {
     /// True when no fault is listed.
     pub fn is_empty(&self) -> bool {
         self.rub.is_empty()
+    }
+}
+
+impl Model {
+    /// The same model with every fault switched off: each rub `enabled =
+    /// false`, each looseness support `enabled = false` (pedestal on its
+    /// foundation, kf3). The linear rotor-bearing-pedestal system is kept.
+    pub fn without_faults(&self) -> Model {
+        let mut m = self.clone();
+        for r in &mut m.faults.rub {
+            r.enabled = false;
+        }
+        for p in &mut m.pedestals {
+            if let Support::Looseness { enabled, .. } = &mut p.support {
+                *enabled = false;
+            }
+        }
+        m
     }
 }
 
@@ -586,6 +617,10 @@ pub struct Rub {
     /// Contact radius R (m), > 0; default: outer radius of the disk at that node.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub contact_radius: Option<f64>,
+    /// `false` leaves the contact out of the assembled system (no force, no
+    /// node label); its fields are still validated. Default `true`.
+    #[serde(default = "default_true", skip_serializing_if = "is_true")]
+    pub enabled: bool,
 }
 
 /// Time-integration scheme.

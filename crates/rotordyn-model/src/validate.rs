@@ -513,6 +513,7 @@ fn pedestals(model: &Model, ck: &Checker<'_>) -> R {
         let sp = format!("{p}.support");
         match &q.support {
             Support::Linear { k } => ck.positive(&format!("{sp}.k"), *k, "N/m")?,
+            Support::Rigid => {}
             Support::Looseness {
                 gap,
                 kf1,
@@ -782,12 +783,13 @@ fn probes(model: &Model, ck: &Checker<'_>) -> R {
             .checked_sub(n_shaft + 1)
             .and_then(|k| model.pedestals.get(k))
         {
-            q.directions.iter().any(|d| {
-                matches!(
-                    (d, dir),
-                    (PedestalDirection::X, "x") | (PedestalDirection::Y, "y")
-                )
-            })
+            q.support != Support::Rigid
+                && q.directions.iter().any(|d| {
+                    matches!(
+                        (d, dir),
+                        (PedestalDirection::X, "x") | (PedestalDirection::Y, "y")
+                    )
+                })
         } else {
             false
         };
@@ -796,7 +798,7 @@ fn probes(model: &Model, ck: &Checker<'_>) -> R {
                 &p,
                 format!("\"{name}\""),
                 format!(
-                    "no such DOF: shaft nodes 1..={n_shaft} have x, y, rx, ry; pedestal nodes {} have only their directions",
+                    "no such DOF: shaft nodes 1..={n_shaft} have x, y, rx, ry; pedestal nodes {} have only their directions (a rigid pedestal has none)",
                     if model.pedestals.is_empty() {
                         "(none)".to_string()
                     } else {
