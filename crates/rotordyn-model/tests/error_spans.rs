@@ -66,7 +66,8 @@ fn unknown_variant_in_the_tagged_support_table_is_at_its_key() {
         );
         assert!(e.label().starts_with("unknown variant `"), "{}", e.label());
         assert!(
-            e.help().is_some_and(|h| h.starts_with("expected `")),
+            e.help()
+                .is_some_and(|h| h.starts_with("expected `") || h.starts_with("expected one of `")),
             "{:?}",
             e.help()
         );
