@@ -41,7 +41,9 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Campbell diagram: modes tracked across speed by shape (MAC).
+    /// Campbell diagram: modes tracked across speed by shape (MAC) and
+    /// frequency continuity; tracks that cannot be continued are warned about
+    /// on stderr.
     Campbell {
         /// Model file or preset name.
         model: String,
@@ -62,9 +64,11 @@ enum Command {
     Critical {
         /// Model file or preset name.
         model: String,
-        /// Upper end of the speed range searched (rpm).
-        #[arg(long, default_value_t = 20000.0)]
-        max_rpm: f64,
+        /// Upper end of the speed range searched (rpm); default: 1.25 × 60·f
+        /// of the highest tracked mode at rest (f in Hz), so that every
+        /// tracked mode's 1X crossing lies in range.
+        #[arg(long)]
+        max_rpm: Option<f64>,
         /// Print the result as JSON.
         #[arg(long)]
         json: bool,
@@ -155,6 +159,11 @@ enum Command {
             value_name = "auto|modal|physical"
         )]
         propagator: Option<rotordyn_transient::Propagator>,
+        /// Switch every fault off (each rub `enabled = false`, each looseness
+        /// support `enabled = false`: pedestal on its foundation, kf3): the
+        /// linear rotor-bearing-pedestal system's response.
+        #[arg(long)]
+        no_faults: bool,
     },
     /// Spectrum, orbit, Poincaré section and motion type of a measured signal (CSV with a header).
     Analyze {
@@ -264,8 +273,10 @@ fn run(cli: Cli) -> CliResult<()> {
             lyapunov,
             modes,
             propagator,
+            no_faults,
         } => {
             let o = commands::run::RunOptions {
+                no_faults,
                 speed_rpm: speed,
                 revs,
                 discard,

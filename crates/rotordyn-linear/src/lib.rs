@@ -43,7 +43,8 @@
 //!
 //! # Conventions
 //!
-//! - Frequencies in results are in Hz, speeds in rad/s with an rpm copy.
+//! - Frequencies in results are in Hz (modal modes also in rad/s and in cycles
+//!   per minute, `wd_rpm` = 60·f_d), speeds in rad/s with an rpm copy.
 //! - Whirl: forward = the orbit turns with the spin (x → y); decided by the forward
 //!   share Σ|X+iY|² / (Σ|X+iY|² + Σ|X−iY|²) of the shaft translations.
 //! - Phase lag: response behind the force of a phase-0 unbalance, degrees in

@@ -55,6 +55,19 @@ pub struct Mode {
     pub wd_hz: f64,
     /// Undamped-like natural frequency |λ| / 2π (Hz).
     pub wn_hz: f64,
+    /// Damped natural frequency Im λ (rad/s).
+    #[serde(default)]
+    pub wd_rad_s: f64,
+    /// Undamped-like natural frequency |λ| (rad/s).
+    #[serde(default)]
+    pub wn_rad_s: f64,
+    /// Damped natural frequency in cycles per minute, 60·f_d: the spin speed
+    /// (rpm) whose 1X equals it.
+    #[serde(default)]
+    pub wd_rpm: f64,
+    /// Undamped-like natural frequency in cycles per minute, 60·f_n.
+    #[serde(default)]
+    pub wn_rpm: f64,
     /// Damping ratio ζ = −Re λ / |λ| (–); negative means unstable.
     pub damping_ratio: f64,
     /// Logarithmic decrement 2πζ/√(1−ζ²) (–).
@@ -125,7 +138,8 @@ impl ModeCore {
 fn zeta_of(l: c64) -> f64 {
     let a = l.norm();
     if a > 0.0 {
-        -l.re / a
+        // + 0.0 turns the −0 of an exactly undamped root (Re λ = 0) into 0.
+        -l.re / a + 0.0
     } else {
         0.0
     }
@@ -269,6 +283,10 @@ impl<'a> ModalSolver<'a> {
                     eigenvalue: c.lambda.into(),
                     wd_hz: c.lambda.im / (2.0 * PI),
                     wn_hz: c.lambda.norm() / (2.0 * PI),
+                    wd_rad_s: c.lambda.im,
+                    wn_rad_s: c.lambda.norm(),
+                    wd_rpm: 60.0 * (c.lambda.im / (2.0 * PI)),
+                    wn_rpm: 60.0 * (c.lambda.norm() / (2.0 * PI)),
                     damping_ratio: zeta,
                     log_dec: log_dec(zeta),
                     whirl: Whirl::from_share(c.share),

@@ -14,6 +14,18 @@ fn lerr(name: &str) -> impl Fn(lin::LinearError) -> CliError + '_ {
     move |e| CliError::runtime(format!("{name}: {e}"))
 }
 
+/// Prints the linearisation line, on models that have a looseness support
+/// (the only element it concerns).
+fn print_linearization(sys: &rotordyn_fe::RotorSystem, l: rotordyn_fe::Linearization) {
+    let loose = sys
+        .faults
+        .iter()
+        .any(|f| matches!(f, rotordyn_fe::FaultSpec::Looseness(_)));
+    if loose {
+        println!("linearisation: {}", linearization_label(l));
+    }
+}
+
 fn whirl_str(w: Whirl) -> &'static str {
     match w {
         Whirl::Forward => "forward",
@@ -33,7 +45,7 @@ pub fn modal(model_arg: &str, speed_rpm: Option<f64>, json: bool) -> CliResult<(
         return print_json(&r);
     }
     println!("modal analysis of {} at {rpm} rpm", lm.name);
-    println!("linearisation: {}", linearization_label(l));
+    print_linearization(&sys, l);
     println!(
         "{:>4} {:>12} {:>12} {:>10} {:>10} {:>9} {:>8}",
         "mode", "f_d [Hz]", "|λ|/2π [Hz]", "ζ", "log dec", "whirl", "fwd"
@@ -79,6 +91,9 @@ pub fn campbell(
     }
     let omegas: Vec<f64> = rpm.iter().map(|&s| rpm_to_rad_s(s)).collect();
     let r = lin::campbell(&sys, &omegas, n_modes, l).map_err(lerr(&lm.name))?;
+    for w in &r.warnings {
+        eprintln!("warning [campbell-track]: {w}");
+    }
     let crit = lin::critical_speeds(
         &sys,
         (omegas[0].max(0.0), *omegas.last().unwrap_or(&0.0)),
@@ -136,16 +151,45 @@ pub fn campbell(
         r.tracks.len(),
         out.display()
     );
-    println!("linearisation: {}", linearization_label(l));
+    print_linearization(&sys, l);
     Ok(())
 }
 
 /// `rotordyn critical MODEL`: damped and undamped critical speeds, and where
 /// the model's operating speed lies between them.
-pub fn critical(model_arg: &str, max_rpm: f64, json: bool) -> CliResult<()> {
+///
+/// Range: 0 to `max_rpm`, by default 1.25 × 60·f of the highest tracked mode
+/// at rest (f in Hz: the speed whose 1X equals it, with room for forward
+/// modes stiffening with speed). A given `max_rpm` below that is reported as
+/// a cut range.
+pub fn critical(model_arg: &str, max_rpm: Option<f64>, json: bool) -> CliResult<()> {
     let lm = load_model(model_arg)?;
     let sys = assemble(&lm.model, &lm.name)?;
     let l = rotordyn_fe::linearization_of(&lm.model);
+    let opt0 = lin::CriticalOptions::new((0.0, 1.0));
+    let at_rest = lin::modal(&sys, 0.0, l).map_err(lerr(&lm.name))?;
+    let top_hz = at_rest
+        .modes
+        .get(opt0.n_modes.min(at_rest.modes.len()).saturating_sub(1))
+        .map(|m| m.wd_hz);
+    let auto_rpm = top_hz.map(|f| 1.25 * 60.0 * f);
+    let max_rpm = match (max_rpm, auto_rpm) {
+        (Some(m), _) => {
+            if !(m.is_finite() && m > 0.0) {
+                return Err(CliError::input(format!(
+                    "--max-rpm {m}: must be a finite speed > 0 rpm"
+                )));
+            }
+            m
+        }
+        (None, Some(a)) => a,
+        (None, None) => {
+            return Err(CliError::runtime(format!(
+                "{}: no oscillatory mode at rest, nothing to search",
+                lm.name
+            )))
+        }
+    };
     let r =
         lin::critical_speeds(&sys, (0.0, rpm_to_rad_s(max_rpm)), l, 1).map_err(lerr(&lm.name))?;
     if json {
@@ -153,10 +197,22 @@ pub fn critical(model_arg: &str, max_rpm: f64, json: bool) -> CliResult<()> {
     }
     let op = lm.model.operating.speed_rpm;
     println!(
-        "critical speeds (1X crossings, root-found) of {} up to {max_rpm} rpm",
+        "critical speeds (1X crossings, root-found) of {} up to {max_rpm:.0} rpm",
         lm.name
     );
-    println!("linearisation: {}", linearization_label(l));
+    if let (Some(f), Some(a)) = (top_hz, auto_rpm) {
+        let n = opt0.n_modes.min(at_rest.modes.len());
+        if max_rpm < a {
+            println!(
+                "range cut: the {n} tracked modes reach {f:.1} Hz at rest, whose 1X crossing can lie up to ~{a:.0} rpm; raise --max-rpm to search them all"
+            );
+        } else {
+            println!(
+                "range: up to 1.25 × 60·f of the highest of the {n} tracked modes ({f:.1} Hz at rest)"
+            );
+        }
+    }
+    print_linearization(&sys, l);
     for (label, list) in [
         ("damped bearings", &r.damped),
         ("undamped bearings (C = 0)", &r.undamped),
@@ -251,7 +307,7 @@ pub fn unbalance(
         rpm.len(),
         out.display()
     );
-    println!("linearisation: {}", linearization_label(l));
+    print_linearization(&sys, l);
     for n in &r.nodes {
         let (i, amax) =
             n.major_m.iter().enumerate().fold(
@@ -284,7 +340,7 @@ pub fn statics(model_arg: &str, json: bool) -> CliResult<()> {
             "OFF: enable [gravity] for sag"
         }
     );
-    println!("linearisation: {}", linearization_label(l));
+    print_linearization(&sys, l);
     for (name, v) in r.dof_names.iter().zip(&r.deflection) {
         if name.ends_with(".y") || name.ends_with(".x") {
             println!("  {name:<10} {v:>12.4e} m");

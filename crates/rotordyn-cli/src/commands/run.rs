@@ -7,6 +7,10 @@
 //! largest Lyapunov exponent among the classifier's numbers) and, with
 //! `--figure NODE`, the 4-panel figure `figure-nodeN.svg/png`.
 //!
+//! `--no-faults` switches every fault off before assembly (each rub and
+//! looseness support `enabled = false`; the summary's model hash is that of
+//! the model without faults).
+//!
 //! `--modes N` integrates the Craig–Bampton reduced model (see
 //! `rotordyn_transient::reduction`); the summary's `settings.reduction` and
 //! `solver.reduction` record it (method, DOFs kept, modes, their frequency
@@ -44,6 +48,8 @@ pub struct RunOptions {
     pub modes: Option<usize>,
     /// Linear propagator (None: automatic, modal where it applies).
     pub propagator: Option<rotordyn_transient::Propagator>,
+    /// Switch every fault off ([`rotordyn_model::Model::without_faults`]).
+    pub no_faults: bool,
 }
 
 #[derive(Serialize)]
@@ -63,7 +69,12 @@ struct RunSummary<'a> {
 
 /// Runs the command.
 pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
-    let lm = load_model(model_arg)?;
+    let mut lm = load_model(model_arg)?;
+    if o.no_faults {
+        // The faults are filtered out of the model before assembly: the
+        // transient solver sees a system without fault elements.
+        lm.model = lm.model.without_faults();
+    }
     let sys = assemble(&lm.model, &lm.name)?;
     let mut settings = settings_from_model(&lm.model);
     crate::sweep::point::RunOverrides {
@@ -165,6 +176,9 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
             out.display()
         );
         println!("  propagator: {}", r.summary.propagator);
+        if o.no_faults {
+            println!("  faults: off (--no-faults: rubs left out, looseness supports on kf3)");
+        }
         if let Some(red) = &r.summary.reduction {
             println!(
                 "  reduction: {} with {} physical DOFs + {} fixed-interface modes ({:.1}–{:.1} Hz) = {} of {} DOFs",

@@ -1,0 +1,145 @@
+//! The linear commands and `run --no-faults` end to end (issue 17).
+//!
+//! - `modal --speed 0` on the model that hung (paper rotor, 32 Rayleigh
+//!   elements, undamped bearings) returns; its frequencies equal those of the
+//!   general eigen-route at 1e-9 rpm to 1e-8 + 2δ relative (δ: the splitting
+//!   the general route shows inside each repeated pair; see
+//!   `rotordyn-linear/tests/conservative.rs`); the JSON carries rad/s and
+//!   cycles per minute besides Hz (2π f and 60 f, to rounding).
+//! - the linearisation line appears only on models with a looseness support.
+//! - `run --no-faults` on the paper preset: the steady orbit of the linear
+//!   system equals the frequency-domain unbalance response (`unbalance`), to
+//!   1e-4 (VALIDATION.md L1: Newmark steady state at ≥ 200 steps/rev).
+
+mod common;
+use common::*;
+use serde_json::Value;
+
+fn write(dir: &std::path::Path, name: &str, text: &str) -> String {
+    std::fs::create_dir_all(dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_string_lossy().into_owned()
+}
+
+fn preset(name: &str) -> String {
+    let o = rotordyn(&["preset", name]);
+    assert!(o.status.success());
+    String::from_utf8(o.stdout).unwrap()
+}
+
+fn json(args: &[&str]) -> Value {
+    let o = rotordyn(args);
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn modal_at_rest_undamped_returns_with_units() {
+    let dir = scratch("linear", "hang");
+    let text = preset("paper-ross")
+        .replace("theory = \"timoshenko\"", "theory = \"rayleigh\"")
+        .replace("elements = 4", "elements = 32")
+        .replace("\nc = 2e3", "\nc = 0.0");
+    assert_eq!(text.matches("\nc = 0.0").count(), 3);
+    let file = write(&dir, "hang32.toml", &text);
+    let at_rest = json(&["modal", &file, "--speed", "0", "--json"]);
+    let slow = json(&["modal", &file, "--speed", "1e-9", "--json"]);
+    let (a, b) = (
+        at_rest["modes"].as_array().unwrap(),
+        slow["modes"].as_array().unwrap(),
+    );
+    let f = |v: &Value, k: &str| v[k].as_f64().unwrap();
+    for k in (0..8).step_by(2) {
+        let (g0, g1) = (f(&b[k], "wd_hz"), f(&b[k + 1], "wd_hz"));
+        let split = rel(g0, g1);
+        for m in [&a[k], &a[k + 1]] {
+            let e = rel(f(m, "wd_hz"), 0.5 * (g0 + g1));
+            assert!(
+                e < 1e-8 + 2.0 * split,
+                "mode {k}: {} vs {g0}/{g1}",
+                f(m, "wd_hz")
+            );
+            assert_eq!(f(m, "damping_ratio"), 0.0);
+        }
+    }
+    for m in a {
+        let hz = f(m, "wd_hz");
+        assert!(rel(f(m, "wd_rad_s"), 2.0 * std::f64::consts::PI * hz) < 1e-15);
+        assert!(rel(f(m, "wd_rpm"), 60.0 * hz) < 1e-15);
+        assert!(rel(f(m, "wn_rad_s"), 2.0 * std::f64::consts::PI * f(m, "wn_hz")) < 1e-15);
+    }
+    // Text output: no looseness on this model, so no linearisation line.
+    let o = rotordyn(&["modal", &file, "--speed", "0"]);
+    assert!(o.status.success());
+    let out = String::from_utf8(o.stdout).unwrap();
+    assert!(!out.contains("linearisation"), "{out}");
+    assert!(!out.contains("-0.00000"), "{out}");
+    let o = rotordyn(&["modal", "paper"]);
+    assert!(String::from_utf8(o.stdout)
+        .unwrap()
+        .contains("linearisation: closed"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn run_without_faults_is_the_linear_response() {
+    let dir = scratch("linear", "nofaults");
+    let out = dir.join("run");
+    let o = rotordyn(&[
+        "run",
+        "paper",
+        "--no-faults",
+        "--revs",
+        "60",
+        "--discard",
+        "40",
+        "--csv",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("faults: off"), "{text}");
+    let mut rd = csv::Reader::from_path(out.join("probes.csv")).unwrap();
+    let hdr = rd.headers().unwrap().clone();
+    let col = hdr.iter().position(|h| h.starts_with("node4.x")).unwrap();
+    let x: Vec<f64> = rd
+        .records()
+        .map(|r| r.unwrap()[col].parse::<f64>().unwrap())
+        .collect();
+    let amp = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let ub = json(&[
+        "unbalance",
+        "paper",
+        "--speeds",
+        "4500",
+        "--nodes",
+        "4",
+        "--json",
+        "--out",
+        dir.join("ub").to_str().unwrap(),
+    ]);
+    let want = ub["nodes"][0]["amplitude_x_m"][0].as_f64().unwrap();
+    println!("node4.x amplitude: transient {amp:.6e} m, harmonic {want:.6e} m");
+    assert!(rel(amp, want) < 1e-4, "{amp} vs {want}");
+    // No fault element was left: no force-law state times in the summary.
+    let s: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        s["solver"]["state_time"]
+            .as_array()
+            .is_none_or(|a| a.is_empty()),
+        "{}",
+        s["solver"]["state_time"]
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
