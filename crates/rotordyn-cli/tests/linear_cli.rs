@@ -143,3 +143,115 @@ fn run_without_faults_is_the_linear_response() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// ROSS 2.3.0 reference (`paper_rotor_modal_n4.json`), or `None` (skip).
+fn ross() -> Option<Value> {
+    let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/reference/ross/paper_rotor_modal_n4.json");
+    match std::fs::read_to_string(&p) {
+        Ok(t) => Some(
+            serde_json::from_str(
+                &t.replace("-Infinity", "-1e308")
+                    .replace("Infinity", "1e308"),
+            )
+            .unwrap(),
+        ),
+        Err(_) => {
+            println!("SKIP: {} absent", p.display());
+            None
+        }
+    }
+}
+
+/// `critical` searches to 1.25 × 60·f of the 8th (highest tracked) mode at
+/// rest — ROSS: 598.2256468 Hz for `paper-ross` (n4_damped) → 44866.9 rpm —
+/// and says when `--max-rpm` cuts that range.
+#[test]
+fn critical_range_follows_the_highest_tracked_mode() {
+    let Some(r) = ross() else { return };
+    let f8 = r["cases"]["n4_damped"]["0rpm"]["modes"][7]["wd_hz"]
+        .as_f64()
+        .unwrap();
+    let want = 1.25 * 60.0 * f8;
+    let o = rotordyn(&["critical", "paper-ross"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        out.contains(&format!("up to {want:.0} rpm")),
+        "want {want:.0}: {out}"
+    );
+    assert!(out.contains("range: up to 1.25"), "{out}");
+    assert!(!out.contains("linearisation"), "{out}");
+    let o = rotordyn(&["critical", "paper-ross", "--max-rpm", "9000"]);
+    let out = String::from_utf8(o.stdout).unwrap();
+    assert!(out.contains("range cut"), "{out}");
+    let o = rotordyn(&["critical", "paper-ross", "--max-rpm=0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--max-rpm"));
+}
+
+/// `matrices` exports the load vectors: gravity sums to −g × the total mass
+/// (ROSS: 1.55189179300192 kg for the paper rotor), the unbalance phasor is
+/// U e^{iφ} on x and −i U e^{iφ} on y at the disks (model input, φ = 0).
+#[test]
+fn matrices_export_load_vectors() {
+    let Some(r) = ross() else { return };
+    let dir = scratch("linear", "matrices");
+    let text = preset("paper-ross").replace("enabled = false", "enabled = true");
+    let file = write(&dir, "g.toml", &text);
+    let out = dir.join("m");
+    let o = rotordyn(&[
+        "matrices",
+        &file,
+        "--out",
+        out.to_str().unwrap(),
+        "--speed",
+        "4500",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("matrices.json")).unwrap()).unwrap();
+    let v = |k: &str| -> Vec<f64> {
+        j[k].as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let names: Vec<String> = j["dofs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d["name"].as_str().unwrap().to_string())
+        .collect();
+    let gsum: f64 = v("gravity_n").iter().sum();
+    let mass = r["cases"]["n4_damped"]["total_mass"].as_f64().unwrap();
+    assert!(
+        rel(-gsum, 9.80665 * mass) < 1e-12,
+        "{gsum} vs {}",
+        -9.80665 * mass
+    );
+    let (ure, uim) = (v("unbalance_re_kg_m"), v("unbalance_im_kg_m"));
+    let (fre, fim) = (v("unbalance_force_re_n"), v("unbalance_force_im_n"));
+    let w = 4500.0 * std::f64::consts::PI / 30.0;
+    for (i, name) in names.iter().enumerate() {
+        let (er, ei) = match name.as_str() {
+            "node2.x" | "node4.x" => (156e-6, 0.0),
+            "node2.y" | "node4.y" => (0.0, -156e-6),
+            _ => (0.0, 0.0),
+        };
+        assert_eq!((ure[i], uim[i]), (er, ei), "{name}");
+        assert!(
+            (fre[i] - w * w * er).abs() <= 1e-15 * w * w * 156e-6,
+            "{name}"
+        );
+        assert!(
+            (fim[i] - w * w * ei).abs() <= 1e-15 * w * w * 156e-6,
+            "{name}"
+        );
+    }
+    for f in ["F_gravity.npy", "U_re.npy", "U_im.npy"] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

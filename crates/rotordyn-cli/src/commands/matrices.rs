@@ -1,8 +1,17 @@
 //! `rotordyn matrices MODEL --out DIR`: export M, K, C, G with the DOF table.
 //!
-//! Files: `M.npy`, `K.npy`, `C.npy`, `G.npy` (row-major f64, n×n), and
-//! `matrices.json` with the DOF table, the matrices as nested arrays, the
-//! speed at which K and C were evaluated and the equation they belong to.
+//! Files: `M.npy`, `K.npy`, `C.npy`, `G.npy` (row-major f64, n×n), the load
+//! vectors `F_gravity.npy` (N) and `U_re.npy`, `U_im.npy` (kg·m, the
+//! unbalance phasor per DOF), and `matrices.json` with the DOF table, the
+//! matrices as nested arrays, the load vectors, the speed at which K and C
+//! were evaluated and the equation they belong to.
+//!
+//! Load conventions (F on the right of the equation):
+//! - gravity: F_g = −g·M·e_y (N), constant; zero unless `[gravity]` is enabled;
+//! - unbalance: F_u(t) = Ω²·Re(û·e^{iΩt}) with û = U·e^{iφ} on x and
+//!   −i·U·e^{iφ} on y, i.e. F_x = UΩ² cos(Ωt + φ), F_y = UΩ² sin(Ωt + φ)
+//!   (Ω in rad/s, positive from x to y). `unbalance_force_re/im` in the JSON
+//!   are Ω²û at the export speed (N).
 
 use super::common::{assemble, load_model, rpm_to_rad_s};
 use crate::error::CliResult;
@@ -31,6 +40,12 @@ struct Export {
     k: Vec<Vec<f64>>,
     c: Vec<Vec<f64>>,
     g: Vec<Vec<f64>>,
+    loads: &'static str,
+    gravity_n: Vec<f64>,
+    unbalance_re_kg_m: Vec<f64>,
+    unbalance_im_kg_m: Vec<f64>,
+    unbalance_force_re_n: Vec<f64>,
+    unbalance_force_im_n: Vec<f64>,
 }
 
 fn rows(m: &Mat<f64>) -> Vec<Vec<f64>> {
@@ -57,6 +72,15 @@ pub fn run(model_arg: &str, out: &Path, speed_rpm: Option<f64>) -> CliResult<()>
     for (name, mat) in [("M", &sys.m), ("K", &k), ("C", &c), ("G", &sys.g)] {
         rotordyn_io::write_npy(&out.join(format!("{name}.npy")), &flat(mat), n, Some(n))?;
     }
+    // û per DOF (kg·m): Ω² û is the unbalance force phasor at Ω.
+    let u_hat = rotordyn_linear::unbalance_force(&sys, 1.0)
+        .map_err(|e| crate::error::CliError::runtime(format!("{}: {e}", lm.name)))?;
+    let u_re: Vec<f64> = u_hat.iter().map(|z| z.re).collect();
+    let u_im: Vec<f64> = u_hat.iter().map(|z| z.im).collect();
+    rotordyn_io::write_npy(&out.join("F_gravity.npy"), &sys.gravity, n, None)?;
+    rotordyn_io::write_npy(&out.join("U_re.npy"), &u_re, n, None)?;
+    rotordyn_io::write_npy(&out.join("U_im.npy"), &u_im, n, None)?;
+    let w2 = omega * omega;
     let dofs = sys
         .dofs
         .dofs()
@@ -81,10 +105,16 @@ pub fn run(model_arg: &str, out: &Path, speed_rpm: Option<f64>) -> CliResult<()>
         k: rows(&k),
         c: rows(&c),
         g: rows(&sys.g),
+        loads: "F = F_gravity + Omega^2 Re((U_re + i U_im) e^{i Omega t}): F_x = U Omega^2 cos(Omega t + phase), F_y = U Omega^2 sin(Omega t + phase); gravity -g M e_y (N)",
+        gravity_n: sys.gravity.clone(),
+        unbalance_force_re_n: u_re.iter().map(|v| w2 * v).collect(),
+        unbalance_force_im_n: u_im.iter().map(|v| w2 * v).collect(),
+        unbalance_re_kg_m: u_re,
+        unbalance_im_kg_m: u_im,
     };
     rotordyn_io::write_json(&out.join("matrices.json"), &export)?;
     println!(
-        "wrote M.npy K.npy C.npy G.npy matrices.json ({n} DOF) to {}",
+        "wrote M.npy K.npy C.npy G.npy F_gravity.npy U_re.npy U_im.npy matrices.json ({n} DOF) to {}",
         out.display()
     );
     Ok(())
