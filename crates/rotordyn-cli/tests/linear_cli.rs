@@ -255,3 +255,77 @@ fn matrices_export_load_vectors() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `campbell` on ROSS's example rotor (anisotropic bearings) at 0, 20 and
+/// 40 rad/s: tracks 8–11 continue to the modes `modal` gives at 20 rad/s
+/// (2036.1, 2060.3, 2592.4, 2622.2 rad/s; they used to jump to ~19,036
+/// rad/s), and no track warning is printed.
+#[test]
+fn campbell_tracks_the_ross_example_rotor() {
+    let dir = scratch("linear", "campbell");
+    let text = r#"
+title = "ROSS rotor_example"
+[operating]
+speed_rpm = 0.0
+[[materials]]
+name = "steel"
+E = 211e9
+G = 81.2e9
+rho = 7810.0
+[shaft]
+material = "steel"
+theory = "timoshenko"
+[[shaft.sections]]
+length = 1.5
+outer_diameter = 0.05
+elements = 6
+[[disks]]
+z = 0.5
+width = 0.07
+bore = 0.05
+outer_diameter = 0.28
+[[disks]]
+z = 1.0
+width = 0.07
+bore = 0.05
+outer_diameter = 0.28
+[[bearings]]
+z = 0.0
+kxx = 1e6
+kyy = 0.8e6
+[[bearings]]
+z = 1.5
+kxx = 1e6
+kyy = 0.8e6
+"#;
+    let file = write(&dir, "ross_example.toml", text);
+    let rpm20 = 20.0 * 30.0 / std::f64::consts::PI;
+    let speeds = format!("0,{rpm20},{}", 2.0 * rpm20);
+    let out = dir.join("c");
+    let o = rotordyn(&[
+        "campbell",
+        &file,
+        "--speeds",
+        &speeds,
+        "--modes",
+        "12",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("campbell-track"), "{err}");
+    let mut rd = csv::Reader::from_path(out.join("campbell.csv")).unwrap();
+    let hdr = rd.headers().unwrap().clone();
+    let rows: Vec<csv::StringRecord> = rd.records().map(Result::unwrap).collect();
+    for (t, want) in (8..12).zip([2036.1, 2060.3, 2592.4, 2622.2]) {
+        let c = hdr
+            .iter()
+            .position(|h| h == format!("mode{t} f [Hz]"))
+            .unwrap();
+        let f: f64 = rows[1][c].parse().unwrap();
+        let w = f * 2.0 * std::f64::consts::PI;
+        assert!((w - want).abs() < 0.05, "track {t}: {w} vs {want} rad/s");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
