@@ -7,9 +7,13 @@
 //!   `rotordyn-linear/tests/conservative.rs`); the JSON carries rad/s and
 //!   cycles per minute besides Hz (2π f and 60 f, to rounding).
 //! - the linearisation line appears only on models with a looseness support.
-//! - `run --no-faults` on the paper preset: the steady orbit of the linear
-//!   system equals the frequency-domain unbalance response (`unbalance`), to
-//!   1e-4 (VALIDATION.md L1: Newmark steady state at ≥ 200 steps/rev).
+//! - `run --no-faults` and `sweep --no-faults` on the paper preset: the steady
+//!   orbit (1X amplitude) of the linear system equals the frequency-domain
+//!   unbalance response (`unbalance`), to 1e-4 (VALIDATION.md L1: Newmark
+//!   steady state at ≥ 200 steps/rev).
+//! - `critical`'s default range against ROSS's 8th frequency at rest;
+//!   `matrices`' load vectors against ROSS's total mass and the model's
+//!   unbalance; `campbell` on ROSS's example rotor against `modal`.
 
 mod common;
 use common::*;
@@ -327,5 +331,64 @@ kyy = 0.8e6
         let w = f * 2.0 * std::f64::consts::PI;
         assert!((w - want).abs() < 0.05, "track {t}: {w} vs {want} rad/s");
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `sweep --no-faults`: each point is the linear system; its 1X amplitude at
+/// the observed DOF equals the frequency-domain unbalance response (1e-4, as
+/// for `run --no-faults`), and the manifest records the switch.
+#[test]
+fn sweep_without_faults_is_the_linear_response() {
+    let dir = scratch("linear", "sweep");
+    let out = dir.join("s");
+    let o = rotordyn(&[
+        "sweep",
+        "paper",
+        "--param",
+        "speed=4000,4500",
+        "--observe",
+        "node4.x",
+        "--no-faults",
+        "--revs",
+        "60",
+        "--discard",
+        "40",
+        "--figures",
+        "none",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let manifest: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
+    assert_eq!(manifest["settings"]["no_faults"], Value::Bool(true));
+    let journal = std::fs::read_to_string(out.join("journal.jsonl")).unwrap();
+    let mut seen = 0;
+    for line in journal.lines() {
+        let Ok(rec) = serde_json::from_str::<Value>(line) else {
+            continue;
+        };
+        let r = &rec["record"];
+        let (Some(v), Some(a1)) = (r["values"][0].as_f64(), r["orders"][0].as_f64()) else {
+            continue;
+        };
+        let ub = json(&[
+            "unbalance",
+            "paper",
+            "--speeds",
+            &v.to_string(),
+            "--nodes",
+            "4",
+            "--json",
+            "--out",
+            dir.join("ub").to_str().unwrap(),
+        ]);
+        let want = ub["nodes"][0]["amplitude_x_m"][0].as_f64().unwrap();
+        println!("{v} rpm: sweep 1X {a1:.6e} m, harmonic {want:.6e} m");
+        assert!(rel(a1, want) < 1e-4, "{v} rpm: {a1} vs {want}");
+        seen += 1;
+    }
+    assert_eq!(seen, 2, "two journaled points expected");
     let _ = std::fs::remove_dir_all(&dir);
 }

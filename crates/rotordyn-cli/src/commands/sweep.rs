@@ -97,6 +97,10 @@ pub struct SweepArgs {
         value_name = "auto|modal|physical"
     )]
     pub propagator: Option<rotordyn_transient::Propagator>,
+    /// Switch every fault off at every point (as `run --no-faults`: each rub
+    /// and looseness support `enabled = false`); recorded in the manifest.
+    #[arg(long)]
+    pub no_faults: bool,
     /// Figures to write (bifurcation / motion map / waterfall).
     #[arg(long, value_enum, default_value = "both")]
     pub figures: FigureFormat,
@@ -142,6 +146,10 @@ pub fn manifest_of(
     // only when given, so the manifests of full-model sweeps are unchanged
     if let (Some(m), Some(obj)) = (args.modes, settings.as_object_mut()) {
         obj.insert("modes".into(), m.into());
+    }
+    // only when on, so the manifests of sweeps with faults are unchanged
+    if let (true, Some(obj)) = (args.no_faults, settings.as_object_mut()) {
+        obj.insert("no_faults".into(), true.into());
     }
     SweepManifest {
         program: concat!("rotordyn ", env!("CARGO_PKG_VERSION")).to_string(),
@@ -205,6 +213,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         paths: grid.params.iter().map(|p| p.path.clone()).collect(),
         run: run_overrides.clone(),
         observe: args.observe.clone(),
+        no_faults: args.no_faults,
         checks: crate::case::VerdictChecks {
             half_dt: args.verify_dt,
             lyapunov: args.lyapunov,

@@ -105,6 +105,9 @@ pub struct PointSetup {
     pub observe: String,
     /// Evidence for the verdicts (Δt/2 re-run, Lyapunov exponent).
     pub checks: crate::case::VerdictChecks,
+    /// Every fault switched off ([`Model::without_faults`]) after the
+    /// point's values are applied.
+    pub no_faults: bool,
 }
 
 /// A point's model, assembled system, settings and observation.
@@ -129,8 +132,11 @@ impl PointSetup {
             .map(String::as_str)
             .zip(values.iter().copied())
             .collect();
-        let model = rotordyn_model::apply_overrides(&self.text, &self.source, &pairs)
+        let mut model = rotordyn_model::apply_overrides(&self.text, &self.source, &pairs)
             .map_err(|e| CliError::input(e.to_string()))?;
+        if self.no_faults {
+            model = model.without_faults();
+        }
         let sys = assemble(&model, &self.source)?;
         let mut settings = settings_from_model(&model);
         // a point's record reads the summary's extrema and state times, which
