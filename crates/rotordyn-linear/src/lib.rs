@@ -18,7 +18,8 @@
 //!
 //! - [`modal`] / [`ModalSolver`]: eigenvalues, frequencies (Hz), damping ratio,
 //!   log decrement, whirl and shapes at one speed;
-//! - [`campbell`]: modes followed across speed by shape (MAC);
+//! - [`campbell`]: modes followed across speed by shape (MAC) and frequency
+//!   continuity, with the step refined where the MAC drops;
 //! - [`critical_speeds`]: crossings ω_d(Ω) = kΩ by bracketing and Brent, for the
 //!   damped and the [`undamped`] system;
 //! - [`unbalance_response`], [`harmonic_response`], [`forced_response`]: steady
@@ -42,13 +43,25 @@
 //!
 //! # Conventions
 //!
-//! - Frequencies in results are in Hz, speeds in rad/s with an rpm copy.
+//! - Frequencies in results are in Hz (modal modes also in rad/s and in cycles
+//!   per minute, `wd_rpm` = 60·f_d), speeds in rad/s with an rpm copy.
 //! - Whirl: forward = the orbit turns with the spin (x → y); decided by the forward
 //!   share Σ|X+iY|² / (Σ|X+iY|² + Σ|X−iY|²) of the shaft translations.
 //! - Phase lag: response behind the force of a phase-0 unbalance, degrees in
 //!   [0, 360): x(t) = A_x cos(Ωt − lag_x), y(t) = A_y sin(Ωt − lag_y).
 //! - Repeated roots (isotropic rotor at rest) are split into their
 //!   maximal-forward and maximal-backward members, flagged `degenerate`.
+//!
+//! # Eigen-solver routes
+//!
+//! Conservative systems (C(Ω) = 0, Ω·G = 0, symmetric K and M: an undamped
+//! rotor at rest, or one without gyroscopic terms) are solved as the symmetric
+//! K–M problem (roots ±i√μ, damping exactly 0); everything else as the
+//! state-space problem with faer's real Schur, run under a time limit
+//! ([`default_time_limit`]) with an unblocked, residual-checked retry, because
+//! faer 0.24's blocked real Schur can loop forever on exactly repeated roots.
+//! [`ModalSolver::last_method`] tells which route a solve took;
+//! [`EigenOptions`] switches the symmetric route off or sets the limit.
 //!
 //! # Errors
 //!
@@ -69,12 +82,15 @@ mod campbell;
 mod complex;
 mod critical;
 mod eig;
+mod eig_guard;
+mod eig_sym;
 mod error;
 mod harmonic;
 mod modal;
 mod operators;
 mod root;
 mod statics;
+mod tracking;
 mod whirl;
 
 pub use campbell::{campbell, CampbellResult, CampbellTrack};
@@ -83,6 +99,8 @@ pub use critical::{
     critical_speeds, critical_speeds_with, CriticalOptions, CriticalSpeed, CriticalSpeedsResult,
     MAX_RESIDUAL,
 };
+pub use eig::{EigenMethod, EigenOptions};
+pub use eig_guard::{default_time_limit, RESIDUAL_MAX as EIGEN_RESIDUAL_MAX};
 pub use error::LinearError;
 pub use faer::c64;
 pub use harmonic::{
@@ -98,4 +116,5 @@ pub use rotordyn_fe::Linearization;
 pub use statics::{
     static_deflection, static_deflection_under, StaticResult, SupportReaction, STATIC_RCOND_MIN,
 };
+pub use tracking::{MAC_REFINE, MAX_REFINE_DEPTH};
 pub use whirl::{Whirl, MIXED_BAND};

@@ -15,7 +15,7 @@
 //! Ω = 0.
 
 use crate::complex::ComplexValue;
-use crate::eig::{EigenWorkspace, RawMode};
+use crate::eig::{EigenMethod, EigenOptions, EigenWorkspace, RawMode};
 use crate::error::LinearError;
 use crate::whirl::{self, Whirl};
 use faer::c64;
@@ -55,6 +55,19 @@ pub struct Mode {
     pub wd_hz: f64,
     /// Undamped-like natural frequency |λ| / 2π (Hz).
     pub wn_hz: f64,
+    /// Damped natural frequency Im λ (rad/s).
+    #[serde(default)]
+    pub wd_rad_s: f64,
+    /// Undamped-like natural frequency |λ| (rad/s).
+    #[serde(default)]
+    pub wn_rad_s: f64,
+    /// Damped natural frequency in cycles per minute, 60·f_d: the spin speed
+    /// (rpm) whose 1X equals it.
+    #[serde(default)]
+    pub wd_rpm: f64,
+    /// Undamped-like natural frequency in cycles per minute, 60·f_n.
+    #[serde(default)]
+    pub wn_rpm: f64,
     /// Damping ratio ζ = −Re λ / |λ| (–); negative means unstable.
     pub damping_ratio: f64,
     /// Logarithmic decrement 2πζ/√(1−ζ²) (–).
@@ -125,7 +138,8 @@ impl ModeCore {
 fn zeta_of(l: c64) -> f64 {
     let a = l.norm();
     if a > 0.0 {
-        -l.re / a
+        // + 0.0 turns the −0 of an exactly undamped root (Re λ = 0) into 0.
+        -l.re / a + 0.0
     } else {
         0.0
     }
@@ -144,7 +158,17 @@ impl<'a> ModalSolver<'a> {
     /// Validates the system and factors M (fails with
     /// [`LinearError::SingularMass`] for a massless DOF).
     pub fn new(sys: &'a RotorSystem, lin: Linearization) -> Result<Self, LinearError> {
-        let ws = EigenWorkspace::new(sys, lin)?;
+        Self::with_options(sys, lin, EigenOptions::default())
+    }
+
+    /// As [`new`](Self::new) with explicit eigen-solver options (route of the
+    /// conservative case, time limit of the general solve).
+    pub fn with_options(
+        sys: &'a RotorSystem,
+        lin: Linearization,
+        options: EigenOptions,
+    ) -> Result<Self, LinearError> {
+        let ws = EigenWorkspace::new(sys, lin, options)?;
         Ok(ModalSolver {
             sys,
             lin,
@@ -152,6 +176,11 @@ impl<'a> ModalSolver<'a> {
             pairs: whirl::shaft_xy_pairs(&sys.dofs),
             trans: whirl::translational(&sys.dofs),
         })
+    }
+
+    /// The eigen-solver route taken by the last solve.
+    pub fn last_method(&self) -> EigenMethod {
+        self.ws.last_method()
     }
 
     /// Translational DOF indices used for MAC.
@@ -254,6 +283,10 @@ impl<'a> ModalSolver<'a> {
                     eigenvalue: c.lambda.into(),
                     wd_hz: c.lambda.im / (2.0 * PI),
                     wn_hz: c.lambda.norm() / (2.0 * PI),
+                    wd_rad_s: c.lambda.im,
+                    wn_rad_s: c.lambda.norm(),
+                    wd_rpm: 60.0 * (c.lambda.im / (2.0 * PI)),
+                    wn_rpm: 60.0 * (c.lambda.norm() / (2.0 * PI)),
                     damping_ratio: zeta,
                     log_dec: log_dec(zeta),
                     whirl: Whirl::from_share(c.share),

@@ -17,6 +17,10 @@ use serde::{Deserialize, Serialize};
 fn is_zero(x: &f64) -> bool {
     *x == 0.0
 }
+fn is_true(b: &bool) -> bool {
+    *b
+}
+
 fn default_true() -> bool {
     true
 }
@@ -191,12 +195,36 @@ pub struct Shaft {
     /// Shear coefficient (default `cowper`); used by `timoshenko` only.
     #[serde(default)]
     pub shear_coefficient: ShearCoefficient,
-    /// Shaft gyroscopic terms (rotary inertia × 2, when the theory has rotary
-    /// inertia); default on. Disks always carry their polar inertia.
+    /// Shaft gyroscopic terms (polar inertia 2ρI per unit length, i.e. twice
+    /// the rotary inertia's ρI); default on. Without an explicit
+    /// [`rotary_inertia`](Self::rotary_inertia) they apply only when the theory
+    /// has rotary inertia (so `euler-bernoulli` alone has none); with it the
+    /// two switches are independent, as ROSS's `rotary_inertia` and
+    /// `gyroscopic`. Disks always carry their polar inertia.
     #[serde(default = "default_true")]
     pub gyroscopic: bool,
+    /// Shaft rotary inertia ρI per unit length in M (default: from `theory`,
+    /// on for `timoshenko` and `rayleigh`, off for `euler-bernoulli`). Giving
+    /// it explicitly makes `gyroscopic` independent of it: ROSS's
+    /// `rotary_inertia=False, gyroscopic=True` is `theory = "euler-bernoulli"`,
+    /// `rotary_inertia = false`, `gyroscopic = true`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotary_inertia: Option<bool>,
     /// Sections (stations are their boundaries), ≥ 1.
     pub sections: Vec<Section>,
+}
+
+impl Shaft {
+    /// Whether the shaft elements carry rotary inertia ρI in M.
+    pub fn has_rotary_inertia(&self) -> bool {
+        self.rotary_inertia
+            .unwrap_or(self.theory != ElementTheory::EulerBernoulli)
+    }
+
+    /// Whether the shaft elements carry gyroscopic terms (2ρI per length).
+    pub fn has_gyroscopic(&self) -> bool {
+        self.gyroscopic && (self.has_rotary_inertia() || self.rotary_inertia.is_some())
+    }
 }
 
 /// A uniform, possibly hollow, shaft section subdivided into equal elements.
@@ -386,6 +414,10 @@ pub enum Support {
         /// Stiffness (N/m).
         k: f64,
     },
+    /// The pedestal does not move: it has no DOFs, its bearings act to
+    /// ground (its `mass` and `c_f` are not used). The ROSS models' middle
+    /// bearing.
+    Rigid,
     /// Piecewise-linear looseness support (paper Eq. 1/2, MODEL.md §3) on one
     /// direction; the other pedestal direction (if any) rests on `k_other`.
     Looseness {
@@ -411,6 +443,11 @@ pub enum Support {
         /// has both; default kf3.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         k_other: Option<f64>,
+        /// `false` switches the looseness off: the bolts hold, the pedestal
+        /// rests on its foundation, a linear spring kf3 in the loose direction
+        /// (the `closed` linearisation). Default `true`.
+        #[serde(default = "default_true", skip_serializing_if = "is_true")]
+        enabled: bool,
     },
 }
 
@@ -470,6 +507,24 @@ impl Faults {
     /// True when no fault is listed.
     pub fn is_empty(&self) -> bool {
         self.rub.is_empty()
+    }
+}
+
+impl Model {
+    /// The same model with every fault switched off: each rub `enabled =
+    /// false`, each looseness support `enabled = false` (pedestal on its
+    /// foundation, kf3). The linear rotor-bearing-pedestal system is kept.
+    pub fn without_faults(&self) -> Model {
+        let mut m = self.clone();
+        for r in &mut m.faults.rub {
+            r.enabled = false;
+        }
+        for p in &mut m.pedestals {
+            if let Support::Looseness { enabled, .. } = &mut p.support {
+                *enabled = false;
+            }
+        }
+        m
     }
 }
 
@@ -562,6 +617,10 @@ pub struct Rub {
     /// Contact radius R (m), > 0; default: outer radius of the disk at that node.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub contact_radius: Option<f64>,
+    /// `false` leaves the contact out of the assembled system (no force, no
+    /// node label); its fields are still validated. Default `true`.
+    #[serde(default = "default_true", skip_serializing_if = "is_true")]
+    pub enabled: bool,
 }
 
 /// Time-integration scheme.
