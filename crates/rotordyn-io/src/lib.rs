@@ -3,14 +3,20 @@
 //!
 //! Every writer goes through [`atomic`]: data is written to a temporary file in
 //! the destination directory, flushed to disk, then renamed over the target, so
-//! a crash or a signal never leaves a truncated result file behind.
+//! a crash or a signal never leaves a truncated result file behind. A folder
+//! of results goes through [`staging`]: written into a staging folder beside
+//! it and swapped in whole, so it never mixes the files of two runs.
+//! [`stale`] removes what killed writers left.
 
 pub mod atomic;
 pub mod npy;
+pub mod staging;
+pub mod stale;
 pub mod table;
 
 pub use atomic::{write_atomic, write_json};
 pub use npy::{npy_bytes, write_npy};
+pub use staging::{Marker, StagedDir, MARKER};
 pub use table::{Column, ColumnData, Table};
 
 use std::path::PathBuf;
@@ -44,6 +50,15 @@ pub enum IoError {
         table: String,
         /// What is wrong.
         message: String,
+    },
+    /// An output folder that may not be replaced (a user's own folder, a
+    /// file, the output of another command).
+    #[error("{path}: {reason}")]
+    Refused {
+        /// Folder concerned.
+        path: PathBuf,
+        /// Why, and what to do instead.
+        reason: String,
     },
     /// Reading a file failed.
     #[error("{path}: {message}")]
