@@ -17,7 +17,7 @@ use rotordyn_signals::spectrum::{
 };
 use rotordyn_transient::{
     lyapunov_two_trajectory, LyapunovSettings, NewtonSettings, Probe, ProbeQuantity, Scheme, Start,
-    TimeResponse, TransientSettings,
+    TimeResponse, TransientError, TransientSettings,
 };
 use serde::{Deserialize, Serialize};
 
@@ -394,6 +394,106 @@ pub fn lyapunov_of(
         .then(|| LyapunovExponent::two_trajectory(r.exponent_per_s, averaged))
 }
 
+/// A transient run that stopped on the way (Newton failure, a singular
+/// step matrix): what failed, and what to change.
+#[derive(Clone, Debug, Serialize)]
+pub struct SolverFailure {
+    /// Which run failed: `Δt` (the case's run) or `Δt/2` (the verdict check).
+    pub run: &'static str,
+    /// The solver's message.
+    pub message: String,
+    /// What to change in the model or the flags, when known.
+    pub hint: Option<String>,
+    /// Time at which the solver stopped (s), when it says.
+    pub t_s: Option<f64>,
+    /// Element with the largest force residual (Newton failure).
+    pub element: Option<String>,
+}
+
+impl SolverFailure {
+    fn new(model: &Model, run: &'static str, e: &TransientError) -> SolverFailure {
+        let (t_s, element) = match e {
+            TransientError::NewtonFailed { t, element, .. } => (Some(*t), Some(element.clone())),
+            _ => (None, None),
+        };
+        SolverFailure {
+            run,
+            message: e.to_string(),
+            hint: solver_hint(model, e),
+            t_s,
+            element,
+        }
+    }
+
+    /// One line: the speed, the run, the message and the hint.
+    pub fn line(&self, speed_rpm: f64) -> String {
+        let at = if self.run == "Δt" {
+            String::new()
+        } else {
+            format!(" at {}", self.run)
+        };
+        let hint = self
+            .hint
+            .as_ref()
+            .map(|h| format!("; {h}"))
+            .unwrap_or_default();
+        format!("{speed_rpm} rpm{at}: {}{hint}", self.message)
+    }
+}
+
+/// What to change after a solver failure `e` of `model`, when it is known.
+pub fn solver_hint(model: &Model, e: &TransientError) -> Option<String> {
+    match e {
+        TransientError::NewtonFailed { element, .. } => {
+            let exact_sign = model.faults.rub.iter().any(|r| r.v_reg == 0.0);
+            if element.starts_with("rub") && exact_sign {
+                Some(
+                    "the rub friction has an exact sign (v_reg = 0), whose set-valued force at rolling contact has no Newton solution: set v_reg > 0 in [[faults.rub]] (the paper preset uses 0.01 m/s)"
+                        .into(),
+                )
+            } else {
+                Some("try more steps_per_rev, or a larger max_iterations in [integrator]".into())
+            }
+        }
+        _ => None,
+    }
+}
+
+/// Why a case has no complete outcome.
+#[derive(Debug)]
+pub enum CaseError {
+    /// A transient run stopped; `partial` holds the outcome computed
+    /// before it (the Δt run, when the Δt/2 check failed).
+    Solver {
+        /// What failed.
+        failure: SolverFailure,
+        /// Speed of the case (rpm).
+        speed_rpm: f64,
+        /// The outcome without the failed check, when the case's own run
+        /// finished.
+        partial: Option<Box<CaseOutcome>>,
+    },
+    /// Anything else (bad input, the linear steady start).
+    Other(CliError),
+}
+
+impl From<CliError> for CaseError {
+    fn from(e: CliError) -> Self {
+        CaseError::Other(e)
+    }
+}
+
+impl From<CaseError> for CliError {
+    fn from(e: CaseError) -> Self {
+        match e {
+            CaseError::Solver {
+                failure, speed_rpm, ..
+            } => CliError::runtime(failure.line(speed_rpm)),
+            CaseError::Other(e) => e,
+        }
+    }
+}
+
 /// Runs one case on an assembled system, with the verdict `checks`.
 pub fn run_case(
     model: &Model,
@@ -403,12 +503,13 @@ pub fn run_case(
     observe: &Observe,
     start: Option<Start>,
     checks: VerdictChecks,
-) -> CliResult<CaseOutcome> {
+) -> Result<CaseOutcome, CaseError> {
     let omega = rpm_to_rad_s(speed_rpm);
     if omega.is_nan() || omega <= 0.0 {
         return Err(CliError::input(format!(
             "speed {speed_rpm} rpm: must be > 0 for a transient run"
-        )));
+        ))
+        .into());
     }
     let mut settings = settings.clone();
     add_probes(&mut settings, sys, &[&observe.dof, &observe.orbit_x])?;
@@ -416,8 +517,15 @@ pub fn run_case(
         Some(s) => s,
         None => start_state(model, sys, omega)?,
     };
+    let failed = |run: &'static str, e: &TransientError, partial: Option<Box<CaseOutcome>>| {
+        CaseError::Solver {
+            failure: SolverFailure::new(model, run, e),
+            speed_rpm,
+            partial,
+        }
+    };
     let response = rotordyn_transient::simulate(sys, omega, &settings, &start)
-        .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm: {e}")))?;
+        .map_err(|e| failed("Δt", &e, None))?;
     // the exponent only of a run that stayed bounded
     let lyapunov = |s: &TransientSettings, r: &TimeResponse| {
         (checks.lyapunov && r.diverged.is_none())
@@ -426,21 +534,7 @@ pub fn run_case(
     };
     let lam = lyapunov(&settings, &response);
     let a = analyse(&response, observe, &settings, speed_rpm, lam.as_ref())?;
-    let (half_dt, dt_check) = match (&a.classification, checks.half_dt) {
-        (Some(c), true) => {
-            let mut half = settings.clone();
-            half.steps_per_period *= 2;
-            half.decimation = settings.decimation.max(1) * 2;
-            let r2 = rotordyn_transient::simulate(sys, omega, &half, &start)
-                .map_err(|e| CliError::runtime(format!("{speed_rpm} rpm at Δt/2: {e}")))?;
-            let lam2 = lyapunov(&half, &r2);
-            let c2 = analyse(&r2, observe, &half, speed_rpm, lam2.as_ref())?.classification;
-            let cmp = c2.as_ref().map(|c2| compare_verdicts(c, c2));
-            (c2, cmp)
-        }
-        _ => (None, None),
-    };
-    Ok(CaseOutcome {
+    let mut outcome = CaseOutcome {
         speed_rpm,
         observe: observe.clone(),
         response,
@@ -451,7 +545,21 @@ pub fn run_case(
         spectrum: a.spectrum,
         orders: a.orders,
         classification: a.classification,
-        half_dt,
-        dt_check,
-    })
+        half_dt: None,
+        dt_check: None,
+    };
+    if let (Some(c), true) = (&outcome.classification, checks.half_dt) {
+        let mut half = settings.clone();
+        half.steps_per_period *= 2;
+        half.decimation = settings.decimation.max(1) * 2;
+        let r2 = match rotordyn_transient::simulate(sys, omega, &half, &start) {
+            Ok(r2) => r2,
+            Err(e) => return Err(failed("Δt/2", &e, Some(Box::new(outcome)))),
+        };
+        let lam2 = lyapunov(&half, &r2);
+        let c2 = analyse(&r2, observe, &half, speed_rpm, lam2.as_ref())?.classification;
+        outcome.dt_check = c2.as_ref().map(|c2| compare_verdicts(c, c2));
+        outcome.half_dt = c2;
+    }
+    Ok(outcome)
 }

@@ -85,7 +85,11 @@ impl std::error::Error for CliError {}
 
 impl From<rotordyn_io::IoError> for CliError {
     fn from(e: rotordyn_io::IoError) -> Self {
-        CliError::runtime(e.to_string())
+        match e {
+            // an --out that may not be replaced is a bad flag, not a failure
+            rotordyn_io::IoError::Refused { .. } => CliError::input(e.to_string()),
+            _ => CliError::runtime(e.to_string()),
+        }
     }
 }
 

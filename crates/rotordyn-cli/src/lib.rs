@@ -7,4 +7,5 @@ pub mod error;
 pub mod range;
 pub mod report;
 pub mod sanity;
+pub mod stdout;
 pub mod sweep;

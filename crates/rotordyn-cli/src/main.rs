@@ -335,23 +335,13 @@ fn run(cli: Cli) -> CliResult<()> {
 }
 
 fn main() {
-    // A reader that goes away (`rotordyn preset paper | head`) makes println!
-    // panic with a broken pipe: end quietly instead, like other Unix tools.
-    let default_hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let text = info
-            .payload()
-            .downcast_ref::<String>()
-            .map(String::as_str)
-            .or_else(|| info.payload().downcast_ref::<&str>().copied())
-            .unwrap_or("");
-        if text.contains("failed printing to stdout") {
-            std::process::exit(0);
-        }
-        default_hook(info);
-    }));
+    // A failed write to stdout is exit code 1 with a message; only a reader
+    // that goes away (`rotordyn preset paper | head`) ends quietly.
+    rotordyn_cli::stdout::install_panic_hook();
     let cli = Cli::parse();
-    if let Err(e) = run(cli) {
+    let result = run(cli);
+    rotordyn_cli::stdout::finish();
+    if let Err(e) = result {
         // the first line is `error: <message>`; a model-file error with a
         // position adds the offending source line below it
         eprint!("{}", e.report(rotordyn_cli::diagnostic::color_for_stderr()));

@@ -47,6 +47,18 @@ pub fn load_model(arg: &str) -> CliResult<LoadedModel> {
     }
 }
 
+/// Starts the output folder `out` of `command`, written as one unit: files
+/// go to [`rotordyn_io::StagedDir::path`] and replace `out` whole on commit.
+/// Refuses (exit code 2) an `out` that is a file, a folder rotordyn did not
+/// write, or the output of another command.
+pub fn staged_output(out: &Path, command: &str) -> CliResult<rotordyn_io::StagedDir> {
+    let marker = rotordyn_io::Marker {
+        program: concat!("rotordyn ", env!("CARGO_PKG_VERSION")).into(),
+        command: command.into(),
+    };
+    Ok(rotordyn_io::StagedDir::begin(out, marker)?)
+}
+
 /// Assembles the FE system of a model.
 pub fn assemble(model: &Model, name: &str) -> CliResult<RotorSystem> {
     rotordyn_fe::assemble(model).map_err(|e| CliError::input(format!("{name}: {e}")))
@@ -57,12 +69,12 @@ pub fn rpm_to_rad_s(rpm: f64) -> f64 {
     rpm * std::f64::consts::PI / 30.0
 }
 
-/// Prints `value` as pretty JSON on stdout.
+/// Prints `value` as pretty JSON on stdout (a failed write is an error,
+/// see [`crate::stdout`]).
 pub fn print_json<T: serde::Serialize>(value: &T) -> CliResult<()> {
     let text = serde_json::to_string_pretty(value)
         .map_err(|e| CliError::runtime(format!("cannot encode JSON: {e}")))?;
-    println!("{text}");
-    Ok(())
+    crate::stdout::print_text(&text)
 }
 
 /// Label of a linearisation choice, printed with every linear result.

@@ -7,13 +7,21 @@
 //! largest Lyapunov exponent among the classifier's numbers) and, with
 //! `--figure NODE`, the 4-panel figure `figure-nodeN.svg/png`.
 //!
+//! The folder is written as one unit (see `rotordyn_io::staging`): a re-run
+//! replaces it whole, a killed run leaves the earlier one. A run whose
+//! transient fails (Newton) still writes `summary.json`, with the failure
+//! and what to change, and exits with code 1; a failed Δt/2 check keeps the
+//! Δt run's files and records the failure in the summary.
+//!
 //! `--modes N` integrates the Craig–Bampton reduced model (see
 //! `rotordyn_transient::reduction`); the summary's `settings.reduction` and
 //! `solver.reduction` record it (method, DOFs kept, modes, their frequency
 //! range). Everything written stays in physical DOFs.
 
-use super::common::{assemble, load_model, print_json};
-use crate::case::{add_probes, run_case, settings_from_model, Observe, VerdictChecks};
+use super::common::{assemble, load_model, print_json, staged_output};
+use crate::case::{
+    add_probes, run_case, settings_from_model, CaseError, Observe, SolverFailure, VerdictChecks,
+};
 use crate::error::{CliError, CliResult};
 use rotordyn_io::{ColumnData, Table};
 use serde::Serialize;
@@ -59,6 +67,21 @@ struct RunSummary<'a> {
     orders: &'a Option<rotordyn_signals::spectrum::OrderTable>,
     classification_half_dt: &'a Option<rotordyn_signals::classify::Classification>,
     dt_check: &'a Option<rotordyn_signals::classify::VerdictComparison>,
+    /// The Δt/2 check that failed (only then present).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    failure: Option<&'a SolverFailure>,
+}
+
+/// The summary of a run whose own transient failed: no probes, no
+/// classification, the failure and what to change.
+#[derive(Serialize)]
+struct FailedRunSummary<'a> {
+    model: &'a str,
+    model_hash: String,
+    speed_rpm: f64,
+    settings: &'a rotordyn_transient::TransientSettings,
+    observe: &'a Observe,
+    failure: &'a SolverFailure,
 }
 
 /// Runs the command.
@@ -88,7 +111,11 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
     for w in crate::sanity::check(&lm.model, &sys, speed, settings.steps_per_period) {
         eprintln!("warning [{}]: {}", w.code, w.message);
     }
-    let case = run_case(
+    // every file goes to a staging folder that replaces `out` whole at the end
+    let staged = staged_output(out, "run")?;
+    let dir = staged.path().to_path_buf();
+    let hash = lm.model.model_hash().unwrap_or_default();
+    let result = run_case(
         &lm.model,
         &sys,
         speed,
@@ -99,7 +126,41 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
             half_dt: o.verify_dt,
             lyapunov: o.lyapunov,
         },
-    )?;
+    );
+    let (case, failure) = match result {
+        Ok(case) => (case, None),
+        Err(CaseError::Solver {
+            failure,
+            partial: Some(case),
+            ..
+        }) => (*case, Some(failure)),
+        Err(CaseError::Solver {
+            failure,
+            partial: None,
+            ..
+        }) => {
+            // nothing to analyse: the summary records the failure
+            let summary = FailedRunSummary {
+                model: &lm.name,
+                model_hash: hash,
+                speed_rpm: speed,
+                settings: &settings,
+                observe: &observe,
+                failure: &failure,
+            };
+            rotordyn_io::write_json(&dir.join("summary.json"), &summary)?;
+            staged.commit()?;
+            if o.json {
+                print_json(&summary)?;
+            }
+            return Err(CliError::runtime(format!(
+                "run failed: {}; the summary with the failure is in {}",
+                failure.line(speed),
+                out.join("summary.json").display()
+            )));
+        }
+        Err(CaseError::Other(e)) => return Err(e),
+    };
     let r = &case.response;
     // Probes table.
     let mut t = Table::new("probes").with("t [s]", ColumnData::F64(r.t.clone()));
@@ -109,15 +170,14 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
             ColumnData::F64(p.values.clone()),
         );
     }
-    let hash = lm.model.model_hash().unwrap_or_default();
     t = t
         .meta("program", concat!("rotordyn ", env!("CARGO_PKG_VERSION")))
         .meta("model", lm.name.clone())
         .meta("model_hash", hash.clone())
         .meta("speed_rpm", speed.to_string());
-    t.write_parquet(&out.join("probes.parquet"))?;
+    t.write_parquet(&dir.join("probes.parquet"))?;
     if o.csv {
-        t.write_csv(&out.join("probes.csv"))?;
+        t.write_csv(&dir.join("probes.csv"))?;
     }
     let mut pc = Table::new("poincare").with("t [s]", ColumnData::F64(r.poincare.t.clone()));
     for (k, name) in r.poincare.dofs.iter().enumerate() {
@@ -127,7 +187,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
             .with(format!("{name} [m]"), ColumnData::F64(q))
             .with(format!("{name}.vel [m/s]"), ColumnData::F64(v));
     }
-    pc.write_parquet(&out.join("poincare.parquet"))?;
+    pc.write_parquet(&dir.join("poincare.parquet"))?;
     let summary = RunSummary {
         model: &lm.name,
         model_hash: hash,
@@ -140,63 +200,24 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         orders: &case.orders,
         classification_half_dt: &case.half_dt,
         dt_check: &case.dt_check,
+        failure: failure.as_ref(),
     };
-    rotordyn_io::write_json(&out.join("summary.json"), &summary)?;
+    rotordyn_io::write_json(&dir.join("summary.json"), &summary)?;
     if o.figure.is_some() {
         let node = observe.dof.split('.').next().unwrap_or("node").to_string();
         super::figures::four_panel(
             &case,
             &format!("{} at {speed} rpm, {}", lm.name, observe.dof),
-            &out.join(format!("figure-{node}")),
+            &dir.join(format!("figure-{node}")),
             settings.steps_per_period / settings.decimation.max(1),
             10,
         )?;
     }
+    staged.commit()?;
     if o.json {
         print_json(&summary)?;
     } else {
-        println!(
-            "run of {} at {speed} rpm: {} steps, {} Newton iterations (max {}), {} events → {}",
-            lm.name,
-            r.summary.steps,
-            r.summary.newton_iterations,
-            r.summary.newton_max,
-            r.summary.events,
-            out.display()
-        );
-        println!("  propagator: {}", r.summary.propagator);
-        if let Some(red) = &r.summary.reduction {
-            println!(
-                "  reduction: {} with {} physical DOFs + {} fixed-interface modes ({:.1}–{:.1} Hz) = {} of {} DOFs",
-                red.method,
-                red.boundary_dofs,
-                red.modes,
-                red.lowest_mode_hz,
-                red.highest_mode_hz,
-                red.reduced_dofs,
-                red.full_dofs
-            );
-        }
-        for st in &r.summary.state_time {
-            let parts: Vec<String> = st
-                .time_s
-                .iter()
-                .map(|(s, t)| format!("{s} {t:.4} s"))
-                .collect();
-            println!("  {}: {}", st.element, parts.join(", "));
-        }
-        if let Some(c) = &case.classification {
-            println!("  motion at {}: {} — {}", observe.dof, c.verdict, c.reason);
-            if let (Some(l), Some(per_rev)) = (&c.numbers.lyapunov, c.numbers.lyapunov_per_rev) {
-                println!(
-                    "  largest Lyapunov exponent: {:.4e} 1/s ({per_rev:.4} per revolution, over {:.3} s)",
-                    l.per_second, l.averaging_time_s
-                );
-            }
-        }
-        if let Some(chk) = &case.dt_check {
-            println!("  Δt/2 check: {}", chk.message);
-        }
+        print_report(&lm.name, speed, out, &case);
     }
     if let Some(d) = &r.diverged {
         return Err(CliError::runtime(format!(
@@ -209,7 +230,63 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
             out.display()
         )));
     }
+    if let Some(f) = &failure {
+        return Err(CliError::runtime(format!(
+            "verdict check failed: {}; the Δt run is in {}",
+            f.line(speed),
+            out.display()
+        )));
+    }
     Ok(())
+}
+
+/// The human-readable lines of a finished run.
+fn print_report(name: &str, speed: f64, out: &Path, case: &crate::case::CaseOutcome) {
+    let r = &case.response;
+    println!(
+        "run of {name} at {speed} rpm: {} steps, {} Newton iterations (max {}), {} events → {}",
+        r.summary.steps,
+        r.summary.newton_iterations,
+        r.summary.newton_max,
+        r.summary.events,
+        out.display()
+    );
+    println!("  propagator: {}", r.summary.propagator);
+    if let Some(red) = &r.summary.reduction {
+        println!(
+            "  reduction: {} with {} physical DOFs + {} fixed-interface modes ({:.1}–{:.1} Hz) = {} of {} DOFs",
+            red.method,
+            red.boundary_dofs,
+            red.modes,
+            red.lowest_mode_hz,
+            red.highest_mode_hz,
+            red.reduced_dofs,
+            red.full_dofs
+        );
+    }
+    for st in &r.summary.state_time {
+        let parts: Vec<String> = st
+            .time_s
+            .iter()
+            .map(|(s, t)| format!("{s} {t:.4} s"))
+            .collect();
+        println!("  {}: {}", st.element, parts.join(", "));
+    }
+    if let Some(c) = &case.classification {
+        println!(
+            "  motion at {}: {} — {}",
+            case.observe.dof, c.verdict, c.reason
+        );
+        if let (Some(l), Some(per_rev)) = (&c.numbers.lyapunov, c.numbers.lyapunov_per_rev) {
+            println!(
+                "  largest Lyapunov exponent: {:.4e} 1/s ({per_rev:.4} per revolution, over {:.3} s)",
+                l.per_second, l.averaging_time_s
+            );
+        }
+    }
+    if let Some(chk) = &case.dt_check {
+        println!("  Δt/2 check: {}", chk.message);
+    }
 }
 
 /// Parses `--propagator` (`run`, `sweep`).

@@ -226,6 +226,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
     let manifest = manifest_of(args, &lm.name, &lm.text, hash, &grid, &base_settings);
     let id = manifest.id();
     let out = &args.out;
+    crate::sweep::output::prepare_dir(out)?;
     if out.join("sweep.json").exists() && read_manifest(out)?.id() != id {
         return Err(CliError::input(format!(
             "{}: holds a different sweep (other model, parameters or settings); use a new --out folder or delete it",

@@ -127,23 +127,33 @@ impl Resolution {
     }
 }
 
-/// Runs the report.
+/// Runs the report. The folder is written as one unit (see
+/// `rotordyn_io::staging`): every file goes to a staging folder beside
+/// `o.out` that replaces it whole once `index.html` is written, so a report
+/// never shows figures of another run, and a killed run leaves the earlier
+/// report as it was.
 pub fn run(o: &PaperOptions) -> CliResult<PathBuf> {
     let stages: Vec<Stage> = if o.only.is_empty() {
         Stage::ALL.to_vec()
     } else {
         o.only.clone()
     };
+    let staged = crate::commands::common::staged_output(&o.out, "paper")?;
+    let staging = PaperOptions {
+        out: staged.path().to_path_buf(),
+        ..o.clone()
+    };
     for sub in ["figures", "data"] {
-        std::fs::create_dir_all(o.out.join(sub))
-            .map_err(|e| CliError::runtime(format!("{}: {e}", o.out.display())))?;
+        std::fs::create_dir_all(staging.out.join(sub))
+            .map_err(|e| CliError::runtime(format!("{}: {e}", staging.out.display())))?;
     }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(o.threads)
         .build()
         .map_err(|e| CliError::runtime(format!("cannot start worker threads: {e}")))?;
-    let doc = pool.install(|| stages::build(o, &stages))?;
-    write_report(&o.out, &doc)?;
+    let doc = pool.install(|| stages::build(&staging, &stages))?;
+    write_report(&staging.out, &doc)?;
+    staged.commit()?;
     Ok(o.out.join("index.html"))
 }
 

@@ -168,7 +168,7 @@ fn run_job(job: &Job) -> Result<CaseOutcome, String> {
             lyapunov: job.lyapunov,
         },
     )
-    .map_err(|e| e.message)?;
+    .map_err(|e| CliError::from(e).message)?;
     if let Some(s) = &out.spectrum {
         out.spectrum = Some(s.decimated(Some(6.0), 3000));
     }

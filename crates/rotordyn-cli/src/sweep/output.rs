@@ -167,6 +167,33 @@ pub fn write_tables(
     Ok(())
 }
 
+/// Makes `dir` ready to hold a sweep's files: refuses a file, or a
+/// non-empty folder that is not a sweep folder (no `sweep.json` nor
+/// `journal.jsonl`: a user's own data is never written over), and removes
+/// the temporary files of ended writers (a killed sweep's half-written
+/// table or figure). The journal and finished files stay: a sweep resumes.
+pub fn prepare_dir(dir: &Path) -> CliResult<()> {
+    if dir.exists() {
+        if !dir.is_dir() {
+            return Err(CliError::input(format!(
+                "{}: exists and is not a folder; choose another --out",
+                dir.display()
+            )));
+        }
+        let io = |e: std::io::Error| CliError::runtime(format!("{}: {e}", dir.display()));
+        let empty = std::fs::read_dir(dir).map_err(io)?.next().is_none();
+        let ours = dir.join("sweep.json").exists() || dir.join("journal.jsonl").exists();
+        if !empty && !ours {
+            return Err(CliError::input(format!(
+                "{}: is a folder that is not a sweep folder (no sweep.json nor journal.jsonl); choose another --out, or empty or delete it first",
+                dir.display()
+            )));
+        }
+    }
+    rotordyn_io::stale::remove_stale_temporaries(dir)?;
+    Ok(())
+}
+
 /// Reads a sweep folder's manifest.
 pub fn read_manifest(dir: &Path) -> CliResult<SweepManifest> {
     let path = dir.join("sweep.json");
@@ -220,6 +247,7 @@ pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<(SweepManifest, Vec<PointR
         )));
     }
     let records: Vec<PointRecord> = all.into_values().collect();
+    prepare_dir(out)?;
     rotordyn_io::write_json(&out.join("sweep.json"), &manifest)?;
     write_tables(out, &manifest, &records)?;
     Ok((manifest, records))

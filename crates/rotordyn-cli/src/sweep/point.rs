@@ -169,7 +169,7 @@ impl PointSetup {
             self.checks,
         ) {
             Ok(case) => record_from_case(index, values, &case),
-            Err(e) => fail(PointStatus::Failed, e.message),
+            Err(e) => fail(PointStatus::Failed, CliError::from(e).message),
         }
     }
 }
