@@ -4,6 +4,8 @@ pub mod case;
 pub mod commands;
 pub mod diagnostic;
 pub mod error;
+pub mod flags;
+pub mod limits;
 pub mod range;
 pub mod report;
 pub mod sanity;

@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 use rotordyn_cli::commands;
 use rotordyn_cli::error::CliResult;
+use rotordyn_cli::flags;
 use std::path::PathBuf;
 
 #[derive(Parser)]
@@ -27,7 +28,7 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
         /// Speed (rpm) at which speed-dependent bearings are evaluated.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true, value_parser = flags::speed_rpm)]
         speed: Option<f64>,
     },
     /// Damped natural frequencies, damping, whirl and mode shapes at one speed.
@@ -35,7 +36,7 @@ enum Command {
         /// Model file or preset name.
         model: String,
         /// Spin speed (rpm); default: the model's operating speed.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true, value_parser = flags::speed_rpm)]
         speed: Option<f64>,
         /// Print the result as JSON.
         #[arg(long)]
@@ -48,8 +49,8 @@ enum Command {
         /// Speeds in rpm: a:b:step, a:b:N:lin or a list.
         #[arg(long, default_value = "0:10000:100")]
         speeds: String,
-        /// Number of modes to track.
-        #[arg(long, default_value_t = 8)]
+        /// Number of modes to track (>= 1).
+        #[arg(long, default_value_t = 8, value_parser = flags::count)]
         modes: usize,
         /// Output folder (CSV + SVG/PNG).
         #[arg(long, default_value = "campbell")]
@@ -62,8 +63,8 @@ enum Command {
     Critical {
         /// Model file or preset name.
         model: String,
-        /// Upper end of the speed range searched (rpm).
-        #[arg(long, default_value_t = 20000.0)]
+        /// Upper end of the speed range searched (rpm), 0 < max <= 1e6.
+        #[arg(long, default_value_t = 20000.0, allow_negative_numbers = true, value_parser = flags::max_rpm)]
         max_rpm: f64,
         /// Print the result as JSON.
         #[arg(long)]
@@ -99,7 +100,7 @@ enum Command {
         /// Model file or preset name.
         model: String,
         /// Spin speed (rpm); default: the model's operating speed.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true, value_parser = flags::speed_rpm)]
         speed: Option<f64>,
         /// Revolutions simulated in total (default: the model's `integrator.revs`).
         #[arg(long)]
@@ -190,7 +191,7 @@ enum Command {
         #[arg(long)]
         fs: Option<f64>,
         /// Analysis rate after resampling (Hz); 0 keeps the input rate.
-        #[arg(long, default_value_t = 1024.0)]
+        #[arg(long, default_value_t = 1024.0, allow_negative_numbers = true, value_parser = flags::nonneg)]
         resample: f64,
         /// Wavelet: db1..db45 (MATLAB/PyWavelets convention) or haar.
         #[arg(long, default_value = "db44")]

@@ -32,8 +32,10 @@
 #![warn(missing_docs)]
 pub mod derived;
 pub mod error;
+pub mod number;
 pub mod overrides;
 pub mod presets;
+pub mod ranges;
 pub mod schema;
 pub mod spans;
 pub mod validate;
@@ -42,6 +44,7 @@ pub use derived::{
     annulus_disk, hertz_a_eq4, hertz_a_eq5, shear_coefficient, ElementGeometry, Mesh,
 };
 pub use error::{Location, ModelError};
+pub use number::fmt_num;
 pub use overrides::{apply_overrides, numeric_paths};
 pub use schema::*;
 pub use validate::parse_probe;

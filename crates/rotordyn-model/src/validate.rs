@@ -10,6 +10,8 @@ pub const MAX_STEPS_PER_REV: usize = 1 << 20;
 pub const MAX_REVS: usize = 10_000_000;
 /// Largest accepted number of time steps of one run (steps_per_rev × revs).
 pub const MAX_TOTAL_STEPS: usize = 10_000_000_000;
+use crate::ranges::ValueText;
+pub use crate::ranges::{range_of, MAX_SPEED_RPM, RANGES};
 
 use crate::derived::{disk_properties, Mesh};
 use crate::error::{Location, ModelError};
@@ -46,13 +48,13 @@ impl<'a> Checker<'a> {
     pub(crate) fn invalid(
         &self,
         path: &str,
-        value: impl ToString,
+        value: impl ValueText,
         rule: impl Into<String>,
     ) -> ModelError {
         ModelError::Invalid {
             location: Box::new(self.location(path)),
             path: path.to_string(),
-            value: value.to_string(),
+            value: value.text(),
             rule: rule.into(),
         }
     }
@@ -66,9 +68,30 @@ impl<'a> Checker<'a> {
         }
     }
 
+    /// Checks a finite `v` against the range of `unit` ([`RANGES`]):
+    /// |v| at most the upper bound and, unless zero (or `signed`), at least
+    /// the lower one.
+    fn in_range(&self, path: &str, v: f64, unit: &str, signed: bool) -> R {
+        let Some((lo, hi)) = range_of(unit) else {
+            return Ok(());
+        };
+        let a = v.abs();
+        if a > hi || (!signed && a != 0.0 && a < lo) {
+            // bounds are powers of ten: 1e-9, 1e12
+            let (lo, hi) = (format!("{lo:e}"), format!("{hi:e}"));
+            let rule = if signed {
+                format!("must lie in [-{hi}, {hi}] ({unit}): outside it the results overflow or lose their meaning")
+            } else {
+                format!("must lie in [{lo}, {hi}] ({unit}): outside it the results overflow or lose their meaning")
+            };
+            return Err(self.invalid(path, v, rule));
+        }
+        Ok(())
+    }
+
     fn positive(&self, path: &str, v: f64, unit: &str) -> R {
         if v.is_finite() && v > 0.0 {
-            Ok(())
+            self.in_range(path, v, unit, false)
         } else {
             Err(self.invalid(path, v, format!("must be finite and > 0 ({unit})")))
         }
@@ -76,7 +99,7 @@ impl<'a> Checker<'a> {
 
     fn nonneg(&self, path: &str, v: f64, unit: &str) -> R {
         if v.is_finite() && v >= 0.0 {
-            Ok(())
+            self.in_range(path, v, unit, false)
         } else {
             Err(self.invalid(path, v, format!("must be finite and >= 0 ({unit})")))
         }
@@ -84,7 +107,7 @@ impl<'a> Checker<'a> {
 
     fn finite(&self, path: &str, v: f64, unit: &str) -> R {
         if v.is_finite() {
-            Ok(())
+            self.in_range(path, v, unit, true)
         } else {
             Err(self.invalid(path, v, format!("must be finite ({unit})")))
         }

@@ -17,12 +17,49 @@ pub struct LoadedModel {
     pub text: String,
 }
 
-/// Loads `arg` as a model file, or, when no such file exists, as a preset name.
+/// Largest model file read (bytes): a model of the largest accepted mesh
+/// (1000 elements, a table line each) is below 1 MiB, so 16 MiB leaves room
+/// for comments and tabulated bearings while `rotordyn run /dev/zero`
+/// stops at once instead of reading until memory runs out.
+pub const MAX_MODEL_FILE_BYTES: u64 = 16 << 20;
+
+/// Reads a model file of at most [`MAX_MODEL_FILE_BYTES`].
+fn read_model_file(arg: &str) -> CliResult<String> {
+    use std::io::Read;
+    let file = std::fs::File::open(arg)
+        .map_err(|e| CliError::input(format!("{arg}: cannot read model file: {e}")))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_MODEL_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| CliError::input(format!("{arg}: cannot read model file: {e}")))?;
+    if bytes.len() as u64 > MAX_MODEL_FILE_BYTES {
+        return Err(CliError::input(format!(
+            "{arg}: model file larger than {} MiB: not a model file (a model of 1000 elements is below 1 MiB)",
+            MAX_MODEL_FILE_BYTES >> 20
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        CliError::input(format!(
+            "{arg}: cannot read model file: not UTF-8 text (byte {})",
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
+/// Loads `arg` as a model file, or as a preset: `preset:NAME`, or a bare
+/// `NAME` when no file of that name exists (a folder of that name does not
+/// hide the preset).
 pub fn load_model(arg: &str) -> CliResult<LoadedModel> {
     let path = Path::new(arg);
-    if path.exists() {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| CliError::input(format!("{arg}: cannot read model file: {e}")))?;
+    let preset_name = arg.strip_prefix("preset:");
+    if preset_name.is_none() && path.exists() && !(path.is_dir() && presets::toml(arg).is_some()) {
+        if path.is_dir() {
+            return Err(CliError::input(format!(
+                "{arg}: cannot read model file: it is a folder (presets: {})",
+                presets::names().join(", ")
+            )));
+        }
+        let text = read_model_file(arg)?;
         let model = Model::from_toml_str(&text, arg).map_err(|e| CliError::model(&e, &text))?;
         return Ok(LoadedModel {
             model,
@@ -30,13 +67,14 @@ pub fn load_model(arg: &str) -> CliResult<LoadedModel> {
             text,
         });
     }
-    match presets::toml(arg) {
+    let name = preset_name.unwrap_or(arg);
+    match presets::toml(name) {
         Some(text) => {
-            let model = Model::from_toml_str(text, &format!("preset:{arg}"))
+            let model = Model::from_toml_str(text, &format!("preset:{name}"))
                 .map_err(|e| CliError::model(&e, text))?;
             Ok(LoadedModel {
                 model,
-                name: format!("preset:{arg}"),
+                name: format!("preset:{name}"),
                 text: text.to_string(),
             })
         }

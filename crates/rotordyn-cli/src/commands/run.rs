@@ -111,6 +111,9 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
     for w in crate::sanity::check(&lm.model, &sys, speed, settings.steps_per_period) {
         eprintln!("warning [{}]: {}", w.code, w.message);
     }
+    let mut with_observe = settings.clone();
+    add_probes(&mut with_observe, &sys, &[&observe.dof, &observe.orbit_x])?;
+    crate::limits::check_record_memory(&sys, &with_observe, o.verify_dt)?;
     // every file goes to a staging folder that replaces `out` whole at the end
     let staged = staged_output(out, "run")?;
     let dir = staged.path().to_path_buf();

@@ -216,7 +216,15 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         .iter()
         .map(|p| p.values.first().copied().unwrap_or(f64::NAN))
         .collect();
-    setup.prepare(&first)?;
+    let first_point = setup.prepare(&first)?;
+    // the record memory of one point (each worker thread holds one)
+    let mut point_settings = first_point.settings.clone();
+    crate::case::add_probes(
+        &mut point_settings,
+        &first_point.sys,
+        &[&first_point.observe.dof, &first_point.observe.orbit_x],
+    )?;
+    crate::limits::check_record_memory(&first_point.sys, &point_settings, args.verify_dt)?;
     let mut base_settings = crate::case::settings_from_model(&lm.model);
     run_overrides.apply(&mut base_settings, &lm.name)?;
     let hash = lm
