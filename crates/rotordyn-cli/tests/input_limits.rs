@@ -171,3 +171,28 @@ fn preset_prefix_and_a_folder_named_like_a_preset() {
     assert_eq!(o.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A model file cut before its `[[bearings]]` (as a half-written file is)
+/// is a free-free rotor: the analysis runs but warns, naming the file.
+#[test]
+fn a_model_without_bearings_is_warned_about() {
+    let dir = common::scratch("limits", "free-free");
+    std::fs::create_dir_all(&dir).unwrap();
+    let preset = rotordyn(&["preset", "paper"]);
+    let text = String::from_utf8(preset.stdout).unwrap();
+    let cut = text
+        .find("\n[[bearings]]")
+        .expect("the preset has bearings");
+    let half = dir.join("half.toml");
+    std::fs::write(&half, &text[..cut]).unwrap();
+    let h = half.to_string_lossy().into_owned();
+    let o = rotordyn(&["modal", &h]);
+    let e = stderr(&o);
+    assert!(
+        e.contains("warning [free-free]") && e.contains("half.toml"),
+        "{e}"
+    );
+    let full = rotordyn(&["modal", "paper"]);
+    assert!(!stderr(&full).contains("free-free"), "{}", stderr(&full));
+    let _ = std::fs::remove_dir_all(&dir);
+}

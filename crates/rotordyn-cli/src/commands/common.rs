@@ -97,9 +97,25 @@ pub fn staged_output(out: &Path, command: &str) -> CliResult<rotordyn_io::Staged
     Ok(rotordyn_io::StagedDir::begin(out, marker)?)
 }
 
-/// Assembles the FE system of a model.
+/// Assembles the FE system of a model; warns on stderr when the model has
+/// no bearing (see [`free_free_warning`]).
 pub fn assemble(model: &Model, name: &str) -> CliResult<RotorSystem> {
-    rotordyn_fe::assemble(model).map_err(|e| CliError::input(format!("{name}: {e}")))
+    let sys = rotordyn_fe::assemble(model).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    if let Some(w) = free_free_warning(model, name) {
+        eprintln!("{w}");
+    }
+    Ok(sys)
+}
+
+/// The warning for a model without supports: a rotor without bearings is
+/// free-free (rigid-body modes at 0 Hz, no static solution), which is
+/// rarely meant: most often the file was cut short.
+pub fn free_free_warning(model: &Model, name: &str) -> Option<String> {
+    model.bearings.is_empty().then(|| {
+        format!(
+            "warning [free-free]: {name}: the model has no [[bearings]]: the rotor is free-free (rigid-body modes at 0 Hz, no static deflection); is the file complete?"
+        )
+    })
 }
 
 /// rpm → rad/s.
