@@ -387,3 +387,66 @@ fn sweep_start_removes_dead_temporaries_and_refuses_foreign_folders() {
     assert_eq!(entries(&mine), set(&["notes.txt"]));
     let _ = std::fs::remove_dir_all(&root);
 }
+
+/// Two sweeps into one folder: the second is refused while the first runs
+/// (exit code 2, naming the first's process); after the first is killed
+/// with SIGKILL, its lock is taken over and the sweep resumes to the end.
+#[test]
+fn a_second_sweep_into_a_locked_folder_is_refused() {
+    let root = common::scratch("folders", "lock");
+    let out = root.join("sw");
+    let o = out.to_string_lossy().into_owned();
+    let args = [
+        "sweep",
+        "paper",
+        "--param",
+        "speed=3000:4500:100",
+        "--revs",
+        "200",
+        "--discard",
+        "10",
+        "--steps-per-rev",
+        "256",
+        "--threads",
+        "1",
+        "--figures",
+        "none",
+        "--quiet",
+        "--out",
+        &o,
+    ];
+    let mut first = Command::new(bin())
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("starts");
+    let lock = out.join(".rotordyn.lock");
+    let start = Instant::now();
+    while !lock.exists() && start.elapsed() < Duration::from_secs(20) {
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    let still_running = first.try_wait().ok().flatten().is_none();
+    let second = rotordyn(&args);
+    let stderr = String::from_utf8_lossy(&second.stderr);
+    if still_running {
+        assert_eq!(second.status.code(), Some(2), "{stderr}");
+        assert!(
+            stderr.contains(&format!("process {}", first.id())),
+            "{stderr}"
+        );
+    } else {
+        println!("the first sweep ended before the second started: lock not tested");
+    }
+    let _ = first.kill();
+    let _ = first.wait();
+    let third = rotordyn(&args);
+    assert!(
+        third.status.success(),
+        "{}",
+        String::from_utf8_lossy(&third.stderr)
+    );
+    assert!(!lock.exists(), "lock left after the sweep ended");
+    assert!(out.join("sweep.parquet").exists());
+    let _ = std::fs::remove_dir_all(&root);
+}

@@ -9,12 +9,14 @@
 //! [`stale`] removes what killed writers left.
 
 pub mod atomic;
+pub mod lock;
 pub mod npy;
 pub mod staging;
 pub mod stale;
 pub mod table;
 
 pub use atomic::{write_atomic, write_json};
+pub use lock::FolderLock;
 pub use npy::{npy_bytes, write_npy};
 pub use staging::{Marker, StagedDir, MARKER};
 pub use table::{Column, ColumnData, Table};

@@ -235,6 +235,8 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
     let id = manifest.id();
     let out = &args.out;
     crate::sweep::output::prepare_dir(out)?;
+    // one writer per folder: a second sweep into it is refused, naming the first
+    let _lock = rotordyn_io::FolderLock::acquire(out)?;
     if out.join("sweep.json").exists() && read_manifest(out)?.id() != id {
         return Err(CliError::input(format!(
             "{}: holds a different sweep (other model, parameters or settings); use a new --out folder or delete it",

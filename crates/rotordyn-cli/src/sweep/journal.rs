@@ -187,14 +187,28 @@ impl Journal {
             std::fs::create_dir_all(dir).map_err(io)?;
         }
         let mut done = BTreeMap::new();
+        // end of the last complete (newline-terminated) line: a killed
+        // process leaves at most one cut line after it, which is dropped
         let mut good_len: u64 = 0;
+        let mut bad_lines: Vec<usize> = Vec::new();
         if path.exists() {
-            let reader = BufReader::new(File::open(path).map_err(io)?);
-            for line in reader.split(b'\n') {
-                let line = line.map_err(io)?;
-                // A line is complete only if it parses; the last may be cut.
-                let Ok(parsed) = serde_json::from_slice::<Line>(&line) else {
+            let mut reader = BufReader::new(File::open(path).map_err(io)?);
+            let mut line = Vec::new();
+            let mut number = 0;
+            loop {
+                line.clear();
+                let n = reader.read_until(b'\n', &mut line).map_err(io)?;
+                if n == 0 || line.last() != Some(&b'\n') {
                     break;
+                }
+                number += 1;
+                good_len += n as u64;
+                // a complete line that does not parse (two writers spliced
+                // into one line) is skipped and reported; the lines after
+                // it are kept
+                let Ok(parsed) = serde_json::from_slice::<Line>(&line[..n - 1]) else {
+                    bad_lines.push(number);
+                    continue;
                 };
                 if parsed.sweep != sweep_id {
                     return Err(CliError::input(format!(
@@ -208,8 +222,21 @@ impl Journal {
                 let rec = PointRecord::try_from(shadow)
                     .map_err(|e| CliError::runtime(format!("{}: {e}", path.display())))?;
                 done.insert(rec.index, rec);
-                good_len += line.len() as u64 + 1;
             }
+        }
+        if !bad_lines.is_empty() {
+            eprintln!(
+                "warning [journal]: {}: {} line(s) do not parse and were skipped (line {}); the {} points of the other lines are kept, the skipped ones will be run again",
+                path.display(),
+                bad_lines.len(),
+                bad_lines
+                    .iter()
+                    .take(5)
+                    .map(|n| n.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                done.len()
+            );
         }
         let file = OpenOptions::new()
             .create(true)
@@ -285,6 +312,34 @@ mod tests {
         assert!(back.k_01.is_nan());
         assert_eq!(std::fs::metadata(&path).unwrap().len() as usize, first_end);
         assert!(Journal::open(&path, "other").is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_spliced_line_is_skipped_and_the_lines_after_it_are_kept() {
+        let dir =
+            std::env::temp_dir().join(format!("rotordyn-journal-splice-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let path = dir.join("journal.jsonl");
+        {
+            let j = Journal::open(&path, "id").unwrap();
+            for i in 0..4 {
+                let r = PointRecord::failed(i, vec![i as f64], PointStatus::Ok, String::new());
+                j.append("id", &r).unwrap();
+            }
+        }
+        // two writers: line 2 spliced into the middle of line 1
+        let text = std::fs::read_to_string(&path).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        let spliced = format!("{}{}", &lines[1][..20], lines[2]);
+        let broken = format!("{}\n{spliced}\n{}\n{}", lines[0], lines[3], &lines[3][..10]);
+        std::fs::write(&path, &broken).unwrap();
+        let j = Journal::open(&path, "id").unwrap();
+        let kept: Vec<usize> = j.done().keys().copied().collect();
+        assert_eq!(kept, vec![0, 3], "the point after the spliced line is lost");
+        // only the cut last line is dropped
+        let len = std::fs::metadata(&path).unwrap().len() as usize;
+        assert_eq!(len, broken.len() - 10);
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

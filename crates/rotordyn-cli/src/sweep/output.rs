@@ -181,7 +181,12 @@ pub fn prepare_dir(dir: &Path) -> CliResult<()> {
             )));
         }
         let io = |e: std::io::Error| CliError::runtime(format!("{}: {e}", dir.display()));
-        let empty = std::fs::read_dir(dir).map_err(io)?.next().is_none();
+        // a killed sweep may leave only its lock file or temporaries
+        let empty = std::fs::read_dir(dir).map_err(io)?.flatten().all(|e| {
+            let name = e.file_name().to_string_lossy().into_owned();
+            name == rotordyn_io::lock::LOCK_FILE
+                || rotordyn_io::stale::temporary_file_pid(&name).is_some()
+        });
         let ours = dir.join("sweep.json").exists() || dir.join("journal.jsonl").exists();
         if !empty && !ours {
             return Err(CliError::input(format!(
