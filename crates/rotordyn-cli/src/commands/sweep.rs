@@ -6,7 +6,9 @@
 //! per finished point, the resume record), `sweep.parquet` and
 //! `poincare.parquet` (see [`crate::sweep::output`]) and, for a whole
 //! (unsharded) sweep, the figures. Restarting the same command in the same
-//! folder skips the journaled points. `merge` combines shard folders into the
+//! folder skips the journaled points. While it runs, the folder holds the
+//! lock file `.rotordyn.lock` (its process id): a second sweep into the
+//! same folder is refused. `merge` combines shard folders into the
 //! files an unsharded run writes, byte for byte.
 
 use super::common::load_model;
