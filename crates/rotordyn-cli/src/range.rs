@@ -22,6 +22,20 @@ fn num(s: &str, what: &str, text: &str) -> CliResult<f64> {
     Ok(v)
 }
 
+/// Parses a range or list of spin speeds (rpm), each with |speed| <=
+/// [`crate::flags::MAX_SPEED_RPM`]; `what` names the flag.
+pub fn parse_speeds(text: &str, what: &str) -> CliResult<Vec<f64>> {
+    let v = parse_range(text, what)?;
+    let max = crate::flags::MAX_SPEED_RPM;
+    if let Some(s) = v.iter().find(|s| s.abs() > max) {
+        return Err(CliError::input(format!(
+            "{what} `{text}`: speed {} rpm: must have |speed| <= {max:e} rpm",
+            rotordyn_model::fmt_num(*s)
+        )));
+    }
+    Ok(v)
+}
+
 /// Parses a range or list; `what` names the flag for error messages.
 pub fn parse_range(text: &str, what: &str) -> CliResult<Vec<f64>> {
     let parts: Vec<&str> = text.split(':').collect();
@@ -44,10 +58,13 @@ pub fn parse_range(text: &str, what: &str) -> CliResult<Vec<f64>> {
             if b < a {
                 return Err(bad("end must be ≥ start"));
             }
-            let n = ((b - a) / step + 1e-9).floor() as usize + 1;
-            if n > 10_000_000 {
+            // counted in f64: (b − a)/step can exceed usize (0:1e300:10) or be
+            // infinite (b − a overflows); a, b, step are finite, so not NaN
+            let intervals = ((b - a) / step + 1e-9).floor();
+            if intervals >= 10_000_000.0 {
                 return Err(bad("more than 10 million values"));
             }
+            let n = intervals as usize + 1;
             Ok((0..n).map(|i| a + step * i as f64).collect())
         }
         4 => {
@@ -82,6 +99,18 @@ pub fn parse_range(text: &str, what: &str) -> CliResult<Vec<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn huge_ranges_and_speeds_are_errors_not_overflows() {
+        assert!(parse_range("0:1e300:10", "--speeds").is_err());
+        assert!(parse_range("0:1e300:1e299", "--speeds").is_ok());
+        let e = parse_speeds("0,1e300", "--speeds").unwrap_err();
+        assert!(e.message.contains("speed 1e300 rpm"), "{}", e.message);
+        assert_eq!(
+            parse_speeds("-100,0", "--speeds").unwrap(),
+            vec![-100.0, 0.0]
+        );
+    }
 
     #[test]
     fn forms() {

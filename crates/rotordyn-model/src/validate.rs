@@ -77,12 +77,14 @@ impl<'a> Checker<'a> {
         };
         let a = v.abs();
         if a > hi || (!signed && a != 0.0 && a < lo) {
+            const TAIL: &str = "outside it the results overflow or lose their meaning";
             // bounds are powers of ten: 1e-9, 1e12
-            let (lo, hi) = (format!("{lo:e}"), format!("{hi:e}"));
             let rule = if signed {
-                format!("must lie in [-{hi}, {hi}] ({unit}): outside it the results overflow or lose their meaning")
+                format!("must lie in [-{hi:e}, {hi:e}] ({unit}): {TAIL}")
+            } else if lo == 0.0 {
+                format!("must lie in [0, {hi:e}] ({unit}): {TAIL}")
             } else {
-                format!("must lie in [{lo}, {hi}] ({unit}): outside it the results overflow or lose their meaning")
+                format!("must lie in [{lo:e}, {hi:e}] ({unit}): {TAIL}")
             };
             return Err(self.invalid(path, v, rule));
         }

@@ -4,7 +4,7 @@
 
 use super::common::{assemble, linearization_label, load_model, print_json, rpm_to_rad_s};
 use crate::error::{CliError, CliResult};
-use crate::range::parse_range;
+use crate::range::parse_speeds;
 use rotordyn_io::{ColumnData, Table};
 use rotordyn_linear as lin;
 use rotordyn_linear::Whirl;
@@ -73,7 +73,7 @@ pub fn campbell(
     let lm = load_model(model_arg)?;
     let sys = assemble(&lm.model, &lm.name)?;
     let l = rotordyn_fe::linearization_of(&lm.model);
-    let rpm = parse_range(speeds, "--speeds")?;
+    let rpm = parse_speeds(speeds, "--speeds")?;
     if rpm.iter().any(|&s| s < 0.0) {
         return Err(CliError::input("--speeds: speeds must be ≥ 0 rpm"));
     }
@@ -205,7 +205,7 @@ pub fn unbalance(
     let lm = load_model(model_arg)?;
     let sys = assemble(&lm.model, &lm.name)?;
     let l = rotordyn_fe::linearization_of(&lm.model);
-    let rpm = parse_range(speeds, "--speeds")?;
+    let rpm = parse_speeds(speeds, "--speeds")?;
     let omegas: Vec<f64> = rpm.iter().map(|&s| rpm_to_rad_s(s)).collect();
     for n in nodes {
         if !sys.dofs.nodes().contains(n) {
