@@ -196,3 +196,47 @@ fn a_model_without_bearings_is_warned_about() {
     assert!(!stderr(&full).contains("free-free"), "{}", stderr(&full));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The memory estimate counts the series and samples a run really keeps:
+/// those of `run paper` (30 revolutions, 20 discarded) are the columns and
+/// rows of its probes.parquet, within one sample per series.
+#[test]
+fn the_memory_estimate_counts_what_a_run_keeps() {
+    use rotordyn_cli::case::{add_probes, settings_from_model, Observe};
+    use rotordyn_cli::commands::common::{assemble, load_model};
+    let lm = load_model("paper").unwrap();
+    let sys = assemble(&lm.model, &lm.name).unwrap();
+    let mut settings = settings_from_model(&lm.model);
+    settings.periods = 30;
+    settings.discard_periods = 20;
+    let probes: Vec<&str> = lm.model.output.probes.iter().map(String::as_str).collect();
+    add_probes(&mut settings, &sys, &probes).unwrap();
+    let observe = Observe::parse(&sys, "node4.y").unwrap();
+    add_probes(&mut settings, &sys, &[&observe.dof, &observe.orbit_x]).unwrap();
+    let e = rotordyn_cli::limits::record_estimate(&sys, &settings, false);
+    assert_eq!(e.copies, 2);
+    assert_eq!(e.bytes, e.series * e.samples * 8 * 2);
+
+    let dir = common::scratch("limits", "estimate");
+    let d = dir.to_string_lossy().into_owned();
+    let o = rotordyn(&[
+        "run",
+        "paper",
+        "--revs",
+        "30",
+        "--discard",
+        "20",
+        "--out",
+        &d,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let t = rotordyn_io::Table::read_parquet(&dir.join("probes.parquet")).unwrap();
+    assert_eq!(e.series, t.columns.len() as u64, "series (time included)");
+    let rows = t.rows() as u64;
+    assert!(
+        rows.abs_diff(e.samples) <= 1,
+        "{rows} rows, {} estimated",
+        e.samples
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
