@@ -115,11 +115,11 @@ pub fn check(
                         out.push(Warning::new(
                             "dt-too-coarse",
                             format!(
-                                "time step {:.3e} s gives {steps:.2} steps per period of the stiffest linear mode (mode {}, |λ|/2π = {:.1} Hz at {speed_rpm} rpm); at least {MIN_STEPS_PER_PERIOD} are needed (Newmark period error < 5 %): use steps_per_rev >= {}",
+                                "time step {:.3e} s gives {steps:.2} steps per period of the stiffest linear mode (mode {}, |λ|/2π = {:.1} Hz at {speed_rpm} rpm); at least {MIN_STEPS_PER_PERIOD} are needed (Newmark period error < 5 %): {}",
                                 1.0 / fs,
                                 m.index,
                                 m.wn_hz,
-                                needed_steps(m.wn_hz, f_rev)
+                                steps_advice(m.wn_hz, f_rev)
                             ),
                             steps,
                             MIN_STEPS_PER_PERIOD,
@@ -148,9 +148,9 @@ pub fn check(
                 out.push(Warning::new(
                     "dt-too-coarse-contact",
                     format!(
-                        "time step {:.3e} s gives {steps:.2} steps per period of the {label} contact frequency {f_c:.1} Hz; at least {MIN_STEPS_PER_PERIOD} are needed: use steps_per_rev >= {}",
+                        "time step {:.3e} s gives {steps:.2} steps per period of the {label} contact frequency {f_c:.1} Hz; at least {MIN_STEPS_PER_PERIOD} are needed: {}",
                         1.0 / fs,
-                        needed_steps(f_c, f_rev)
+                        steps_advice(f_c, f_rev)
                     ),
                     steps,
                     MIN_STEPS_PER_PERIOD,
@@ -191,6 +191,23 @@ pub fn check(
 
 /// Steps per revolution giving [`MIN_STEPS_PER_PERIOD`] steps per period of
 /// frequency `f_hz` at running frequency `f_rev_hz`.
+/// The advice of a too-coarse warning: the steps per revolution needed, or,
+/// above the largest accepted `steps_per_rev`, that none will do (a mode
+/// that stiff is most likely a wrong stiffness or mass value).
+fn steps_advice(f_hz: f64, f_rev_hz: f64) -> String {
+    let max = rotordyn_model::validate::MAX_STEPS_PER_REV;
+    let n = needed_steps(f_hz, f_rev_hz);
+    if n > max as u64 {
+        let exact = MIN_STEPS_PER_PERIOD * f_hz / f_rev_hz;
+        format!(
+            "that needs steps_per_rev >= {}, above the largest accepted ({max}): check the stiffness and mass values",
+            rotordyn_model::fmt_num(exact.ceil())
+        )
+    } else {
+        format!("use steps_per_rev >= {n}")
+    }
+}
+
 fn needed_steps(f_hz: f64, f_rev_hz: f64) -> u64 {
     let n = (MIN_STEPS_PER_PERIOD * f_hz / f_rev_hz).ceil();
     if n.is_finite() && n >= 1.0 {
@@ -331,6 +348,18 @@ mod tests {
     /// mass m6 = 1.1 kg and kf3 = 1e9 N/m (paper §3): 4798.70 Hz. The
     /// pedestal DOF carries only its lumped mass, so the match is to
     /// rounding (1e-12).
+    #[test]
+    fn advice_beyond_the_accepted_steps_says_so() {
+        // 1e12 Hz against 75 Hz: 1.1e11 steps, far above 2^20
+        let a = steps_advice(1e12, 75.0);
+        assert!(a.contains("above the largest accepted (1048576)"), "{a}");
+        assert!(a.len() < 160, "{a}");
+        assert_eq!(
+            steps_advice(1000.0, 75.0),
+            format!("use steps_per_rev >= {}", needed_steps(1000.0, 75.0))
+        );
+    }
+
     #[test]
     fn looseness_contact_frequency_is_closed_form() {
         let (_, sys) = paper_with(&[]);
