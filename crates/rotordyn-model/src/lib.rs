@@ -136,6 +136,19 @@ pub(crate) fn parse_error(e: &toml::de::Error, source_name: &str, spans: &SpanIn
             span = Some(s);
         }
     }
+    // a value of the wrong type inside a tagged table (`kf2 = "x"` under
+    // `[pedestals.support]`) is reported at the table too: point at the key
+    // holding that string (serde writes it as `string "x", expected …`)
+    if let Some(value) = message
+        .strip_prefix("invalid type: string \"")
+        .and_then(|r| r.rsplit_once("\", expected"))
+        .map(|(v, _)| v)
+    {
+        if let Some((p, s)) = spans.find_string_under(&path, value, &[]) {
+            path = p;
+            span = Some(s);
+        }
+    }
     // serde's untagged-enum message names a Rust type: say what is allowed
     if message.contains("untagged enum Coefficient") {
         message = "expected a number (N/m or N*s/m), or with `speeds_rpm` a list of numbers".into();
