@@ -68,6 +68,8 @@ pub fn run(signal: &Path, a: &AnalyzeArgs) -> CliResult<()> {
             signal.display()
         ))
     })?;
+    crate::limits::check_signal(signal, &t.x_name, &t.x)?;
+    crate::limits::check_signal(signal, t.y_name.as_deref().unwrap_or("y"), &y)?;
     let rev = t
         .rev_hz
         .or(rev_hz)

@@ -108,6 +108,7 @@ struct Output<'a> {
 /// Runs the command.
 pub fn run(signal: &Path, o: &BandsOptions) -> CliResult<()> {
     let (name, x, fs) = read_input(signal, o.column.as_deref(), o.fs_hz)?;
+    crate::limits::check_signal(signal, &name, &x)?;
     let mode: ExtensionMode = o
         .mode
         .parse()
