@@ -101,10 +101,32 @@ pub fn staged_output(out: &Path, command: &str) -> CliResult<rotordyn_io::Staged
 /// no bearing (see [`free_free_warning`]).
 pub fn assemble(model: &Model, name: &str) -> CliResult<RotorSystem> {
     let sys = rotordyn_fe::assemble(model).map_err(|e| CliError::input(format!("{name}: {e}")))?;
+    check_finite_matrices(&sys, name)?;
     if let Some(w) = free_free_warning(model, name) {
         eprintln!("{w}");
     }
     Ok(sys)
+}
+
+/// Refuses a system whose assembled M, K, C or G has a non-finite entry
+/// (a combination of in-range inputs that still overflows), naming the
+/// matrix and the DOFs of the entry.
+pub fn check_finite_matrices(sys: &RotorSystem, name: &str) -> CliResult<()> {
+    for (label, m) in [("M", &sys.m), ("K", &sys.k), ("C", &sys.c), ("G", &sys.g)] {
+        for j in 0..m.ncols() {
+            for i in 0..m.nrows() {
+                let v = m[(i, j)];
+                if !v.is_finite() {
+                    return Err(CliError::input(format!(
+                        "{name}: the assembled matrix {label} has the entry {v} at ({}, {}): the model's values overflow in combination; bring them closer to a real rotor's",
+                        sys.dofs.name(i),
+                        sys.dofs.name(j)
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The warning for a model without supports: a rotor without bearings is
@@ -140,5 +162,26 @@ pub fn linearization_label(lin: rotordyn_fe::Linearization) -> &'static str {
         rotordyn_fe::Linearization::Open => {
             "open (looseness supports at kf2: pedestal lifted in the gap)"
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_non_finite_matrix_entry_is_refused_naming_its_dofs() {
+        let lm = load_model("paper").unwrap();
+        let mut sys = rotordyn_fe::assemble(&lm.model).unwrap();
+        assert!(check_finite_matrices(&sys, &lm.name).is_ok());
+        sys.c[(3, 0)] = f64::INFINITY;
+        let e = check_finite_matrices(&sys, &lm.name).unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        let (a, b) = (sys.dofs.name(3), sys.dofs.name(0));
+        assert!(
+            e.message.contains("matrix C") && e.message.contains(&format!("({a}, {b})")),
+            "{}",
+            e.message
+        );
     }
 }
