@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 use rotordyn_cli::commands;
 use rotordyn_cli::error::CliResult;
+use rotordyn_cli::flags;
 use std::path::PathBuf;
 
 #[derive(Parser)]
@@ -27,7 +28,7 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
         /// Speed (rpm) at which speed-dependent bearings are evaluated.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true, value_parser = flags::speed_rpm)]
         speed: Option<f64>,
     },
     /// Damped natural frequencies, damping, whirl and mode shapes at one speed.
@@ -35,7 +36,7 @@ enum Command {
         /// Model file or preset name.
         model: String,
         /// Spin speed (rpm); default: the model's operating speed.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true, value_parser = flags::speed_rpm)]
         speed: Option<f64>,
         /// Print the result as JSON.
         #[arg(long)]
@@ -50,8 +51,8 @@ enum Command {
         /// Speeds in rpm: a:b:step, a:b:N:lin or a list.
         #[arg(long, default_value = "0:10000:100")]
         speeds: String,
-        /// Number of modes to track.
-        #[arg(long, default_value_t = 8)]
+        /// Number of modes to track (>= 1).
+        #[arg(long, default_value_t = 8, value_parser = flags::count)]
         modes: usize,
         /// Output folder (CSV + SVG/PNG).
         #[arg(long, default_value = "campbell")]
@@ -64,10 +65,10 @@ enum Command {
     Critical {
         /// Model file or preset name.
         model: String,
-        /// Upper end of the speed range searched (rpm); default: 1.25 × 60·f
-        /// of the highest tracked mode at rest (f in Hz), so that every
-        /// tracked mode's 1X crossing lies in range.
-        #[arg(long)]
+        /// Upper end of the speed range searched (rpm), 0 < max <= 1e6;
+        /// default: 1.25 × 60·f of the highest tracked mode at rest (f in
+        /// Hz), so that every tracked mode's 1X crossing lies in range.
+        #[arg(long, allow_negative_numbers = true, value_parser = flags::max_rpm)]
         max_rpm: Option<f64>,
         /// Print the result as JSON.
         #[arg(long)]
@@ -103,7 +104,7 @@ enum Command {
         /// Model file or preset name.
         model: String,
         /// Spin speed (rpm); default: the model's operating speed.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true, value_parser = flags::speed_rpm)]
         speed: Option<f64>,
         /// Revolutions simulated in total (default: the model's `integrator.revs`).
         #[arg(long)]
@@ -211,7 +212,7 @@ enum Command {
         #[arg(long)]
         fs: Option<f64>,
         /// Analysis rate after resampling (Hz); 0 keeps the input rate.
-        #[arg(long, default_value_t = 1024.0)]
+        #[arg(long, default_value_t = 1024.0, allow_negative_numbers = true, value_parser = flags::nonneg)]
         resample: f64,
         /// Wavelet: db1..db45 (MATLAB/PyWavelets convention) or haar.
         #[arg(long, default_value = "db44")]
@@ -362,23 +363,13 @@ fn run(cli: Cli) -> CliResult<()> {
 }
 
 fn main() {
-    // A reader that goes away (`rotordyn preset paper | head`) makes println!
-    // panic with a broken pipe: end quietly instead, like other Unix tools.
-    let default_hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let text = info
-            .payload()
-            .downcast_ref::<String>()
-            .map(String::as_str)
-            .or_else(|| info.payload().downcast_ref::<&str>().copied())
-            .unwrap_or("");
-        if text.contains("failed printing to stdout") {
-            std::process::exit(0);
-        }
-        default_hook(info);
-    }));
+    // A failed write to stdout is exit code 1 with a message; only a reader
+    // that goes away (`rotordyn preset paper | head`) ends quietly.
+    rotordyn_cli::stdout::install_panic_hook();
     let cli = Cli::parse();
-    if let Err(e) = run(cli) {
+    let result = run(cli);
+    rotordyn_cli::stdout::finish();
+    if let Err(e) = result {
         // the first line is `error: <message>`; a model-file error with a
         // position adds the offending source line below it
         eprint!("{}", e.report(rotordyn_cli::diagnostic::color_for_stderr()));

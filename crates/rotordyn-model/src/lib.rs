@@ -32,8 +32,10 @@
 #![warn(missing_docs)]
 pub mod derived;
 pub mod error;
+pub mod number;
 pub mod overrides;
 pub mod presets;
+pub mod ranges;
 pub mod schema;
 pub mod spans;
 pub mod validate;
@@ -42,6 +44,7 @@ pub use derived::{
     annulus_disk, hertz_a_eq4, hertz_a_eq5, shear_coefficient, ElementGeometry, Mesh,
 };
 pub use error::{Location, ModelError};
+pub use number::fmt_num;
 pub use overrides::{apply_overrides, numeric_paths};
 pub use schema::*;
 pub use validate::parse_probe;
@@ -129,6 +132,19 @@ pub(crate) fn parse_error(e: &toml::de::Error, source_name: &str, spans: &SpanIn
     // has its key as path, with nothing under it
     if let Some(name) = quoted_after(&message, "unknown variant `") {
         if let Some((p, s)) = spans.find_string_under(&path, name, &["law"]) {
+            path = p;
+            span = Some(s);
+        }
+    }
+    // a value of the wrong type inside a tagged table (`kf2 = "x"` under
+    // `[pedestals.support]`) is reported at the table too: point at the key
+    // holding that string (serde writes it as `string "x", expected …`)
+    if let Some(value) = message
+        .strip_prefix("invalid type: string \"")
+        .and_then(|r| r.rsplit_once("\", expected"))
+        .map(|(v, _)| v)
+    {
+        if let Some((p, s)) = spans.find_string_under(&path, value, &[]) {
             path = p;
             span = Some(s);
         }

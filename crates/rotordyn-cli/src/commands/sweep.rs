@@ -6,7 +6,9 @@
 //! per finished point, the resume record), `sweep.parquet` and
 //! `poincare.parquet` (see [`crate::sweep::output`]) and, for a whole
 //! (unsharded) sweep, the figures. Restarting the same command in the same
-//! folder skips the journaled points. `merge` combines shard folders into the
+//! folder skips the journaled points. While it runs, the folder holds the
+//! lock file `.rotordyn.lock` (its process id): a second sweep into the
+//! same folder is refused. `merge` combines shard folders into the
 //! files an unsharded run writes, byte for byte.
 
 use super::common::load_model;
@@ -226,7 +228,15 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         .iter()
         .map(|p| p.values.first().copied().unwrap_or(f64::NAN))
         .collect();
-    setup.prepare(&first)?;
+    let first_point = setup.prepare(&first)?;
+    // the record memory of one point (each worker thread holds one)
+    let mut point_settings = first_point.settings.clone();
+    crate::case::add_probes(
+        &mut point_settings,
+        &first_point.sys,
+        &[&first_point.observe.dof, &first_point.observe.orbit_x],
+    )?;
+    crate::limits::check_record_memory(&first_point.sys, &point_settings, args.verify_dt)?;
     let mut base_settings = crate::case::settings_from_model(&lm.model);
     run_overrides.apply(&mut base_settings, &lm.name)?;
     let hash = lm
@@ -236,6 +246,9 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
     let manifest = manifest_of(args, &lm.name, &lm.text, hash, &grid, &base_settings);
     let id = manifest.id();
     let out = &args.out;
+    crate::sweep::output::prepare_dir(out)?;
+    // one writer per folder: a second sweep into it is refused, naming the first
+    let _lock = rotordyn_io::FolderLock::acquire(out)?;
     if out.join("sweep.json").exists() && read_manifest(out)?.id() != id {
         return Err(CliError::input(format!(
             "{}: holds a different sweep (other model, parameters or settings); use a new --out folder or delete it",
