@@ -235,6 +235,22 @@ fn invalid(
 }
 
 impl TransientSettings {
+    /// The forcing period (s): `period_s`, else one revolution 2π/|Ω| at
+    /// `omega` (rad/s); an error when neither is defined (Ω = 0).
+    pub fn period(&self, omega: f64) -> Result<f64, TransientError> {
+        match self.period_s {
+            Some(p) => Ok(p),
+            None if omega.is_finite() && omega.abs() > 0.0 => {
+                Ok(2.0 * std::f64::consts::PI / omega.abs())
+            }
+            None => Err(TransientError::InvalidSetting {
+                field: "period_s",
+                value: "None".into(),
+                allowed: "a period in s when omega = 0 (one revolution is undefined)",
+            }),
+        }
+    }
+
     /// Checks every field; returns the first violation.
     pub fn validate(&self) -> Result<(), TransientError> {
         let (gamma, beta, alpha) = self.scheme.coefficients();

@@ -8,7 +8,7 @@
 mod common;
 
 use common::*;
-use rotordyn_fe::{LoosenessForm, LoosenessPieces, RotorSystem};
+use rotordyn_fe::{LoosenessForm, RotorSystem};
 use rotordyn_transient::{
     elements_from_faults, simulate, simulate_reference, NewtonSettings, Plan, Propagator,
     ReferenceSettings, Start, TimeResponse, TransientSettings,
@@ -73,22 +73,7 @@ fn t2_error(
     t: f64,
     rtol: f64,
 ) -> f64 {
-    let mut sys = system(
-        y_dof(),
-        mat(1, &[(0, 0, m)]),
-        mat(1, &[]),
-        mat(1, &[]),
-        mat(1, &[]),
-    );
-    sys.faults.push(looseness(
-        0,
-        LoosenessPieces::ThreePiece,
-        form,
-        gap,
-        kabove - kgap,
-        kgap,
-        kbelow,
-    ));
+    let sys = looseness_oscillator(m, form, gap, kgap, kbelow, kabove);
     let settings = TransientSettings {
         period_s: Some(t),
         steps_per_period: 8,

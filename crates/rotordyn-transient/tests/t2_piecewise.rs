@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use rotordyn_fe::{LoosenessForm, LoosenessPieces};
+use rotordyn_fe::LoosenessForm;
 use rotordyn_transient::{simulate, Start, TransientSettings};
 
 /// Free oscillation of mass `m` on a looseness element (no linear stiffness),
@@ -42,22 +42,7 @@ fn error3(
     n: usize,
     events: bool,
 ) -> f64 {
-    let mut sys = system(
-        y_dof(),
-        mat(1, &[(0, 0, m)]),
-        mat(1, &[]),
-        mat(1, &[]),
-        mat(1, &[]),
-    );
-    sys.faults.push(looseness(
-        0,
-        LoosenessPieces::ThreePiece,
-        form,
-        gap,
-        kabove - kgap,
-        kgap,
-        kbelow,
-    ));
+    let sys = looseness_oscillator(m, form, gap, kgap, kbelow, kabove);
     let settings = TransientSettings {
         period_s: Some(t),
         steps_per_period: n,

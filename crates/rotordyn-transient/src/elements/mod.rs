@@ -204,3 +204,21 @@ pub(crate) fn check_positive(
         })
     }
 }
+
+/// Per element, zeroed time in each state (s): the accumulators of
+/// [`crate::Summary::state_time`].
+pub(crate) fn state_time_slots(elements: &[Box<dyn NonlinearElement>]) -> Vec<Vec<f64>> {
+    elements
+        .iter()
+        .map(|e| vec![0.0; e.state_labels().len()])
+        .collect()
+}
+
+/// Per element and output, the empty (min, max) range: the accumulators of
+/// [`crate::Summary::output_extrema`].
+pub(crate) fn extrema_slots(elements: &[Box<dyn NonlinearElement>]) -> Vec<Vec<(f64, f64)>> {
+    elements
+        .iter()
+        .map(|e| vec![(f64::INFINITY, f64::NEG_INFINITY); e.output_specs().len()])
+        .collect()
+}

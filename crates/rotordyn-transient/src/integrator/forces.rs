@@ -42,18 +42,7 @@ impl Integrator<'_> {
         f: &[f64],
         a: &mut [f64],
     ) {
-        let n = self.model.n;
-        self.model.external_force(t, a);
-        for (&fb, &d) in f.iter().zip(&self.model.nl_dofs) {
-            a[d] += fb;
-        }
-        for j in 0..n {
-            let (qj, vj) = (qv[j], qv[n + j]);
-            for i in 0..n {
-                a[i] -= self.model.damp_gyro[i + j * n] * vj + self.model.stiff[i + j * n] * qj;
-            }
-        }
-        lu_solve(&self.plan.mass_lu, n, &self.plan.mass_piv, a);
+        self.plan.acceleration_into(t, qv, f, a);
     }
 
     /// Loads u, vu from the current state x (for the start force evaluation).

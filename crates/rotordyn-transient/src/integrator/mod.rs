@@ -367,19 +367,7 @@ impl<'e> Integrator<'e> {
         let omega = plan.omega();
         let model = plan.model.clone();
         let start = &model.start_in_model(start)?;
-        let period = match settings.period_s {
-            Some(p) => p,
-            None => {
-                if !(omega.is_finite() && omega.abs() > 0.0) {
-                    return Err(TransientError::InvalidSetting {
-                        field: "period_s",
-                        value: "None".into(),
-                        allowed: "a period in s when omega = 0 (one revolution is undefined)",
-                    });
-                }
-                2.0 * std::f64::consts::PI / omega.abs()
-            }
-        };
+        let period = settings.period(omega)?;
         let h = period / settings.steps_per_period as f64;
         let (gamma, beta, alpha) = settings.scheme.coefficients();
         let (modal, propagator_note) = choose_propagator(plan, elements, settings, h)?;
@@ -467,14 +455,8 @@ impl<'e> Integrator<'e> {
             sw_off,
             stats: Stats::default(),
             energy,
-            state_time: elements
-                .iter()
-                .map(|e| vec![0.0; e.state_labels().len()])
-                .collect(),
-            extrema: elements
-                .iter()
-                .map(|e| vec![(f64::INFINITY, f64::NEG_INFINITY); e.output_specs().len()])
-                .collect(),
+            state_time: crate::elements::state_time_slots(elements),
+            extrema: crate::elements::extrema_slots(elements),
             length_scale,
             trace: Vec::with_capacity(settings.newton.max_iterations + 2),
             plan: plan.clone(),

@@ -115,14 +115,27 @@ impl Plan {
         &self.model
     }
 
+    /// `a = M⁻¹(F(t) + P f − C_Ω v − K q)` for `qv` = [q; v] (model
+    /// coordinates) and the nonlinear forces `f` on the nonlinear DOFs.
+    pub(crate) fn acceleration_into(&self, t: f64, qv: &[f64], f: &[f64], a: &mut [f64]) {
+        let model = &self.model;
+        let n = model.n;
+        model.external_force(t, a);
+        for (&fb, &d) in f.iter().zip(&model.nl_dofs) {
+            a[d] += fb;
+        }
+        for j in 0..n {
+            let (qj, vj) = (qv[j], qv[n + j]);
+            for i in 0..n {
+                a[i] -= model.damp_gyro[i + j * n] * vj + model.stiff[i + j * n] * qj;
+            }
+        }
+        lu_solve(&self.mass_lu, n, &self.mass_piv, a);
+    }
+
     /// The Craig–Bampton reduction the plan was built for.
     pub(crate) fn reduction(&self) -> Option<usize> {
         self.reduction
-    }
-
-    /// LU factors of M (column-major) and their pivots.
-    pub(crate) fn mass_factors(&self) -> (&[f64], &[usize]) {
-        (&self.mass_lu, &self.mass_piv)
     }
 
     /// Whether `elements` and `reduction` are those the plan was built for.

@@ -36,7 +36,6 @@
 
 mod tableau;
 
-use crate::dense::lu_solve;
 use crate::elements::NonlinearElement;
 use crate::error::TransientError;
 use crate::events::illinois;
@@ -112,7 +111,8 @@ pub struct ReferenceIntegrator<'e> {
     edq: Vec<f64>,
     edv: Vec<f64>,
     sl: Vec<f64>,
-    force: Vec<f64>,
+    /// Nonlinear forces on the nonlinear DOFs (m).
+    f_nl: Vec<f64>,
     out: Vec<f64>,
     stats: ReferenceStats,
     /// Time in each state, per element (s).
@@ -157,19 +157,7 @@ impl<'e> ReferenceIntegrator<'e> {
         }
         let model = plan.model();
         let omega = model.omega;
-        let period = match settings.period_s {
-            Some(p) => p,
-            None if omega.is_finite() && omega.abs() > 0.0 => {
-                2.0 * std::f64::consts::PI / omega.abs()
-            }
-            None => {
-                return Err(TransientError::InvalidSetting {
-                    field: "period_s",
-                    value: "None".into(),
-                    allowed: "a period in s when omega = 0 (one revolution is undefined)",
-                })
-            }
-        };
+        let period = settings.period(omega)?;
         let n = model.n;
         let (mut t0, mut y) = (0.0, vec![0.0; 2 * n]);
         if let Start::State { t0_s, q, v } = start {
@@ -237,7 +225,7 @@ impl<'e> ReferenceIntegrator<'e> {
             edq: vec![0.0; kmax * kmax],
             edv: vec![0.0; kmax * kmax],
             sl: vec![0.0; swmax],
-            force: vec![0.0; n],
+            f_nl: vec![0.0; model.nl_dofs.len()],
             out: vec![
                 0.0;
                 elements
@@ -247,14 +235,8 @@ impl<'e> ReferenceIntegrator<'e> {
                     .unwrap_or(0)
             ],
             stats: ReferenceStats::default(),
-            state_time: elements
-                .iter()
-                .map(|e| vec![0.0; e.state_labels().len()])
-                .collect(),
-            extrema: elements
-                .iter()
-                .map(|e| vec![(f64::INFINITY, f64::NEG_INFINITY); e.output_specs().len()])
-                .collect(),
+            state_time: crate::elements::state_time_slots(elements),
+            extrema: crate::elements::extrema_slots(elements),
         };
         let (y, mut dy) = (me.y.clone(), vec![0.0; 2 * n]);
         me.rhs(t0, &y, &mut dy);
@@ -292,8 +274,8 @@ impl<'e> ReferenceIntegrator<'e> {
         let omega = model.omega;
         let (q, v) = y.split_at(n);
         out[..n].copy_from_slice(v);
-        let f = &mut self.force;
-        model.external_force(t, f);
+        let f = &mut self.f_nl;
+        f.fill(0.0);
         for (e, map) in self.elements.iter().zip(&model.elem_map) {
             let k = map.len();
             for (a, &ia) in map.iter().enumerate() {
@@ -311,18 +293,10 @@ impl<'e> ReferenceIntegrator<'e> {
                 &mut self.edv[..k * k],
             );
             for (a, &ia) in map.iter().enumerate() {
-                f[model.nl_dofs[ia]] += self.ef[a];
+                f[ia] += self.ef[a];
             }
         }
-        for j in 0..n {
-            let (qj, vj) = (q[j], v[j]);
-            for i in 0..n {
-                f[i] -= model.damp_gyro[i + j * n] * vj + model.stiff[i + j * n] * qj;
-            }
-        }
-        let (lu, piv) = self.plan.mass_factors();
-        lu_solve(lu, n, piv, f);
-        out[n..].copy_from_slice(f);
+        self.plan.acceleration_into(t, y, f, &mut out[n..]);
     }
 
     /// Switching functions of every element at `y` into `out`.
@@ -526,12 +500,7 @@ impl<'e> ReferenceIntegrator<'e> {
             let err = self.try_step(h);
             if !err.is_finite() || err > 1.0 {
                 self.stats.rejected += 1;
-                let fac = if err.is_finite() {
-                    (0.9 * err.powf(-0.2)).max(0.2)
-                } else {
-                    0.2
-                };
-                self.h_next = h * fac;
+                self.h_next = h * step_factor(err).min(1.0);
                 continue;
             }
             let mut sw1 = std::mem::take(&mut self.sw1);
@@ -584,12 +553,7 @@ impl<'e> ReferenceIntegrator<'e> {
     /// norm `err` (`clipped`: shortened to end on the grid point, which
     /// must not shrink the next step).
     fn control(&mut self, h: f64, err: f64, clipped: bool) {
-        let fac = if err > 0.0 {
-            (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-        } else {
-            5.0
-        };
-        let next = h * fac;
+        let next = h * step_factor(err);
         self.h_next = if clipped { self.h_next.max(next) } else { next }.min(self.h_grid);
     }
 }
@@ -644,5 +608,17 @@ impl Stepper for ReferenceIntegrator<'_> {
 
     fn nonlinear_dofs(&self) -> &[usize] {
         &self.plan.model().nl_dofs
+    }
+}
+
+/// The step-size factor for a local error norm `err`: 0.9·err^(−1/5)
+/// within [0.2, 5] (0.2 for a non-finite error, 5 for a zero one).
+fn step_factor(err: f64) -> f64 {
+    if !err.is_finite() {
+        0.2
+    } else if err > 0.0 {
+        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+    } else {
+        5.0
     }
 }

@@ -156,3 +156,33 @@ pub fn harmonic_state(sys: &RotorSystem, omega: f64, t: f64) -> (Vec<f64>, Vec<f
         .collect();
     (q, v)
 }
+
+/// One DOF of mass `m` (kg) on a three-piece looseness element and nothing
+/// else (VALIDATION.md T2): gap `gap` (m), stiffness `kgap` on [0, δ],
+/// `kbelow` below 0 and `kabove` above δ (N/m), force law `form`.
+pub fn looseness_oscillator(
+    m: f64,
+    form: LoosenessForm,
+    gap: f64,
+    kgap: f64,
+    kbelow: f64,
+    kabove: f64,
+) -> RotorSystem {
+    let mut sys = system(
+        y_dof(),
+        mat(1, &[(0, 0, m)]),
+        mat(1, &[]),
+        mat(1, &[]),
+        mat(1, &[]),
+    );
+    sys.faults.push(looseness(
+        0,
+        LoosenessPieces::ThreePiece,
+        form,
+        gap,
+        kabove - kgap,
+        kgap,
+        kbelow,
+    ));
+    sys
+}
