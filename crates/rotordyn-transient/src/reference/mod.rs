@@ -5,7 +5,7 @@
 //! ẏ = [q̇; M⁻¹(F(t) + P f(q, q̇, t) − C_Ω q̇ − K q)],   y = [q; q̇],
 //! ```
 //!
-//! with the Dormand–Prince 5(4) pair ([`tableau`]), local error control
+//! with the Dormand–Prince 5(4) pair (module `tableau`), local error control
 //! `‖e‖ ≤ 1` in the weighted RMS norm with weights
 //! `rtol·max(|y_i|, ŷ)`, ŷ the largest |q_j| (for a displacement) or |q̇_j|
 //! (for a velocity) of the run so far, floored at 1e-9·L and 1e-9·L·Ω_ref
