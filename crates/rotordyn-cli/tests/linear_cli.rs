@@ -161,6 +161,11 @@ fn ross() -> Option<Value> {
             .unwrap(),
         ),
         Err(_) => {
+            assert!(
+                std::env::var_os("ROTORDYN_REQUIRE_REFERENCE").is_none(),
+                "reference data {} missing, and ROTORDYN_REQUIRE_REFERENCE is set (CI needs ../shared beside the clone)",
+                p.display()
+            );
             println!("SKIP: {} absent", p.display());
             None
         }

@@ -18,6 +18,11 @@ fn reference() -> Option<Value> {
     match std::fs::read_to_string(&p) {
         Ok(t) => Some(serde_json::from_str(&t).expect("reference JSON parses")),
         Err(_) => {
+            assert!(
+                std::env::var_os("ROTORDYN_REQUIRE_REFERENCE").is_none(),
+                "reference data {} missing, and ROTORDYN_REQUIRE_REFERENCE is set (CI needs ../shared beside the clone)",
+                p.display()
+            );
             println!("SKIP: reference folder absent ({})", p.display());
             None
         }

@@ -27,6 +27,11 @@ fn reference() -> Option<Value> {
             Some(serde_json::from_str(&t).unwrap())
         }
         Err(_) => {
+            assert!(
+                std::env::var_os("ROTORDYN_REQUIRE_REFERENCE").is_none(),
+                "reference data {} missing, and ROTORDYN_REQUIRE_REFERENCE is set (CI needs ../shared beside the clone)",
+                p.display()
+            );
             println!("SKIP: reference folder absent ({})", p.display());
             None
         }

@@ -185,6 +185,11 @@ pub fn reference(name: &str) -> Option<PathBuf> {
     if p.exists() {
         Some(p)
     } else {
+        assert!(
+            std::env::var_os("ROTORDYN_REQUIRE_REFERENCE").is_none(),
+            "reference data {} missing, and ROTORDYN_REQUIRE_REFERENCE is set (CI needs ../shared beside the clone)",
+            p.display()
+        );
         println!("SKIP: reference file {} not found", p.display());
         None
     }

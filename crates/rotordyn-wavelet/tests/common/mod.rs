@@ -21,6 +21,11 @@ pub fn load(name: &str) -> Option<Value> {
     match std::fs::read_to_string(&path) {
         Ok(text) => Some(serde_json::from_str(&text).expect("reference JSON parses")),
         Err(e) => {
+            assert!(
+                std::env::var_os("ROTORDYN_REQUIRE_REFERENCE").is_none(),
+                "reference data {} missing, and ROTORDYN_REQUIRE_REFERENCE is set (CI needs ../shared beside the clone)",
+                path.display()
+            );
             eprintln!("SKIP: reference file {} not readable ({e})", path.display());
             None
         }
