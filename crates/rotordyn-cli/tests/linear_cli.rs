@@ -272,41 +272,7 @@ fn matrices_export_load_vectors() {
 #[test]
 fn campbell_tracks_the_ross_example_rotor() {
     let dir = scratch("linear", "campbell");
-    let text = r#"
-title = "ROSS rotor_example"
-[operating]
-speed_rpm = 0.0
-[[materials]]
-name = "steel"
-E = 211e9
-G = 81.2e9
-rho = 7810.0
-[shaft]
-material = "steel"
-theory = "timoshenko"
-[[shaft.sections]]
-length = 1.5
-outer_diameter = 0.05
-elements = 6
-[[disks]]
-z = 0.5
-width = 0.07
-bore = 0.05
-outer_diameter = 0.28
-[[disks]]
-z = 1.0
-width = 0.07
-bore = 0.05
-outer_diameter = 0.28
-[[bearings]]
-z = 0.0
-kxx = 1e6
-kyy = 0.8e6
-[[bearings]]
-z = 1.5
-kxx = 1e6
-kyy = 0.8e6
-"#;
+    let text = include_str!("../../rotordyn-linear/tests/data/ross_example.toml");
     let file = write(&dir, "ross_example.toml", text);
     let rpm20 = 20.0 * 30.0 / std::f64::consts::PI;
     let speeds = format!("0,{rpm20},{}", 2.0 * rpm20);

@@ -21,41 +21,7 @@ use rotordyn_linear::*;
 use std::f64::consts::PI;
 
 fn ross_example() -> rotordyn_fe::RotorSystem {
-    let t = r#"
-title = "ROSS rotor_example"
-[operating]
-speed_rpm = 0.0
-[[materials]]
-name = "steel"
-E = 211e9
-G = 81.2e9
-rho = 7810.0
-[shaft]
-material = "steel"
-theory = "timoshenko"
-[[shaft.sections]]
-length = 1.5
-outer_diameter = 0.05
-elements = 6
-[[disks]]
-z = 0.5
-width = 0.07
-bore = 0.05
-outer_diameter = 0.28
-[[disks]]
-z = 1.0
-width = 0.07
-bore = 0.05
-outer_diameter = 0.28
-[[bearings]]
-z = 0.0
-kxx = 1e6
-kyy = 0.8e6
-[[bearings]]
-z = 1.5
-kxx = 1e6
-kyy = 0.8e6
-"#;
+    let t = include_str!("data/ross_example.toml");
     let m = rotordyn_model::Model::from_toml_str(t, "ross example").unwrap();
     rotordyn_fe::assemble(&m).unwrap()
 }

@@ -312,6 +312,20 @@ impl LinearModel {
         }
     }
 
+    /// The local displacements and velocities of element `ei` from a model
+    /// state `x` = [q; q̇; …] into `eq`, `ev`; returns the element's DOF
+    /// count.
+    #[inline]
+    pub fn element_state(&self, ei: usize, x: &[f64], eq: &mut [f64], ev: &mut [f64]) -> usize {
+        let map = &self.elem_map[ei];
+        for (a, &ia) in map.iter().enumerate() {
+            let d = self.nl_dofs[ia];
+            eq[a] = x[d];
+            ev[a] = x[self.n + d];
+        }
+        map.len()
+    }
+
     /// External (unbalance + gravity) force at time t into `out` (length n).
     pub fn external_force(&self, t: f64, out: &mut [f64]) {
         let (s, c) = (self.omega * t).sin_cos();

@@ -177,16 +177,7 @@ fn step_outcomes_add_up_to_the_summary() {
         .summary;
     let mut integ =
         Integrator::new(&sys, omega, &elements, &settings, &Start::Rest).expect("set-up");
-    let mut sum = StepOutcome {
-        t: 0.0,
-        k: 0,
-        substeps: 0,
-        events: 0,
-        cuts: 0,
-        crossings: 0,
-        newton_iterations: 0,
-        affine: false,
-    };
+    let mut sum = StepOutcome::default();
     for k in 1..=4 * 256u64 {
         let t0 = integ.time();
         let out = integ.step().expect("steps");
@@ -273,12 +264,7 @@ impl Stepper for ExactOscillator {
         Ok(StepOutcome {
             t,
             k: self.k,
-            substeps: 0,
-            events: 0,
-            cuts: 0,
-            crossings: 0,
-            newton_iterations: 0,
-            affine: false,
+            ..Default::default()
         })
     }
     fn time(&self) -> f64 {

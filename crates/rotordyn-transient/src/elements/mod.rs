@@ -222,3 +222,44 @@ pub(crate) fn extrema_slots(elements: &[Box<dyn NonlinearElement>]) -> Vec<Vec<(
         .map(|e| vec![(f64::INFINITY, f64::NEG_INFINITY); e.output_specs().len()])
         .collect()
 }
+
+/// Offsets of each element's switching functions in the concatenated list
+/// (`elements.len() + 1` entries, the last one the total).
+pub(crate) fn switching_offsets(elements: &[Box<dyn NonlinearElement>]) -> Vec<usize> {
+    let mut off = Vec::with_capacity(elements.len() + 1);
+    let mut acc = 0;
+    for e in elements {
+        off.push(acc);
+        acc += e.n_switching();
+    }
+    off.push(acc);
+    off
+}
+
+/// The largest of the elements' length scales (m), `None` when no element
+/// states one.
+pub(crate) fn length_scale(elements: &[Box<dyn NonlinearElement>]) -> Option<f64> {
+    let l = elements
+        .iter()
+        .map(|e| e.length_scale())
+        .fold(0.0_f64, f64::max);
+    (l > 0.0).then_some(l)
+}
+
+/// Every element's switching functions at the model state `x` = [q; q̇; …]
+/// into `out` (at the offsets `sw_off` of [`switching_offsets`]); `eq`,
+/// `ev` are work space of the largest element's size.
+pub(crate) fn switching_into(
+    elements: &[Box<dyn NonlinearElement>],
+    model: &crate::model::LinearModel,
+    sw_off: &[usize],
+    x: &[f64],
+    (eq, ev): (&mut [f64], &mut [f64]),
+    out: &mut [f64],
+) {
+    for (ei, e) in elements.iter().enumerate() {
+        let k = model.element_state(ei, x, eq, ev);
+        let (o0, o1) = (sw_off[ei], sw_off[ei + 1]);
+        e.switching(model.omega, &eq[..k], &ev[..k], &mut out[o0..o1]);
+    }
+}

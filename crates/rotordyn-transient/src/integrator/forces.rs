@@ -114,18 +114,13 @@ impl Integrator<'_> {
 
     /// Switching functions of every element at the state `x` ([q; v; …]).
     pub(super) fn switching_at(&mut self, x: &[f64], out: &mut [f64]) {
-        let n = self.model.n;
-        let omega = self.model.omega;
-        for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
-            let k = map.len();
-            for (a, &ia) in map.iter().enumerate() {
-                let d = self.model.nl_dofs[ia];
-                self.eq[a] = x[d];
-                self.ev[a] = x[n + d];
-            }
-            let off = self.sw_off[ei];
-            let ns = self.sw_off[ei + 1] - off;
-            e.switching(omega, &self.eq[..k], &self.ev[..k], &mut out[off..off + ns]);
-        }
+        crate::elements::switching_into(
+            self.elements,
+            &self.model,
+            &self.sw_off,
+            x,
+            (&mut self.eq, &mut self.ev),
+            out,
+        );
     }
 }

@@ -315,7 +315,7 @@ pub struct LocatedEvent {
 }
 
 /// What one grid step did (returned by [`Integrator::step`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StepOutcome {
     /// Time at the end of the step, the grid point t₀ + kΔt (s).
     pub t: f64,
@@ -391,22 +391,9 @@ impl<'e> Integrator<'e> {
         for e in elements {
             out_off.push(out_off[out_off.len() - 1] + e.output_specs().len());
         }
-        let mut sw_off = Vec::with_capacity(elements.len() + 1);
-        let mut acc = 0;
-        for e in elements {
-            sw_off.push(acc);
-            acc += e.n_switching();
-        }
-        sw_off.push(acc);
-        let length_scale = elements
-            .iter()
-            .map(|e| e.length_scale())
-            .fold(0.0_f64, f64::max);
-        let length_scale = if length_scale > 0.0 {
-            length_scale
-        } else {
-            1.0
-        };
+        let sw_off = crate::elements::switching_offsets(elements);
+        let acc = sw_off[elements.len()];
+        let length_scale = crate::elements::length_scale(elements).unwrap_or(1.0);
         let energy = EnergyAcc::new(&model);
         let mut me = Self {
             model,

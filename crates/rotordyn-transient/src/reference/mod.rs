@@ -179,11 +179,7 @@ impl<'e> ReferenceIntegrator<'e> {
             y[..n].copy_from_slice(q);
             y[n..].copy_from_slice(v);
         }
-        let scale = elements
-            .iter()
-            .map(|e| e.length_scale())
-            .fold(0.0_f64, f64::max);
-        let scale = if scale > 0.0 { scale } else { 1e-3 };
+        let scale = crate::elements::length_scale(elements).unwrap_or(1e-3);
         let w_ref = 2.0 * std::f64::consts::PI / period;
         let amax = |v: &[f64]| v.iter().fold(0.0_f64, |a, &b| a.max(b.abs()));
         let y_max = [
@@ -191,10 +187,7 @@ impl<'e> ReferenceIntegrator<'e> {
             amax(&y[n..]).max(1e-9 * scale * w_ref),
         ];
         let kmax = elements.iter().map(|e| e.dofs().len()).max().unwrap_or(0);
-        let mut sw_off = vec![0];
-        for e in elements {
-            sw_off.push(sw_off[sw_off.len() - 1] + e.n_switching());
-        }
+        let sw_off = crate::elements::switching_offsets(elements);
         let nsw = sw_off[elements.len()];
         let swmax = elements.iter().map(|e| e.n_switching()).max().unwrap_or(0);
         let h_grid = period / settings.steps_per_period as f64;
@@ -272,17 +265,11 @@ impl<'e> ReferenceIntegrator<'e> {
         let model: &LinearModel = self.plan.model();
         let n = model.n;
         let omega = model.omega;
-        let (q, v) = y.split_at(n);
-        out[..n].copy_from_slice(v);
+        out[..n].copy_from_slice(&y[n..]);
         let f = &mut self.f_nl;
         f.fill(0.0);
-        for (e, map) in self.elements.iter().zip(&model.elem_map) {
-            let k = map.len();
-            for (a, &ia) in map.iter().enumerate() {
-                let d = model.nl_dofs[ia];
-                self.eq[a] = q[d];
-                self.ev[a] = v[d];
-            }
+        for (ei, (e, map)) in self.elements.iter().zip(&model.elem_map).enumerate() {
+            let k = model.element_state(ei, y, &mut self.eq, &mut self.ev);
             e.evaluate(
                 t,
                 omega,
@@ -301,18 +288,14 @@ impl<'e> ReferenceIntegrator<'e> {
 
     /// Switching functions of every element at `y` into `out`.
     fn switching(&mut self, y: &[f64], out: &mut [f64]) {
-        let model = self.plan.model();
-        let n = model.n;
-        for (ei, (e, map)) in self.elements.iter().zip(&model.elem_map).enumerate() {
-            let k = map.len();
-            for (a, &ia) in map.iter().enumerate() {
-                let d = model.nl_dofs[ia];
-                self.eq[a] = y[d];
-                self.ev[a] = y[n + d];
-            }
-            let (o0, o1) = (self.sw_off[ei], self.sw_off[ei + 1]);
-            e.switching(model.omega, &self.eq[..k], &self.ev[..k], &mut out[o0..o1]);
-        }
+        crate::elements::switching_into(
+            self.elements,
+            self.plan.model(),
+            &self.sw_off,
+            y,
+            (&mut self.eq, &mut self.ev),
+            out,
+        );
     }
 
     /// One Dormand–Prince step of length `h` from the current state into
@@ -361,11 +344,11 @@ impl<'e> ReferenceIntegrator<'e> {
 
     /// Earliest crossing fraction θ ∈ (0, 1) of a switching function over
     /// the step of length `h` just tried (`sw1` filled), on the cubic
-    /// Hermite interpolant of the step; the element and function in `at`.
-    fn earliest_crossing(&mut self, h: f64) -> Option<(f64, usize)> {
+    /// Hermite interpolant of the step.
+    fn earliest_crossing(&mut self, h: f64) -> Option<f64> {
         let model = self.plan.model();
         let n = model.n;
-        let mut best: Option<(f64, usize)> = None;
+        let mut best: Option<f64> = None;
         for (ei, (e, map)) in self.elements.iter().zip(&model.elem_map).enumerate() {
             let (o0, o1) = (self.sw_off[ei], self.sw_off[ei + 1]);
             let k = map.len();
@@ -396,8 +379,8 @@ impl<'e> ReferenceIntegrator<'e> {
                     s0,
                     s1,
                 );
-                if best.is_none_or(|(b, _)| theta < b) {
-                    best = Some((theta, ei));
+                if best.is_none_or(|b| theta < b) {
+                    best = Some(theta);
                 }
             }
         }
@@ -444,14 +427,8 @@ impl<'e> ReferenceIntegrator<'e> {
     /// surface).
     fn bookkeeping(&mut self, len: f64, t_end: f64) {
         let model = self.plan.model();
-        let n = model.n;
-        for (ei, (e, map)) in self.elements.iter().zip(&model.elem_map).enumerate() {
-            let k = map.len();
-            for (a, &ia) in map.iter().enumerate() {
-                let d = model.nl_dofs[ia];
-                self.eq[a] = self.y_new[d];
-                self.ev[a] = self.y_new[n + d];
-            }
+        for (ei, e) in self.elements.iter().enumerate() {
+            let k = model.element_state(ei, &self.y_new, &mut self.eq, &mut self.ev);
             let code = e.state_code(&self.eq[..k], &self.ev[..k]);
             if let Some(slot) = self.state_time[ei].get_mut(code) {
                 *slot += len;
@@ -508,7 +485,7 @@ impl<'e> ReferenceIntegrator<'e> {
             self.switching(&y1, &mut sw1);
             self.y_new = y1;
             self.sw1 = sw1;
-            if let Some((theta, _)) = self.earliest_crossing(h) {
+            if let Some(theta) = self.earliest_crossing(h) {
                 let split = theta * h;
                 if split > self.ev_tol {
                     // re-take the step to end just before the surface
