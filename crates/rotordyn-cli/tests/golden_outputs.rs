@@ -5,7 +5,10 @@
 //! sorted set of lines: it is appended in the order points finish).
 //!
 //! The pins were taken from the program before the transient engine's
-//! restructuring into plan, state and observers. A change of results that
+//! restructuring into plan, state and observers, and re-taken when grazing
+//! excursions (two crossings of one surface in one step) began to be
+//! located: the data and summaries of the three commands changed then,
+//! the figures' SVG and the sweep's JSON did not. A change of results that
 //! an issue asks for re-pins them, and its commit says which outputs
 //! changed and why. Set `ROTORDYN_GOLDEN_PRINT=1` to print the current
 //! digests.
@@ -17,19 +20,19 @@ use std::process::Command;
 mod common;
 
 const PINNED: &[(&str, &str)] = &[
-    ("g1/poincare.parquet", "c381926522f14ae1"),
-    ("g1/probes.parquet", "ea8dce32d1889774"),
-    ("g1/summary.json", "9b4c90cc31c4a7a5"),
-    ("g2/poincare.parquet", "909803ee22fb8a5e"),
-    ("g2/probes.parquet", "cfb1adba601eae5e"),
-    ("g2/summary.json", "357e4ee8db4b2ed0"),
+    ("g1/poincare.parquet", "cd0f45ecf4ff9219"),
+    ("g1/probes.parquet", "01b95320abf197b0"),
+    ("g1/summary.json", "58e3c687da5b888e"),
+    ("g2/poincare.parquet", "61947fc4c79d54da"),
+    ("g2/probes.parquet", "9ee6b187b5e0ff3c"),
+    ("g2/summary.json", "b33dd50294d8ca29"),
     ("g3/bifurcation.png", "f669ea539d920e02"),
     ("g3/bifurcation.svg", "ee6c4a3cd479b168"),
-    ("g3/journal.jsonl", "bc21cbab1978a65b"),
-    ("g3/poincare.parquet", "0bf6d1ecbbd8f880"),
+    ("g3/journal.jsonl", "bc107f966e26806b"),
+    ("g3/poincare.parquet", "dc54b44e96b20635"),
     ("g3/sweep.json", "a11c97a5ba990263"),
-    ("g3/sweep.parquet", "10483bfd0134ca11"),
-    ("g3/waterfall.png", "7ced6b1ec0b0825e"),
+    ("g3/sweep.parquet", "6f0a147301ef6d2e"),
+    ("g3/waterfall.png", "a34c0b7940500bff"),
     ("g3/waterfall.svg", "5349215cb7910936"),
 ];
 

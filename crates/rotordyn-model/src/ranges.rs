@@ -15,7 +15,7 @@ pub const MAX_SPEED_RPM: f64 = 1e6;
 /// Stated in `docs/model-file.md`, "Ranges".
 pub const RANGES: &[(&str, f64, f64)] = &[
     ("m", 1e-12, 1e4),
-    ("Pa", 1e3, 1e13),
+    ("Pa", 1e3, 1e16),
     ("kg/m^3", 1e-3, 1e6),
     ("kg", 1e-9, 1e9),
     ("kg*m", 1e-12, 1e3),

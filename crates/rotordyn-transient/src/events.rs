@@ -65,9 +65,92 @@ pub(crate) fn illinois(mut g: impl FnMut(f64) -> f64, g0: f64, g1: f64) -> f64 {
     c
 }
 
+/// Grazing inside a step: the smallest θ ∈ (0, 1) at which the cubic
+/// Hermite S(θ) through the end values `s0`, `s1` (of one sign) and end
+/// slopes `m0`, `m1` (dS/dθ = ṡ·L) has an extremum of the other sign, i.e.
+/// a switching function that dips through zero and back within the step.
+/// `None` when S keeps its sign (or a slope is not finite).
+///
+/// S′(θ) = aθ² + bθ + c with a = 6(s0 − s1) + 3(m0 + m1),
+/// b = 6(s1 − s0) − 4m0 − 2m1, c = m0; its roots in (0, 1) are S's
+/// interior extrema.
+pub(crate) fn graze_extremum(s0: f64, s1: f64, m0: f64, m1: f64) -> Option<f64> {
+    if s0 * s1 <= 0.0 || s0.is_nan() || s1.is_nan() || !m0.is_finite() || !m1.is_finite() {
+        return None;
+    }
+    let a = 6.0 * (s0 - s1) + 3.0 * (m0 + m1);
+    let b = 6.0 * (s1 - s0) - 4.0 * m0 - 2.0 * m1;
+    let c = m0;
+    let mut roots = [f64::NAN; 2];
+    let scale = a.abs().max(b.abs()).max(c.abs());
+    if scale == 0.0 {
+        return None;
+    }
+    if a.abs() <= 1e-12 * scale {
+        if b != 0.0 {
+            roots[0] = -c / b;
+        }
+    } else {
+        let disc = b * b - 4.0 * a * c;
+        if disc < 0.0 {
+            return None;
+        }
+        // the stable pair of quadratic roots
+        let q = -0.5 * (b + b.signum() * disc.sqrt());
+        roots = [q / a, if q != 0.0 { c / q } else { f64::NAN }];
+        if roots[1] < roots[0] {
+            roots.swap(0, 1);
+        }
+    }
+    roots.into_iter().find(|&t| {
+        t > 0.0 && t < 1.0 && {
+            let (s, _) = hermite(t, 1.0, s0, m0, s1, m1);
+            s * s0 < 0.0
+        }
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The grazing extremum of cubics against a dense scan: found exactly
+    /// when the cubic changes sign inside, at its first interior minimum
+    /// below zero (or maximum above).
+    #[test]
+    fn graze_extremum_finds_every_interior_sign_change() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut rnd = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut found = 0;
+        for _ in 0..20_000 {
+            let (s0, s1) = (rnd().abs() + 1e-3, rnd().abs() + 1e-3);
+            let (m0, m1) = (4.0 * rnd(), 4.0 * rnd());
+            let scan = (1..4000)
+                .map(|i| i as f64 / 4000.0)
+                .find(|&t| hermite(t, 1.0, s0, m0, s1, m1).0 < 0.0);
+            let got = graze_extremum(s0, s1, m0, m1);
+            match (scan, got) {
+                (None, None) => {}
+                (Some(ts), Some(tg)) => {
+                    found += 1;
+                    assert!(tg > ts - 1e-3, "extremum {tg} before the crossing {ts}");
+                    let (s, v) = hermite(tg, 1.0, s0, m0, s1, m1);
+                    assert!(s < 0.0 && v.abs() < 1e-9, "{s} {v}");
+                }
+                // a dip thinner than the scan's spacing
+                (None, Some(tg)) => {
+                    assert!(hermite(tg, 1.0, s0, m0, s1, m1).0 > -1e-6);
+                }
+                (Some(ts), None) => panic!("missed the dip at {ts}: {s0} {s1} {m0} {m1}"),
+            }
+        }
+        assert!(found > 1000, "{found} dips in the sample");
+    }
 
     /// The Hermite interpolant reproduces a cubic exactly (its defining
     /// property): q = 1 + 2t − t² + 0.5t³ on [0, 0.3]; tolerance 1e-14 (rounding).

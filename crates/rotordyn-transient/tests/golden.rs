@@ -152,17 +152,21 @@ fn cases() -> Vec<(&'static str, usize, &'static str, TransientSettings, bool)> 
     ]
 }
 
-/// Hashes of `cases()` as the engine gave them before the restructuring.
+/// Hashes of `cases()`: pinned before the engine restructuring, re-pinned
+/// once when grazing excursions (two crossings of one surface inside one
+/// step) began to be located — every event-located case changed then, and
+/// only those (`no-events` kept its hash); with the grazing test disabled
+/// all eight reproduced the earlier pins.
 const PINNED: &[(&str, u64)] = &[
-    ("modal-default", 0xcbd6ef6dc5a2dfd4),
-    ("physical-lattice", 0x1b9f4260a7baeced),
-    ("physical-free-walk", 0x25f7f9b05af8e472),
-    ("secant-jump", 0x9f827e1bd49f62a9),
+    ("modal-default", 0x9d60161e83f9ca28),
+    ("physical-lattice", 0x44682ea5bc9ca581),
+    ("physical-free-walk", 0xd4946be3c7393ae7),
+    ("secant-jump", 0x5da135f2abb1ac52),
     ("no-events", 0xe154e4bd7a6af00f),
-    ("hht", 0x99ab9b22a2c26eff),
-    ("craig-bampton", 0xec4656685a861768),
-    ("modal-from-state", 0x7b224ee00a286fc7),
-    ("lyapunov", 0x3c7e87f9650aa262),
+    ("hht", 0xa1f9583651068185),
+    ("craig-bampton", 0x148dec92b79aa877),
+    ("modal-from-state", 0x5584a0ee824cd329),
+    ("lyapunov", 0x2bd12236faa2344e),
 ];
 
 fn pinned(name: &str) -> u64 {

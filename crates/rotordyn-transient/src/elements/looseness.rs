@@ -128,6 +128,12 @@ impl NonlinearElement for LoosenessElement {
         out[1] = q[0] - self.gap;
     }
 
+    /// Both functions are y − const: their rate is ẏ.
+    fn switching_rate(&self, _omega: f64, _q: &[f64], v: &[f64], out: &mut [f64]) {
+        out[0] = v[0];
+        out[1] = v[0];
+    }
+
     fn state_code(&self, q: &[f64], _v: &[f64]) -> usize {
         let y = q[0];
         if y < 0.0 {

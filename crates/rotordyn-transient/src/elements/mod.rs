@@ -77,6 +77,22 @@ pub trait NonlinearElement: Debug + Send + Sync {
     /// Must be continuous in `q`, `v` (units are the element's choice).
     fn switching(&self, omega: f64, q: &[f64], v: &[f64], out: &mut [f64]);
 
+    /// Rates ṡ = (∂s/∂q)·q̇ of the switching functions along the motion
+    /// (units of [`switching`](Self::switching) per second), for the
+    /// functions that depend on the displacements only; NaN for the others
+    /// (default: all NaN).
+    ///
+    /// With the rates at both ends of a sub-step, the integrators see a
+    /// switching function that keeps its sign at both ends but dips through
+    /// zero inside (two crossings in one step: a grazing contact, a short
+    /// excursion past a stop): the cubic Hermite of s through the end
+    /// values and rates has an interior extremum on the other side of
+    /// zero, and the crossing is located there. For s linear in q (a stop
+    /// at y = δ) that cubic is exactly s along the step's interpolant.
+    fn switching_rate(&self, _omega: f64, _q: &[f64], _v: &[f64], out: &mut [f64]) {
+        out.fill(f64::NAN);
+    }
+
     /// Branch or contact state at a state, an index into
     /// [`state_labels`](Self::state_labels).
     fn state_code(&self, q: &[f64], v: &[f64]) -> usize;

@@ -250,6 +250,20 @@ impl NonlinearElement for RubElement {
         self.switching_of(&self.kin(omega, q, v), out);
     }
 
+    /// The penetration's rate is the radial velocity ṙ = (x ẋ + y ẏ)/r
+    /// (0 at the centre); the slip velocity's needs the acceleration: NaN.
+    fn switching_rate(&self, _omega: f64, q: &[f64], v: &[f64], out: &mut [f64]) {
+        let r = q[0].hypot(q[1]);
+        out[0] = if r > 0.0 {
+            (q[0] * v[0] + q[1] * v[1]) / r
+        } else {
+            0.0
+        };
+        if out.len() > 1 {
+            out[1] = f64::NAN;
+        }
+    }
+
     fn state_code(&self, q: &[f64], _v: &[f64]) -> usize {
         usize::from(q[0] * q[0] + q[1] * q[1] > self.clearance * self.clearance)
     }

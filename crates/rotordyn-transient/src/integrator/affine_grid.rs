@@ -61,7 +61,9 @@ impl Integrator<'_> {
             &self.u_lin[..M],
             &mut self.v_lin[..M],
         );
-        let (u_lin, v_lin) = (&self.u_lin[..M], &self.v_lin[..M]);
+        let (mut u_lin, mut v_lin) = ([0.0; M], [0.0; M]);
+        u_lin.copy_from_slice(&self.u_lin[..M]);
+        v_lin.copy_from_slice(&self.v_lin[..M]);
         // the affine solve (see `AffineSolve::step`; q̃ = u_lin here)
         let mut dv = [0.0; M];
         let mut q0 = [0.0; M];
@@ -72,7 +74,7 @@ impl Integrator<'_> {
         let tangents = (&self.fq0[..M * M], &self.fv0[..M * M], &self.f0[..M]);
         let (mut g, mut u, mut f1) = ([0.0; M], [0.0; M], [0.0; M]);
         self.affine
-            .step(tangents, (&dv, &q0), u_lin, &mut g, (&mut u, &mut f1));
+            .step(tangents, (&dv, &q0), &u_lin, &mut g, (&mut u, &mut f1));
         let mut v = [0.0; M];
         for a in 0..M {
             v[a] = v_lin[a] + a1c * (u[a] - u_lin[a]);
@@ -99,17 +101,26 @@ impl Integrator<'_> {
         if crossed {
             return false;
         }
+        // the sub-step length as the general path measures it
+        let len = t_end - self.t;
+        for (b, &d) in nl.iter().enumerate() {
+            self.xb[d] = u[b];
+            self.xb[n + d] = v[b];
+        }
+        if self.event_location && self.grazes(len) {
+            return false;
+        }
+        let nl = &self.model.nl_dofs[..M];
         self.fb[..M].copy_from_slice(&f1);
         for (b, &d) in nl.iter().enumerate() {
             self.u[b] = u[b];
             self.q_t[d] = u_lin[b];
             self.v_t[d] = v_lin[b];
-            self.xb[d] = u[b];
-            self.xb[n + d] = v[b];
         }
-        // the sub-step length as the general path measures it
-        let len = t_end - self.t;
         if self.energy_check {
+            let Some(md) = self.linear.modal_mut() else {
+                return false;
+            };
             md.candidate_energy_rows(&self.fb[..M], &mut self.xb);
             self.accumulate_energy(len, t_end);
         }

@@ -19,38 +19,75 @@ impl Integrator<'_> {
     }
 
     /// Earliest switching crossing fraction θ ∈ (0, 1) over a candidate
-    /// sub-step of length `len` (needs `sw1` filled).
+    /// sub-step of length `len` (needs `sw1` filled), on the Hermite
+    /// interpolant: a sign change of a switching function between the
+    /// ends, or a dip through zero and back inside (grazing, see
+    /// [`graze_extremum`]), whose first crossing is located between the
+    /// start and the dip (or, when that one is the start's own, located
+    /// by the last event, between the dip and the end).
     pub(super) fn earliest_crossing(&mut self, len: f64) -> Option<f64> {
         let n = self.model.n;
+        let ev_tol = self.event_tol * self.h;
         let omega = self.model.omega;
         let mut best: Option<f64> = None;
         for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
             let off = self.sw_off[ei];
             let ns = self.sw_off[ei + 1] - off;
             let k = map.len();
-            for j in 0..ns {
-                let (s0, s1) = (self.sw0[off + j], self.sw1[off + j]);
-                if s0 * s1 >= 0.0 || s0.is_nan() || s1.is_nan() {
-                    continue;
+            let (sw0, sw1) = (&self.sw0[off..off + ns], &self.sw1[off..off + ns]);
+            if sw0
+                .iter()
+                .zip(sw1)
+                .all(|(a, b)| a * b == 0.0 || (a * b).is_nan())
+            {
+                continue;
+            }
+            // rates at both ends, when some function keeps its sign
+            let rates = sw0.iter().zip(sw1).any(|(a, b)| a * b > 0.0);
+            if rates {
+                for (x, r) in [(&self.x, &mut self.rate0), (&self.xb, &mut self.rate1)] {
+                    let k = self.model.element_state(ei, x, &mut self.eq, &mut self.ev);
+                    e.switching_rate(omega, &self.eq[..k], &self.ev[..k], &mut r[..ns]);
                 }
-                let x0 = &self.x;
-                let x1 = &self.xb;
-                let nl = &self.model.nl_dofs;
-                let (eq, ev, sl) = (&mut self.eq, &mut self.ev, &mut self.sw_local);
-                let theta = illinois(
-                    |th| {
-                        for (a, &ia) in map.iter().enumerate() {
-                            let d = nl[ia];
-                            let (q, v) = hermite(th, len, x0[d], x0[n + d], x1[d], x1[n + d]);
-                            eq[a] = q;
-                            ev[a] = v;
-                        }
-                        e.switching(omega, &eq[..k], &ev[..k], &mut sl[..ns]);
-                        sl[j]
-                    },
-                    s0,
-                    s1,
-                );
+            }
+            let x0 = &self.x;
+            let x1 = &self.xb;
+            let nl = &self.model.nl_dofs;
+            let (eq, ev, sl) = (&mut self.eq, &mut self.ev, &mut self.sw_local);
+            let mut g = |th: f64, j: usize| {
+                for (a, &ia) in map.iter().enumerate() {
+                    let d = nl[ia];
+                    let (q, v) = hermite(th, len, x0[d], x0[n + d], x1[d], x1[n + d]);
+                    eq[a] = q;
+                    ev[a] = v;
+                }
+                e.switching(omega, &eq[..k], &ev[..k], &mut sl[..ns]);
+                sl[j]
+            };
+            for j in 0..ns {
+                let (s0, s1) = (sw0[j], sw1[j]);
+                let theta = if s0 * s1 < 0.0 {
+                    illinois(|th| g(th, j), s0, s1)
+                } else if rates {
+                    let Some(te) = graze_extremum(s0, s1, self.rate0[j] * len, self.rate1[j] * len)
+                    else {
+                        continue;
+                    };
+                    let se = g(te, j);
+                    if se * s0 >= 0.0 || se.is_nan() {
+                        continue;
+                    }
+                    let first = te * illinois(|u| g(u * te, j), s0, se);
+                    if first * len > ev_tol {
+                        first
+                    } else {
+                        // the first crossing is the start's (an event just
+                        // switched the force): the return crossing
+                        te + (1.0 - te) * illinois(|u| g(te + u * (1.0 - te), j), se, s1)
+                    }
+                } else {
+                    continue;
+                };
                 if best.is_none_or(|b| theta < b) {
                     best = Some(theta);
                     self.crossing_at = (ei, j);
@@ -63,9 +100,10 @@ impl Integrator<'_> {
     /// Earliest switching crossing fraction on the explicit Taylor trajectory
     /// `q + q̇τ + ½q̈τ²`, `q̇ + q̈τ`, τ = θ·len: where a sub-step whose
     /// Newton failed would cross, and where a drift inside a lattice cell
-    /// meets the surface.
+    /// meets the surface; grazing dips as in [`Self::earliest_crossing`].
     pub(super) fn predicted_crossing(&mut self, len: f64) -> Option<f64> {
         let n = self.model.n;
+        let ev_tol = self.event_tol * self.h;
         let omega = self.model.omega;
         let mut best: Option<f64> = None;
         for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
@@ -75,23 +113,53 @@ impl Integrator<'_> {
             let x0 = &self.x;
             let nl = &self.model.nl_dofs;
             let (eq, ev, sl) = (&mut self.eq, &mut self.ev, &mut self.sw_local);
-            let mut g = |th: f64, j: usize| {
+            let (r0, r1) = (&mut self.rate0, &mut self.rate1);
+            // the Taylor state at θ into eq, ev
+            let at = |th: f64, eq: &mut [f64], ev: &mut [f64]| {
                 let tau = th * len;
                 for (a, &ia) in map.iter().enumerate() {
                     let d = nl[ia];
                     eq[a] = x0[d] + x0[n + d] * tau + 0.5 * x0[2 * n + d] * tau * tau;
                     ev[a] = x0[n + d] + x0[2 * n + d] * tau;
                 }
-                e.switching(omega, &eq[..k], &ev[..k], &mut sl[..ns]);
-                sl[j]
             };
+            let mut rates_ready = false;
             for j in 0..ns {
                 let s0 = self.sw0[off + j];
-                let s1 = g(1.0, j);
-                if s0 * s1 >= 0.0 || s0.is_nan() || s1.is_nan() {
-                    continue;
+                at(1.0, eq, ev);
+                e.switching(omega, &eq[..k], &ev[..k], &mut sl[..ns]);
+                let s1 = sl[j];
+                if s0 * s1 > 0.0 && !rates_ready {
+                    for (th, r) in [(0.0, &mut *r0), (1.0, &mut *r1)] {
+                        at(th, eq, ev);
+                        e.switching_rate(omega, &eq[..k], &ev[..k], &mut r[..ns]);
+                    }
+                    rates_ready = true;
                 }
-                let theta = illinois(|th| g(th, j), s0, s1);
+                let mut g = |th: f64| {
+                    at(th, eq, ev);
+                    e.switching(omega, &eq[..k], &ev[..k], &mut sl[..ns]);
+                    sl[j]
+                };
+                let theta = if s0 * s1 < 0.0 {
+                    illinois(&mut g, s0, s1)
+                } else if s0 * s1 > 0.0 {
+                    let Some(te) = graze_extremum(s0, s1, r0[j] * len, r1[j] * len) else {
+                        continue;
+                    };
+                    let se = g(te);
+                    if se * s0 >= 0.0 || se.is_nan() {
+                        continue;
+                    }
+                    let first = te * illinois(|u| g(u * te), s0, se);
+                    if first * len > ev_tol {
+                        first
+                    } else {
+                        te + (1.0 - te) * illinois(|u| g(te + u * (1.0 - te)), se, s1)
+                    }
+                } else {
+                    continue;
+                };
                 if best.is_none_or(|b| theta < b) {
                     best = Some(theta);
                     self.crossing_at = (ei, j);
@@ -99,6 +167,35 @@ impl Integrator<'_> {
             }
         }
         best
+    }
+
+    /// Whether a switching function that keeps its sign at the ends of the
+    /// sub-step `x` → `xb` of length `len` (`sw0`, `sw1`) dips through
+    /// zero inside by the cubic of its end values and rates (see
+    /// [`graze_extremum`]; exact for functions linear in q): the affine
+    /// fast paths then leave the step to the general path, which locates
+    /// the crossing.
+    pub(super) fn grazes(&mut self, len: f64) -> bool {
+        let omega = self.model.omega;
+        for (ei, e) in self.elements.iter().enumerate() {
+            let (o0, o1) = (self.sw_off[ei], self.sw_off[ei + 1]);
+            let (sw0, sw1) = (&self.sw0[o0..o1], &self.sw1[o0..o1]);
+            if !sw0.iter().zip(sw1).any(|(a, b)| a * b > 0.0) {
+                continue;
+            }
+            let ns = o1 - o0;
+            for (x, r) in [(&self.x, &mut self.rate0), (&self.xb, &mut self.rate1)] {
+                let k = self.model.element_state(ei, x, &mut self.eq, &mut self.ev);
+                e.switching_rate(omega, &self.eq[..k], &self.ev[..k], &mut r[..ns]);
+            }
+            for j in 0..ns {
+                let (m0, m1) = (self.rate0[j] * len, self.rate1[j] * len);
+                if graze_extremum(sw0[j], sw1[j], m0, m1).is_some() {
+                    return true;
+                }
+            }
+        }
+        false
     }
 
     /// Switching functions at the candidate end state `xb` into `sw1`.
@@ -115,6 +212,29 @@ impl Integrator<'_> {
         self.switching_at(&xb, &mut sw1);
         self.xb = xb;
         self.sw1 = sw1;
+    }
+
+    /// Whether an explicit drift over `tau` is stable for the model's
+    /// fastest eigenvalue, ρ(A)·τ ≤ `DRIFT_LIMIT` (true when ρ(A) was not
+    /// computed: the set-up computes it whenever event drifts can run on
+    /// the physical operators). An explicit sub-step of a stiff, nearly
+    /// massless mode (ρ(A)·τ ≫ 1) amplifies that mode's round-off at every
+    /// located event: such sub-steps are solved implicitly instead.
+    pub(super) fn drift_stable(&self, tau: f64) -> bool {
+        self.plan
+            .computed_rho()
+            .is_none_or(|rho| rho.is_nan() || rho * tau <= DRIFT_LIMIT)
+    }
+
+    /// The candidate end state's accelerations from the equilibrium with
+    /// its forces `fb` at `t1` (the trapezoidal end acceleration in exact
+    /// arithmetic, without its cancellation on very short sub-steps).
+    pub(super) fn equilibrium_end_acceleration(&mut self, t1: f64) {
+        let n = self.model.n;
+        let mut acc = std::mem::take(&mut self.xb);
+        let (qv, a) = acc.split_at_mut(2 * n);
+        self.equilibrium_acceleration_into(t1, qv, &self.fb, a);
+        self.xb = acc;
     }
 
     /// Taylor drift over a very short sub-step τ (< 1e-3 Δt, local error
@@ -136,11 +256,7 @@ impl Integrator<'_> {
             self.vu[b] = self.xb[n + d];
         }
         self.eval_forces(self.t + tau, false);
-        let n = self.model.n;
-        let mut acc = std::mem::take(&mut self.xb);
-        let (qv, a) = acc.split_at_mut(2 * n);
-        self.equilibrium_acceleration_into(self.t + tau, qv, &self.fb, a);
-        self.xb = acc;
+        self.equilibrium_end_acceleration(self.t + tau);
         self.trace.clear();
     }
 

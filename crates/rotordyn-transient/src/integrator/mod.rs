@@ -42,7 +42,7 @@
 use crate::dense::{lu_in_place, lu_solve, matvec_acc};
 use crate::elements::NonlinearElement;
 use crate::error::TransientError;
-use crate::events::{hermite, illinois};
+use crate::events::{graze_extremum, hermite, illinois};
 use crate::modal::ModalEngine;
 use crate::model::LinearModel;
 use crate::operator::{Coef, StepOperator};
@@ -231,6 +231,10 @@ pub struct Integrator<'e> {
     edq: Vec<f64>,
     edv: Vec<f64>,
     sw_local: Vec<f64>,
+    /// Switching-function rates of one element at a sub-step's start and
+    /// end (grazing detection).
+    rate0: Vec<f64>,
+    rate1: Vec<f64>,
     /// Outputs of every element (at `out_off[e]`).
     out_local: Vec<f64>,
     out_off: Vec<usize>,
@@ -436,6 +440,8 @@ impl<'e> Integrator<'e> {
             edq: vec![0.0; kmax * kmax],
             edv: vec![0.0; kmax * kmax],
             sw_local: vec![0.0; swmax],
+            rate0: vec![0.0; swmax],
+            rate1: vec![0.0; swmax],
             out_local: vec![0.0; out_off[elements.len()]],
             out_off,
             obs_code: vec![0; elements.len()],

@@ -207,6 +207,12 @@ impl Plan {
             .as_ref()
     }
 
+    /// ρ(A) when [`Self::drift`] has computed it (no eigenvalues computed
+    /// here).
+    pub(super) fn computed_rho(&self) -> Option<f64> {
+        self.drift.get().and_then(Option::as_ref).map(|d| d.rho)
+    }
+
     /// The drift operators when the lattice is in use.
     pub(super) fn drift_ops(&self) -> Option<&DriftOps> {
         self.drift.get().and_then(Option::as_ref).map(|d| &d.ops)

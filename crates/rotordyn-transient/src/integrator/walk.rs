@@ -290,7 +290,10 @@ impl Integrator<'_> {
             // Sub-steps much shorter than Δt lose the acceleration to
             // cancellation in (q₁ − q̃)/(βh²): drift them with Taylor instead
             // (the modal step has no such cancellation).
-            let drift = !use_base && try_len < 1e-3 * self.h && !self.linear.is_modal();
+            let drift = !use_base
+                && try_len < 1e-3 * self.h
+                && !self.linear.is_modal()
+                && self.drift_stable(try_len);
             let t1 = if try_len == rem {
                 t_end
             } else {
@@ -300,7 +303,14 @@ impl Integrator<'_> {
                 self.drift_substep(try_len);
                 Ok(0)
             } else {
-                self.solve_substep(if use_base { BASE } else { SCRATCH }, t1)
+                let r = self.solve_substep(if use_base { BASE } else { SCRATCH }, t1);
+                if r.is_ok() && !use_base && try_len < 1e-3 * self.h && !self.linear.is_modal() {
+                    // a short implicit sub-step of a stiff model (no stable
+                    // drift): its end acceleration from the equilibrium
+                    // instead of the cancelling (q₁ − q̃)/(βh²)
+                    self.equilibrium_end_acceleration(t1);
+                }
+                r
             };
             match result {
                 Err(fail) => {
