@@ -163,7 +163,7 @@ mod settings;
 mod simulate;
 
 pub use elements::{
-    elements_from_faults, LoosenessElement, NonlinearElement, OutputSpec, RubElement,
+    elements_from_faults, ForceJump, LoosenessElement, NonlinearElement, OutputSpec, RubElement,
 };
 pub use error::TransientError;
 pub use integrator::{Checkpoint, Integrator, LocatedEvent, Plan, StepOutcome};
@@ -172,7 +172,7 @@ pub use reduction::{CraigBampton, ReductionSummary};
 pub use reference::{ReferenceIntegrator, ReferenceSettings, ReferenceStats};
 pub use response::{
     Divergence, EnergyBalance, OutputExtremum, PoincareSection, ProbeSeries, StateTime,
-    StateVector, Summary, TimeResponse,
+    StateVector, Summary, SurfaceStats, TimeResponse,
 };
 pub use settings::{
     NewtonSettings, Probe, ProbeQuantity, Propagator, Scheme, Start, TransientSettings,

@@ -117,6 +117,27 @@ pub struct Summary {
     /// The modal reduction the run integrated (`None`: the full model).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reduction: Option<crate::reduction::ReductionSummary>,
+    /// Per switching surface with a force jump: located crossings, rests
+    /// on the surface and the time resting (the reference integrator; empty
+    /// when no law jumps or the integrator does not rest).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub surfaces: Vec<SurfaceStats>,
+}
+
+/// Crossings and rests on one switching surface of an element whose force
+/// jumps there (see [`crate::NonlinearElement::force_jump`]).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SurfaceStats {
+    /// Element name.
+    pub element: String,
+    /// Index of the switching function.
+    pub surface: usize,
+    /// Located crossings (two per excursion past the surface).
+    pub crossings: u64,
+    /// Times the motion came to rest on the surface.
+    pub rests: u64,
+    /// Time resting on the surface (s), the force inside the jump.
+    pub rest_time_s: f64,
 }
 
 /// Why and where a run was stopped.

@@ -83,6 +83,7 @@ pub fn simulate_with_plan(
         output_extrema: output_extrema(elements, &integ.extrema),
         energy: integ.energy_balance(),
         reduction: integ.model.physical.as_ref().map(|p| p.basis.summary()),
+        surfaces: Vec::new(),
     };
     Ok(run.response(plan.omega(), summary, &integ))
 }
@@ -129,6 +130,7 @@ pub fn simulate_reference(
         output_extrema: output_extrema(elements, &integ.extrema),
         energy: None,
         reduction: None,
+        surfaces: integ.surface_stats(),
     };
     Ok(run.response(plan.omega(), summary, &integ))
 }

@@ -21,7 +21,7 @@
 //! breakpoints; at a breakpoint the branch of the closed interval [0, δ] is
 //! taken). Switching functions: `s₀ = y`, `s₁ = y − δ` (m).
 
-use super::{check_positive, NonlinearElement, OutputSpec};
+use super::{check_positive, ForceJump, NonlinearElement, OutputSpec};
 use crate::error::TransientError;
 use rotordyn_fe::{LoosenessForm, LoosenessPieces, LoosenessSpec};
 
@@ -132,6 +132,16 @@ impl NonlinearElement for LoosenessElement {
     fn switching_rate(&self, _omega: f64, _q: &[f64], v: &[f64], out: &mut [f64]) {
         out[0] = v[0];
         out[1] = v[0];
+    }
+
+    /// The secant law jumps at y = δ from −kf2·δ (in the gap) to
+    /// −k_above·δ; at y = 0 both pieces give 0.
+    fn force_jump(&self, j: usize, _omega: f64, _q: &[f64], _v: &[f64]) -> Option<ForceJump> {
+        (j == 1 && matches!(self.form, LoosenessForm::Secant)).then(|| ForceJump {
+            dof: 0,
+            below: -self.k_gap * self.gap,
+            above: -self.k_above * self.gap,
+        })
     }
 
     fn state_code(&self, q: &[f64], _v: &[f64]) -> usize {

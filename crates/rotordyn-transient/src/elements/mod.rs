@@ -93,6 +93,17 @@ pub trait NonlinearElement: Debug + Send + Sync {
         out.fill(f64::NAN);
     }
 
+    /// The force jump across switching surface `j`, for a law whose force
+    /// is discontinuous there (a set-valued law on the surface): the
+    /// surface must be `q[dof] = const` (s_j = q[dof] − const), and
+    /// [`ForceJump`] gives the force on that DOF on either side at a state
+    /// on it (the other DOFs' forces continuous). The reference integrator
+    /// rests the motion on such a surface when the bounces accumulate
+    /// (see `crate::reference`). Default `None` (no jump).
+    fn force_jump(&self, _j: usize, _omega: f64, _q: &[f64], _v: &[f64]) -> Option<ForceJump> {
+        None
+    }
+
     /// Branch or contact state at a state, an index into
     /// [`state_labels`](Self::state_labels).
     fn state_code(&self, q: &[f64], v: &[f64]) -> usize;
@@ -228,6 +239,18 @@ pub(crate) fn state_time_slots(elements: &[Box<dyn NonlinearElement>]) -> Vec<Ve
         .iter()
         .map(|e| vec![0.0; e.state_labels().len()])
         .collect()
+}
+
+/// The one-sided limits of an element's force across a switching surface
+/// `q[dof] = const` (see [`NonlinearElement::force_jump`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForceJump {
+    /// The element DOF normal to the surface.
+    pub dof: usize,
+    /// Force on that DOF on the side s < 0 (N or N·m).
+    pub below: f64,
+    /// Force on that DOF on the side s > 0.
+    pub above: f64,
 }
 
 /// Per element and output, the empty (min, max) range: the accumulators of

@@ -207,6 +207,13 @@ impl Plan {
             .as_ref()
     }
 
+    /// Column `b` of M⁻¹P: the accelerations of a unit force on nonlinear
+    /// DOF `b` (n).
+    pub(crate) fn minv_p_column(&self, b: usize) -> &[f64] {
+        let n = self.model.n;
+        &self.minv_p[b * n..(b + 1) * n]
+    }
+
     /// ρ(A) when [`Self::drift`] has computed it (no eigenvalues computed
     /// here).
     pub(super) fn computed_rho(&self) -> Option<f64> {

@@ -24,16 +24,19 @@
 //!
 //! It is the second algorithm against which Newmark's results are checked:
 //! different discretisation (explicit, adaptive, fifth order), different
-//! event handling, the same model and elements. Not for stiff models (the
-//! step is bounded by the explicit stability limit, |hλ| ≲ 3.3 for the
-//! fastest mode) nor for motions that rest on a force jump (a Filippov
-//! sliding mode: bounces that accumulate make the steps shrink without end;
-//! the run stops with an error after `max_steps` internal steps per grid
-//! step).
+//! event handling, the same model and elements. On a surface where a
+//! law's force jumps (the secant looseness law at y = δ), bounces that
+//! accumulate come to rest on it with the equivalent force inside the
+//! jump (the Filippov sliding mode, module `rest`), counted per surface
+//! in the summary. Not for stiff models (the step is bounded by the
+//! explicit stability limit, |hλ| ≲ 3.3 for the fastest mode) nor for
+//! accumulations it cannot rest on (the run stops with an error after
+//! `max_steps` internal steps per grid step).
 //!
 //! Accuracy: the global error is proportional to `rtol` (tested on the
 //! Jeffcott rotor's closed-form response and the VALIDATION.md T2 periods).
 
+mod rest;
 mod tableau;
 
 use crate::elements::NonlinearElement;
@@ -43,6 +46,8 @@ use crate::integrator::{Plan, StepOutcome};
 use crate::model::LinearModel;
 use crate::observe::Stepper;
 use crate::settings::{Start, TransientSettings};
+use rest::Resting;
+pub(crate) use rest::SurfaceCount;
 use std::sync::Arc;
 use tableau::{A, B, B_HAT, C};
 
@@ -54,6 +59,10 @@ pub struct ReferenceSettings {
     /// Most internal steps in one grid step before the run is stopped
     /// (≥ 1).
     pub max_steps: usize,
+    /// Capture threshold of a rest on a force jump, κ in (0, 1e6]: bounces
+    /// whose next excursion past the surface would be lower than
+    /// κ·rtol·(the displacement scale) come to rest (module `rest`).
+    pub rest_capture: f64,
 }
 
 impl Default for ReferenceSettings {
@@ -61,6 +70,7 @@ impl Default for ReferenceSettings {
         Self {
             rtol: 1e-10,
             max_steps: 100_000,
+            rest_capture: 1.0,
         }
     }
 }
@@ -119,6 +129,16 @@ pub struct ReferenceIntegrator<'e> {
     pub(crate) state_time: Vec<Vec<f64>>,
     /// Per element, per output: (min, max) at the internal steps' ends.
     pub(crate) extrema: Vec<Vec<(f64, f64)>>,
+    /// Per switching function (at `sw_off`): crossings and rests.
+    pub(crate) surfaces: Vec<SurfaceCount>,
+    /// The surface of the last located crossing (element, function).
+    crossed: (usize, usize),
+    /// The rest on a force jump, if resting.
+    rest: Option<Resting>,
+    /// λ of the last right-hand side evaluated while resting.
+    rest_lambda: f64,
+    /// Capture threshold κ (–).
+    rest_capture: f64,
 }
 
 impl<'e> ReferenceIntegrator<'e> {
@@ -138,6 +158,13 @@ impl<'e> ReferenceIntegrator<'e> {
                 field: "rtol",
                 value: format!("{}", reference.rtol),
                 allowed: "1e-13 <= rtol <= 1e-3",
+            });
+        }
+        if !(reference.rest_capture > 0.0 && reference.rest_capture <= 1e6) {
+            return Err(TransientError::InvalidSetting {
+                field: "rest_capture",
+                value: format!("{}", reference.rest_capture),
+                allowed: "0 < rest_capture <= 1e6",
             });
         }
         if reference.max_steps == 0 {
@@ -230,6 +257,11 @@ impl<'e> ReferenceIntegrator<'e> {
             stats: ReferenceStats::default(),
             state_time: crate::elements::state_time_slots(elements),
             extrema: crate::elements::extrema_slots(elements),
+            surfaces: vec![SurfaceCount::default(); nsw],
+            crossed: (0, 0),
+            rest: None,
+            rest_lambda: f64::NAN,
+            rest_capture: reference.rest_capture,
         };
         let (y, mut dy) = (me.y.clone(), vec![0.0; 2 * n]);
         me.rhs(t0, &y, &mut dy);
@@ -253,6 +285,13 @@ impl<'e> ReferenceIntegrator<'e> {
     /// Time of the run's start (s).
     pub fn start_time(&self) -> f64 {
         self.t_origin
+    }
+
+    /// While the motion rests on a force jump: the equivalent force λ on
+    /// the resting DOF (N or N·m), inside the jump's interval (module
+    /// `rest`); `None` otherwise.
+    pub fn resting_force(&self) -> Option<f64> {
+        self.rest.map(|_| self.rest_lambda)
     }
 
     /// Acceleration of the current state (n).
@@ -280,10 +319,22 @@ impl<'e> ReferenceIntegrator<'e> {
                 &mut self.edv[..k * k],
             );
             for (a, &ia) in map.iter().enumerate() {
-                f[ia] += self.ef[a];
+                if !self.rest.is_some_and(|r| r.ei == ei && r.a == a) {
+                    f[ia] += self.ef[a];
+                }
             }
         }
         self.plan.acceleration_into(t, y, f, &mut out[n..]);
+        if let Some(r) = &self.rest {
+            // the equivalent force keeps the resting DOF on its surface
+            let mp = self.plan.minv_p_column(r.b);
+            let lambda = -out[n + r.d] / mp[r.d];
+            for (o, &m) in out[n..].iter_mut().zip(mp) {
+                *o += lambda * m;
+            }
+            out[n + r.d] = 0.0;
+            self.rest_lambda = lambda;
+        }
     }
 
     /// Switching functions of every element at `y` into `out`.
@@ -381,6 +432,7 @@ impl<'e> ReferenceIntegrator<'e> {
                 );
                 if best.is_none_or(|b| theta < b) {
                     best = Some(theta);
+                    self.crossed = (ei, j);
                 }
             }
         }
@@ -395,6 +447,10 @@ impl<'e> ReferenceIntegrator<'e> {
     /// jumps).
     fn accept(&mut self, t_end: f64, landed: bool) {
         self.bookkeeping(t_end - self.t, t_end);
+        if let Some(r) = &mut self.rest {
+            self.surfaces[self.sw_off[r.ei] + r.j].rest_time += t_end - self.t;
+            r.lambda0 = self.rest_lambda;
+        }
         std::mem::swap(&mut self.y, &mut self.y_new);
         let n = self.y.len() / 2;
         for (i, &x) in self.y.iter().enumerate() {
@@ -447,8 +503,9 @@ impl<'e> ReferenceIntegrator<'e> {
         let before = self.stats;
         let t_end = self.t_origin + (self.k + 1) as f64 * self.h_grid;
         let tiny = 1e-12 * self.h_grid + 8.0 * f64::EPSILON * t_end.abs();
-        // the length of a step re-taken to end just before a located surface
-        let mut aim: Option<f64> = None;
+        // the length of a step re-taken to end just before a located
+        // surface, or where a rest's force reaches an end of its interval
+        let mut aim: Option<(f64, Aim)> = None;
         // the last accepted step landed on a surface: a crossing at the
         // start of the next one is that surface's
         let mut landed = false;
@@ -462,13 +519,14 @@ impl<'e> ReferenceIntegrator<'e> {
                         "{} internal steps in one grid step at t = {:.6e} s (h = {:.3e} s)",
                         self.max_steps, self.t, self.h_next
                     ),
-                    allowed: "a motion the reference integrator can follow: not resting \
-                              on a force jump (a sliding mode), not stiff",
+                    allowed: "a motion the reference integrator can follow: not stiff, \
+                              and no accumulation of crossings it cannot rest on (a \
+                              continuous law's grazing, a velocity-level jump)",
                 });
             }
             let rem = t_end - self.t;
             let aimed = aim.take();
-            let want = aimed.unwrap_or(self.h_next);
+            let want = aimed.map_or(self.h_next, |(len, _)| len);
             let (h, t1, clipped) = if want >= rem - tiny {
                 (rem, t_end, true)
             } else {
@@ -485,29 +543,57 @@ impl<'e> ReferenceIntegrator<'e> {
             self.switching(&y1, &mut sw1);
             self.y_new = y1;
             self.sw1 = sw1;
-            if let Some(theta) = self.earliest_crossing(h) {
+            let exit = if matches!(aimed, Some((_, Aim::Exit))) {
+                None
+            } else {
+                self.rest_exit()
+            };
+            let crossing = self.earliest_crossing(h);
+            if let Some(theta) = exit.filter(|&te| crossing.is_none_or(|tc| te <= tc)) {
+                let split = theta * h;
+                if split > self.ev_tol {
+                    aim = Some((split, Aim::Exit));
+                } else {
+                    // the force leaves its interval at the start
+                    self.leave_rest();
+                }
+                continue;
+            }
+            if let Some(theta) = crossing {
                 let split = theta * h;
                 if split > self.ev_tol {
                     // re-take the step to end just before the surface
-                    aim = Some(split - 0.5 * self.ev_tol);
+                    aim = Some((split - 0.5 * self.ev_tol, Aim::Crossing));
                     continue;
                 }
                 // the crossing is at the start: the step carries over it
-                if !landed {
-                    self.stats.events += 1;
+                let counted = !landed;
+                if counted {
+                    self.count_crossing();
                 }
                 landed = false;
                 self.accept(t1, false);
                 self.control(h, err, clipped);
+                if counted && self.rest.is_none() {
+                    let (ei, j) = self.crossed;
+                    self.try_capture(ei, j);
+                }
                 continue;
             }
-            landed = aimed.is_some();
+            landed = matches!(aimed, Some((_, Aim::Crossing)));
             if landed {
-                self.stats.events += 1;
+                self.count_crossing();
             }
             self.accept(t1, landed);
-            if aimed.is_none() {
-                self.control(h, err, clipped);
+            match aimed {
+                None => self.control(h, err, clipped),
+                Some((_, Aim::Exit)) => self.leave_rest(),
+                Some((_, Aim::Crossing)) => {
+                    let (ei, j) = self.crossed;
+                    if self.rest.is_none() && self.try_capture(ei, j) {
+                        landed = false;
+                    }
+                }
             }
         }
         self.t = t_end;
@@ -524,6 +610,13 @@ impl<'e> ReferenceIntegrator<'e> {
             newton_iterations: 0,
             affine: false,
         })
+    }
+
+    /// Counts a located crossing (of the surface in `crossed`).
+    fn count_crossing(&mut self) {
+        self.stats.events += 1;
+        let (ei, j) = self.crossed;
+        self.surfaces[self.sw_off[ei] + j].crossings += 1;
     }
 
     /// The step controller after an accepted step of length `h` with error
@@ -586,6 +679,15 @@ impl Stepper for ReferenceIntegrator<'_> {
     fn nonlinear_dofs(&self) -> &[usize] {
         &self.plan.model().nl_dofs
     }
+}
+
+/// What a re-taken step is aimed at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Aim {
+    /// To end just before a located crossing.
+    Crossing,
+    /// To end where a rest's force reaches an end of its interval.
+    Exit,
 }
 
 /// The step-size factor for a local error norm `err`: 0.9·err^(−1/5)
