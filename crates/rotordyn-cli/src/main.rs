@@ -124,9 +124,13 @@ enum Command {
         /// Print the summary as JSON.
         #[arg(long)]
         json: bool,
-        /// Draw the 4-panel figure at this node (e.g. node4, node6) and classify there.
+        /// Observe, classify and draw the 4-panel figure at this node or DOF (e.g. node4,
+        /// node6.y); default: the first `.y` probe, the figure drawn there.
         #[arg(long)]
         figure: Option<String>,
+        /// Draw no 4-panel figure (`figure-nodeN.svg/png`); the classification is kept.
+        #[arg(long)]
+        no_figure: bool,
         /// Re-run at Δt/2 and check the motion verdict.
         #[arg(long)]
         verify_dt: bool,
@@ -182,13 +186,18 @@ enum Command {
     Analyze {
         /// CSV file with a header row.
         signal: PathBuf,
-        /// Sampling rate (Hz); needed without a `time` column.
+        /// Sampling rate (Hz); needed without a time column. Overrides the time column's rate.
         #[arg(long)]
         fs: Option<f64>,
+        /// Time column (default: the first header `time` or `t`, alone or with a
+        /// unit: `t [s]`, `Time (s)`, `time [ms]`, `time_s`); seconds unless its
+        /// header names a unit. Never taken as a signal.
+        #[arg(long, value_name = "COL")]
+        time: Option<String>,
         /// Running speed (rpm); needed without a key-phasor column.
         #[arg(long)]
         rpm: Option<f64>,
-        /// x column (default: `x`, else the first numeric column after `time`).
+        /// x column (default: `x`, else the first numeric column that is not time).
         #[arg(long)]
         x: Option<String>,
         /// y column (default: `y`, else the second numeric column).
@@ -282,6 +291,7 @@ fn run(cli: Cli) -> CliResult<()> {
             csv,
             json,
             figure,
+            no_figure,
             verify_dt,
             lyapunov,
             modes,
@@ -300,6 +310,7 @@ fn run(cli: Cli) -> CliResult<()> {
                 csv,
                 json,
                 figure,
+                no_figure,
                 verify_dt,
                 lyapunov,
                 modes,
@@ -311,6 +322,7 @@ fn run(cli: Cli) -> CliResult<()> {
         Command::Analyze {
             signal,
             fs,
+            time,
             rpm,
             x,
             y,
@@ -320,6 +332,7 @@ fn run(cli: Cli) -> CliResult<()> {
         } => {
             let a = commands::analyze::AnalyzeArgs {
                 fs_hz: fs,
+                time,
                 rpm,
                 x,
                 y,

@@ -103,7 +103,7 @@ fn rerun_with_other_flags_leaves_no_file_of_the_earlier_run() {
         String::from_utf8_lossy(&first.stderr)
     );
     assert_eq!(entries(&out), set(WITH_CSV_AND_FIGURE));
-    let second = rotordyn(&run_args(&o, "6000", &[]));
+    let second = rotordyn(&run_args(&o, "6000", &["--no-figure"]));
     assert!(
         second.status.success(),
         "{}",
@@ -133,7 +133,9 @@ fn a_folder_rotordyn_did_not_write_is_refused() {
     // nor may `paper` replace a run folder
     let run = root.join("run");
     let r = run.to_string_lossy().into_owned();
-    assert!(rotordyn(&run_args(&r, "3000", &[])).status.success());
+    assert!(rotordyn(&run_args(&r, "3000", &["--no-figure"]))
+        .status
+        .success());
     let p = rotordyn(&[
         "paper", "--quick", "--only", "model", "--quiet", "--out", &r,
     ]);
@@ -220,7 +222,7 @@ fn killed_rerun_leaves_the_old_or_the_new_folder_whole() {
     let out = root.join("k");
     let o = out.to_string_lossy().into_owned();
     let old_args = run_args(&o, "3000", &["--csv", "--figure", "node4"]);
-    let new_args = run_args(&o, "6000", &[]);
+    let new_args = run_args(&o, "6000", &["--no-figure"]);
     let mut moments: Vec<Moment> = [5, 30, 80, 150, 250, 350, 450, 550, 650, 800]
         .iter()
         .map(|&ms| Moment::After(Duration::from_millis(ms)))

@@ -4,14 +4,20 @@
 //! (comma separated by default; blank lines and lines starting with `#` are
 //! skipped). Column choice:
 //!
-//! - time: the column named by [`CsvOptions::time_column`], else a column named
-//!   `time`, `t` or `time_s` (case-insensitive), in seconds; it must increase
-//!   strictly and uniformly (each step within 1 % of the mean step), and gives
-//!   f_s = (N − 1)/(t_{N−1} − t_0). Without a time column, [`CsvOptions::fs_hz`] is
-//!   required; when both exist `fs_hz` wins.
+//! - time: the column named by [`CsvOptions::time_column`], else the first column
+//!   whose header names a time axis ([`time_header`]): `time` (any case) or `t`,
+//!   alone or with a unit as `time_s`, `t [s]`, `Time (s)`, `time [ms]` — s, ms,
+//!   µs (`us`), ns or min, converted to seconds; `time` with any other unit in
+//!   brackets is an error naming it. The time
+//!   must increase strictly and uniformly (each step within 1 % of the mean step),
+//!   and gives f_s = (N − 1)/(t_{N−1} − t_0). Without a time column,
+//!   [`CsvOptions::fs_hz`] is required; when both exist `fs_hz` wins.
 //! - signals: the named x/y columns, else columns named `x` and `y`, else the first
-//!   two numeric columns (numeric in the first data row) other than the time and
-//!   tachometer columns. y is optional (a single-channel record).
+//!   numeric column and its partner (`node4.y [m]` for `node4.x [m]`, as in a run's
+//!   `probes.csv`) or the next numeric column, numeric meaning numeric in the first
+//!   data row, other than the tachometer
+//!   column and every column with a time header. y is optional (a single-channel
+//!   record). A time column is never a signal: naming it as x or y is an error.
 //! - tachometer / key-phasor (optional, named): a pulse train with one rising edge
 //!   per revolution; the edges ([`crate::poincare::tach_instants`]) give the
 //!   once-per-revolution instants and the mean running speed. Otherwise the running
@@ -34,7 +40,8 @@ pub struct CsvOptions {
     pub x_column: Option<String>,
     /// Name of the y column (None: `y` or the second numeric signal column).
     pub y_column: Option<String>,
-    /// Name of the time column in s (None: `time`, `t` or `time_s` if present).
+    /// Name of the time column (None: the first time header, see [`time_header`]);
+    /// in seconds unless its header carries a unit (`time [ms]`).
     pub time_column: Option<String>,
     /// Name of the tachometer column (None: no tachometer).
     pub tach_column: Option<String>,
@@ -107,6 +114,70 @@ impl SignalTable {
             None => Vec::new(),
         }
     }
+}
+
+/// What a column header says about time: `None` when it does not name a time axis;
+/// `Some(Ok(scale))` when it does, `scale` being seconds per unit of its values;
+/// `Some(Err(unit))` when it is `time` with a unit in brackets or parentheses that is
+/// not a time unit (`time [h]`: an error to report, not a signal to analyse).
+///
+/// Time axes are `time` (case-insensitive) and `t` (lower case: `T` is often a
+/// temperature or a torque), alone (seconds) or with a unit: `t [s]`, `Time (s)`,
+/// `time [ms]`, `t (us)`, or `time_s`, `t_ms` (after an underscore known units only:
+/// `t_1` is not time). Units: `s`, `sec`, `seconds`; `ms`; `us`, `µs`, `μs`; `ns`;
+/// `min`. `t [°C]` is not a time axis.
+///
+/// ```
+/// use rotordyn_signals::csv_signal::time_header;
+/// assert_eq!(time_header("t [s]"), Some(Ok(1.0)));
+/// assert_eq!(time_header("Time (ms)"), Some(Ok(1e-3)));
+/// assert_eq!(time_header("time_s"), Some(Ok(1.0)));
+/// assert_eq!(time_header("time [h]"), Some(Err("h".to_string())));
+/// assert_eq!(time_header("node4.x [m]"), None);
+/// assert_eq!(time_header("T [°C]"), None);
+/// assert_eq!(time_header("t_1"), None);
+/// ```
+pub fn time_header(header: &str) -> Option<std::result::Result<f64, String>> {
+    let h = header.trim();
+    let is_time = |b: &str| b.trim().eq_ignore_ascii_case("time");
+    let is_base = |b: &str| is_time(b) || b.trim() == "t";
+    let scale = |u: &str| -> Option<f64> {
+        match u.trim() {
+            "s" | "sec" | "secs" | "second" | "seconds" => Some(1.0),
+            "ms" | "msec" => Some(1e-3),
+            "us" | "µs" | "μs" | "usec" => Some(1e-6),
+            "ns" => Some(1e-9),
+            "min" => Some(60.0),
+            _ => None,
+        }
+    };
+    if is_base(h) {
+        return Some(Ok(1.0));
+    }
+    // `base [unit]`, `base (unit)`: an explicit unit
+    for (open, close) in [('[', ']'), ('(', ')')] {
+        if let (Some(i), true) = (h.find(open), h.ends_with(close)) {
+            let base = &h[..i];
+            let unit = &h[i + open.len_utf8()..h.len() - close.len_utf8()];
+            return match scale(unit) {
+                Some(k) if is_base(base) => Some(Ok(k)),
+                None if is_time(base) => Some(Err(unit.trim().to_string())),
+                _ => None,
+            };
+        }
+    }
+    // `base_unit`: known units only
+    let (b, u) = h.split_once('_')?;
+    scale(u).filter(|_| is_base(b)).map(Ok)
+}
+
+/// `node4.y [m]` for `node4.x [m]` (the `.x` that ends the name before an optional
+/// unit); `None` for any other header.
+fn partner_y(x: &str) -> Option<String> {
+    let name_end = x.find([' ', '[', '(']).unwrap_or(x.len());
+    let name = &x[..name_end];
+    let stem = name.strip_suffix(".x")?;
+    Some(format!("{stem}.y{}", &x[name_end..]))
 }
 
 fn find_column(headers: &[String], name: &str) -> Result<usize> {
@@ -196,19 +267,49 @@ pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTa
             detail: "header but no data rows",
         });
     };
-    let time_col = match &opts.time_column {
-        Some(n) => Some(find_column(&headers, n)?),
-        None => ["time", "t", "time_s"]
+    let bad_unit = |c: usize, unit: String| SignalError::CsvTimeUnit {
+        column: c + 1,
+        name: headers[c].clone(),
+        unit,
+    };
+    let time_like: Vec<bool> = headers.iter().map(|h| time_header(h).is_some()).collect();
+    let (time_col, time_scale) = match &opts.time_column {
+        Some(n) => {
+            let c = find_column(&headers, n)?;
+            match time_header(&headers[c]) {
+                Some(Err(u)) => return Err(bad_unit(c, u)),
+                Some(Ok(scale)) => (Some(c), scale),
+                None => (Some(c), 1.0), // named as time: seconds
+            }
+        }
+        None => match headers
             .iter()
-            .find_map(|n| headers.iter().position(|h| h.eq_ignore_ascii_case(n))),
+            .enumerate()
+            .find_map(|(c, h)| time_header(h).map(|r| (c, r)))
+        {
+            Some((c, Ok(scale))) => (Some(c), scale),
+            Some((c, Err(u))) => return Err(bad_unit(c, u)),
+            None => (None, 1.0),
+        },
     };
     let tach_col = opts
         .tach_column
         .as_deref()
         .map(|n| find_column(&headers, n))
         .transpose()?;
+    // a time axis is never a signal
+    let not_time = |c: usize, role: &'static str| -> Result<usize> {
+        if Some(c) == time_col || time_like[c] {
+            return Err(SignalError::CsvTimeAsSignal {
+                role,
+                column: c + 1,
+                name: headers[c].clone(),
+            });
+        }
+        Ok(c)
+    };
     let numeric_signal_cols: Vec<usize> = (0..headers.len())
-        .filter(|&c| Some(c) != time_col && Some(c) != tach_col)
+        .filter(|&c| Some(c) != time_col && !time_like[c] && Some(c) != tach_col)
         .filter(|&c| {
             first
                 .get(c)
@@ -217,13 +318,13 @@ pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTa
         .collect();
     let named = |n: &str| headers.iter().position(|h| h.eq_ignore_ascii_case(n));
     let x_col = match &opts.x_column {
-        Some(n) => find_column(&headers, n)?,
+        Some(n) => not_time(find_column(&headers, n)?, "x")?,
         None => match named("x").or_else(|| numeric_signal_cols.first().copied()) {
             Some(c) => c,
             None => {
                 // name the offending cell of the first row, if any
-                if let Some(c) =
-                    (0..headers.len()).find(|&c| Some(c) != time_col && Some(c) != tach_col)
+                if let Some(c) = (0..headers.len())
+                    .find(|&c| Some(c) != time_col && !time_like[c] && Some(c) != tach_col)
                 {
                     parse_cell(first.get(c).unwrap_or(""), *first_line, c, &headers)?;
                 }
@@ -237,9 +338,17 @@ pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTa
         },
     };
     let y_col = match &opts.y_column {
-        Some(n) => Some(find_column(&headers, n)?),
+        Some(n) => Some(not_time(find_column(&headers, n)?, "y")?),
         None => named("y")
             .filter(|&c| c != x_col)
+            .or_else(|| {
+                // the partner of `probe.x [unit]` is `probe.y [unit]` (a run's probes)
+                let partner = partner_y(&headers[x_col])?;
+                headers
+                    .iter()
+                    .position(|h| *h == partner)
+                    .filter(|c| numeric_signal_cols.contains(c))
+            })
             .or_else(|| numeric_signal_cols.iter().copied().find(|&c| c != x_col)),
     };
     let n = rows.len();
@@ -254,7 +363,7 @@ pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTa
             v.push(cell(c)?);
         }
         if let (Some(c), Some(v)) = (time_col, t.as_mut()) {
-            v.push(cell(c)?);
+            v.push(cell(c)? * time_scale);
         }
         if let (Some(c), Some(v)) = (tach_col, tach.as_mut()) {
             v.push(cell(c)?);
@@ -300,10 +409,8 @@ pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTa
             1.0 / mean_dt
         }
         _ => {
-            return Err(SignalError::InvalidArgument {
-                name: "fs_hz",
-                value: f64::NAN,
-                allowed: "given (> 0) when the CSV has no time column",
+            return Err(SignalError::CsvNoTime {
+                columns: headers.join(", "),
             })
         }
     };

@@ -110,6 +110,32 @@ pub enum SignalError {
         /// Explanation.
         detail: String,
     },
+    /// No time column and no sampling rate.
+    #[error("no time column (a header such as `time`, `t [s]`, `Time (s)` or `time [ms]`) among: {columns}; give the sampling rate (--fs HZ) or name the time column (--time COL)")]
+    CsvNoTime {
+        /// Comma-separated list of header names.
+        columns: String,
+    },
+    /// A time header with a unit that is not a time unit.
+    #[error("CSV column {column} ('{name}'): unit `{unit}` is not a time unit (allowed: s, ms, us or µs, ns, min)")]
+    CsvTimeUnit {
+        /// 1-based column number.
+        column: usize,
+        /// Header name.
+        name: String,
+        /// The unit as written.
+        unit: String,
+    },
+    /// A column chosen as a signal is the time axis (or has a time header).
+    #[error("CSV column {column} ('{name}') is a time axis and cannot be the {role} signal; choose another column")]
+    CsvTimeAsSignal {
+        /// `x` or `y`.
+        role: &'static str,
+        /// 1-based column number.
+        column: usize,
+        /// Header name.
+        name: String,
+    },
     /// The time column is not strictly increasing or not uniformly sampled.
     #[error("CSV line {line}, column {column} ('{name}'): {detail}")]
     CsvBadTime {

@@ -147,10 +147,16 @@ fn bad_sampling_rate() {
         read_signal_csv("x,y\n1,2\n3,4\n".as_bytes(), &o),
         Err(SignalError::InvalidArgument { name: "fs_hz", .. })
     ));
-    assert!(matches!(
-        read_signal_csv("x,y\n1,2\n3,4\n".as_bytes(), &CsvOptions::default()),
-        Err(SignalError::InvalidArgument { name: "fs_hz", .. })
-    ));
+    match read_signal_csv("x,y\n1,2\n3,4\n".as_bytes(), &CsvOptions::default()) {
+        Err(e @ SignalError::CsvNoTime { .. }) => {
+            let m = e.to_string();
+            assert!(
+                m.contains("x, y") && m.contains("--fs") && m.contains("--time"),
+                "{m}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
     match read_signal_csv(
         "time,x\n0,1\n0.1,2\n0.1,3\n".as_bytes(),
         &CsvOptions::default(),
@@ -181,4 +187,108 @@ fn too_short_record() {
         read_signal_csv_path("/nonexistent/file.csv", &opts()),
         Err(SignalError::CsvIo { .. })
     ));
+}
+
+/// Time headers with units: the same record written with `time`, `t [s]`,
+/// `Time (s)`, `time_s` (seconds) and `time [ms]`, `t (us)` (values scaled by
+/// 1e3, 1e6) reads to the same sampling rate, the same signals and time axes
+/// equal within the rounding of the written decimals; the time column is never
+/// a signal (even with `fs_hz` given), and naming it as one is an error.
+#[test]
+fn time_headers_with_units_read_to_the_same_record() {
+    let n = 64;
+    let fs = 2000.0;
+    let write = |head: &str, scale: f64| {
+        let mut s = format!("{head},disp_a,disp_b\n");
+        for i in 0..n {
+            let t = i as f64 / fs;
+            s.push_str(&format!(
+                "{},{},{}\n",
+                t * scale,
+                (7.0 * t).sin(),
+                (3.0 * t).cos()
+            ));
+        }
+        s
+    };
+    let base = read_signal_csv(write("time", 1.0).as_bytes(), &CsvOptions::default()).unwrap();
+    assert!((base.fs_hz - fs).abs() < 1e-9 * fs, "fs {}", base.fs_hz);
+    for (head, scale) in [
+        ("t [s]", 1.0),
+        ("Time (s)", 1.0),
+        ("time_s", 1.0),
+        ("TIME [sec]", 1.0),
+        ("time [ms]", 1e3),
+        ("t (us)", 1e6),
+        ("time [µs]", 1e6),
+    ] {
+        for fs_hz in [None, Some(fs)] {
+            let o = CsvOptions {
+                fs_hz,
+                ..Default::default()
+            };
+            let t = read_signal_csv(write(head, scale).as_bytes(), &o)
+                .unwrap_or_else(|e| panic!("{head}: {e}"));
+            assert_eq!(
+                (t.x_name.as_str(), t.y_name.as_deref()),
+                ("disp_a", Some("disp_b")),
+                "{head}"
+            );
+            assert_eq!((&t.x, &t.y), (&base.x, &base.y), "{head}");
+            assert!((t.fs_hz - fs).abs() < 1e-9 * fs, "{head}: fs {}", t.fs_hz);
+            let (a, b) = (t.time_s.as_ref().unwrap(), base.time_s.as_ref().unwrap());
+            for (u, v) in a.iter().zip(b) {
+                assert!(
+                    (u - v).abs() <= 1e-15 + 1e-14 * v.abs(),
+                    "{head}: {u} vs {v}"
+                );
+            }
+        }
+        // named explicitly, the same
+        let o = CsvOptions {
+            time_column: Some(head.to_string()),
+            ..Default::default()
+        };
+        let t = read_signal_csv(write(head, scale).as_bytes(), &o).unwrap();
+        assert_eq!(t.x, base.x, "{head}");
+    }
+    // a named time column without a unit is in seconds
+    let o = CsvOptions {
+        time_column: Some("stamp".into()),
+        ..Default::default()
+    };
+    let t = read_signal_csv(write("stamp", 1.0).as_bytes(), &o).unwrap();
+    assert_eq!((t.x_name.as_str(), t.x.clone()), ("disp_a", base.x.clone()));
+    // a time header with a unit that is not time: an error naming it
+    match read_signal_csv(write("time [h]", 1.0).as_bytes(), &CsvOptions::default()) {
+        Err(SignalError::CsvTimeUnit {
+            column: 1, unit, ..
+        }) => assert_eq!(unit, "h"),
+        other => panic!("{other:?}"),
+    }
+    // the time axis as the x or y signal: an error naming the column
+    for (x, y) in [(Some("t [s]"), None), (None, Some("t [s]"))] {
+        let o = CsvOptions {
+            x_column: x.map(str::to_string),
+            y_column: y.map(str::to_string),
+            fs_hz: Some(fs),
+            ..Default::default()
+        };
+        match read_signal_csv(write("t [s]", 1.0).as_bytes(), &o) {
+            Err(SignalError::CsvTimeAsSignal { column: 1, .. }) => {}
+            other => panic!("{x:?} {y:?}: {other:?}"),
+        }
+    }
+    // `T` (a temperature) and `t_1` are signals, not time
+    let t = read_signal_csv(
+        "T [°C],t_1\n1,2\n3,4\n5,6\n".as_bytes(),
+        &CsvOptions {
+            fs_hz: Some(10.0),
+            min_revolutions: 0,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!((t.x, t.y), (vec![1.0, 3.0, 5.0], Some(vec![2.0, 4.0, 6.0])));
+    assert!(t.time_s.is_none());
 }

@@ -15,9 +15,11 @@ use std::path::Path;
 pub struct AnalyzeArgs {
     /// Sampling rate (Hz); required without a time column.
     pub fs_hz: Option<f64>,
+    /// Time column (None: the first time header; see `rotordyn_signals::csv_signal::time_header`).
+    pub time: Option<String>,
     /// Running speed (rpm); required without a tachometer column.
     pub rpm: Option<f64>,
-    /// x column (default `x`, else the first numeric column after `time`).
+    /// x column (default `x`, else the first numeric column that is not time).
     pub x: Option<String>,
     /// y column (default `y`, else the second numeric column).
     pub y: Option<String>,
@@ -56,6 +58,7 @@ pub fn run(signal: &Path, a: &AnalyzeArgs) -> CliResult<()> {
         x_column: a.x.clone(),
         y_column: a.y.clone(),
         tach_column: a.tach.clone(),
+        time_column: a.time.clone(),
         fs_hz: a.fs_hz,
         rev_hz,
         ..Default::default()

@@ -4,8 +4,9 @@
 //! with `--csv`), `poincare.parquet` (once-per-revolution state of the probed
 //! DOFs), `summary.json` (solver summary, divergence diagnosis, motion
 //! classification at the observation, Δt/2 check; with `--lyapunov` the
-//! largest Lyapunov exponent among the classifier's numbers) and, with
-//! `--figure NODE`, the 4-panel figure `figure-nodeN.svg/png`.
+//! largest Lyapunov exponent among the classifier's numbers) and the 4-panel
+//! figure `figure-nodeN.svg/png` at the observed DOF (`--figure NODE` moves
+//! the observation, `--no-figure` leaves the figure out).
 //!
 //! `--no-faults` switches every fault off before assembly (each rub and
 //! looseness support `enabled = false`; the summary's model hash is that of
@@ -49,6 +50,8 @@ pub struct RunOptions {
     pub json: bool,
     /// Node for the 4-panel figure and the classification (default: the first probe's node).
     pub figure: Option<String>,
+    /// Draw no 4-panel figure (it is drawn by default, at the observed DOF).
+    pub no_figure: bool,
     /// Check the verdict at Δt/2.
     pub verify_dt: bool,
     /// Estimate the largest Lyapunov exponent for the classifier.
@@ -221,7 +224,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         failure: failure.as_ref(),
     };
     rotordyn_io::write_json(&dir.join("summary.json"), &summary)?;
-    if o.figure.is_some() {
+    if !o.no_figure {
         let node = observe.dof.split('.').next().unwrap_or("node").to_string();
         super::figures::four_panel(
             &case,
