@@ -156,6 +156,47 @@ fn shards_merge_to_the_unsharded_file() {
     let o = bad.output().expect("run rotordyn");
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("missing"));
+    // Overlapping folders are refused (the docs: no point duplicated), even
+    // with identical results: a shard given twice, and the whole sweep with
+    // a shard. The error names both journals and the point; nothing is written.
+    let j = |d: &Path| d.join("journal.jsonl").display().to_string();
+    let s0 = journal_indices(&shards[0]);
+    assert!(!s0.is_empty(), "shard 0 holds points");
+    for (set, a, b) in [
+        (
+            vec![&shards[0], &shards[1], &shards[2], &shards[0]],
+            &shards[0],
+            &shards[0],
+        ),
+        (vec![&whole, &shards[0]], &whole, &shards[0]),
+    ] {
+        let out = base.join("overlap");
+        let mut m = Command::new(BIN);
+        m.arg("merge")
+            .args(&set)
+            .args(["--figures", "none", "--out"])
+            .arg(&out);
+        let o = m.output().expect("run rotordyn");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(
+            err.contains(&format!("is in both {} and {}", j(a), j(b)))
+                && err.contains("identical results")
+                && err.contains("speed = "),
+            "{err}"
+        );
+        let point = err
+            .split("point ")
+            .nth(1)
+            .and_then(|r| r.split(' ').next())
+            .and_then(|n| n.parse::<u64>().ok())
+            .unwrap_or_else(|| panic!("no point index in: {err}"));
+        assert!(s0.contains(&point), "point {point} is not in shard 0");
+        assert!(
+            !out.join("sweep.parquet").exists(),
+            "a refused merge wrote tables"
+        );
+    }
     std::fs::remove_dir_all(&base).ok();
 }
 

@@ -212,16 +212,19 @@ pub fn read_manifest(dir: &Path) -> CliResult<SweepManifest> {
 }
 
 /// Merges shard folders into `out`: checks they are shards of one sweep,
-/// that no point is missing or duplicated, and writes the same files an
-/// unsharded run writes. Returns the manifest and all records by index.
+/// that no point is missing or duplicated (a point in two folders is
+/// refused, naming both journals and the point, even when the two results
+/// are identical), and writes the same files an unsharded run writes.
+/// Returns the manifest and all records by index.
 pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<(SweepManifest, Vec<PointRecord>)> {
     let first = dirs
         .first()
         .ok_or_else(|| CliError::input("merge: give at least one shard folder"))?;
     let manifest = read_manifest(first)?;
     let id = manifest.id();
-    let mut all: std::collections::BTreeMap<usize, PointRecord> = Default::default();
-    for d in dirs {
+    // every point with the folder it came from
+    let mut all: std::collections::BTreeMap<usize, (PointRecord, usize)> = Default::default();
+    for (k, d) in dirs.iter().enumerate() {
         let m = read_manifest(d)?;
         if m.id() != id {
             return Err(CliError::input(format!(
@@ -232,14 +235,30 @@ pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<(SweepManifest, Vec<PointR
         }
         let j = Journal::open(&d.join("journal.jsonl"), &id)?;
         for (i, r) in j.done() {
-            if let Some(prev) = all.get(i) {
-                if !super::journal::same_record(prev, r) {
-                    return Err(CliError::input(format!(
-                        "merge: point {i} appears in two shards with different results"
-                    )));
-                }
+            if let Some((prev, from)) = all.get(i) {
+                // a point is in exactly one shard: overlapping shards (a shard
+                // given twice, a shard and the whole sweep, shards of two
+                // different N) are refused, identical results or not
+                let at = manifest
+                    .grid
+                    .params
+                    .iter()
+                    .zip(&r.values)
+                    .map(|(p, v)| format!("{} = {v}", p.path))
+                    .collect::<Vec<_>>()
+                    .join(", ");
+                let results = if super::journal::same_record(prev, r) {
+                    "identical results"
+                } else {
+                    "different results"
+                };
+                return Err(CliError::input(format!(
+                    "merge: point {i} ({at}) is in both {} and {} ({results}); the shards overlap: give each shard of one --shard K/N split once",
+                    dirs[*from].join("journal.jsonl").display(),
+                    d.join("journal.jsonl").display(),
+                )));
             }
-            all.insert(*i, r.clone());
+            all.insert(*i, (r.clone(), k));
         }
     }
     let total = manifest.grid.len();
@@ -251,7 +270,7 @@ pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<(SweepManifest, Vec<PointR
             &missing[..missing.len().min(5)]
         )));
     }
-    let records: Vec<PointRecord> = all.into_values().collect();
+    let records: Vec<PointRecord> = all.into_values().map(|(r, _)| r).collect();
     prepare_dir(out)?;
     rotordyn_io::write_json(&out.join("sweep.json"), &manifest)?;
     write_tables(out, &manifest, &records)?;
