@@ -250,7 +250,8 @@ pub fn between_sentence(list: &[lin::CriticalSpeed], op_rpm: f64) -> String {
     }
 }
 
-/// `rotordyn unbalance MODEL --speeds a:b:step --out DIR [--nodes 2,4]`.
+/// `rotordyn unbalance MODEL --speeds a:b:step --out DIR [--nodes 2,4]`:
+/// `unbalance.csv` and the Bode plot `bode.svg` / `bode.png`.
 pub fn unbalance(
     model_arg: &str,
     speeds: &str,
@@ -297,7 +298,12 @@ pub fn unbalance(
             .with(format!("{p} minor [m]"), ColumnData::F64(n.minor_m.clone()));
     }
     table.write_csv(&out.join("unbalance.csv"))?;
-    // Bode plot: added with the plot crate's bode figure.
+    rotordyn_plot::bode(
+        &bode_data(&lm.name, &r),
+        &out.join("bode"),
+        rotordyn_plot::Format::Both,
+    )
+    .map_err(|e| CliError::runtime(e.to_string()))?;
     if json {
         return print_json(&r);
     }
@@ -320,6 +326,37 @@ pub fn unbalance(
         );
     }
     Ok(())
+}
+
+/// The Bode plot of an unbalance response: per node the y response (x where
+/// the node has no y DOF), 0-peak amplitude in µm on a log axis (the nodes'
+/// responses differ by decades) and the phase lag in degrees (unwrapped by
+/// the figure), as the CSV holds them.
+fn bode_data(name: &str, r: &lin::UnbalanceResult) -> rotordyn_plot::BodeData {
+    let curves = r
+        .nodes
+        .iter()
+        .map(|n| {
+            let y = n.dof_y.is_some();
+            let (amp, lag) = if y {
+                (&n.amplitude_y_m, &n.phase_lag_y_deg)
+            } else {
+                (&n.amplitude_x_m, &n.phase_lag_x_deg)
+            };
+            rotordyn_plot::BodeCurve {
+                label: format!("node{}.{}", n.node, if y { "y" } else { "x" }),
+                speed_rpm: r.speeds_rpm.clone(),
+                amplitude_um: amp.iter().map(|a| a * 1e6).collect(),
+                phase_deg: lag.clone(),
+            }
+        })
+        .collect();
+    rotordyn_plot::BodeData {
+        title: format!("Unbalance response of {name} (linear)"),
+        curves,
+        amplitude_scale: rotordyn_plot::AxisScale::Log,
+        markers_rpm: Vec::new(),
+    }
 }
 
 /// `rotordyn static MODEL`: gravity deflection and bearing reactions.

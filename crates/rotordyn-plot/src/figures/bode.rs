@@ -1,7 +1,11 @@
 //! Bode plot of unbalance (or any forced) response against shaft speed: amplitude (µm, linear
 //! or log) on top, phase (degrees) below, sharing the speed axis (rpm).
 //!
-//! Phase is drawn as given (no unwrapping); the phase axis ticks are multiples of 90°.
+//! Phase is unwrapped along each curve before it is drawn (a step of more than 180° between
+//! neighbouring finite samples is taken as a wrap, ±360° added to what follows, so a lag
+//! rising through 360° keeps rising instead of jumping to 0°); the phase axis ticks are
+//! multiples of 90°. Curves differ in colour and in line style (solid, dashed, dotted in
+//! turn), so a curve drawn on top of another leaves the other visible.
 
 use std::path::Path;
 
@@ -50,6 +54,38 @@ struct Prepared<'a> {
     amp: Axis,
     phase: Axis,
     has_phase: bool,
+    /// Each curve's phase, unwrapped.
+    unwrapped: Vec<Vec<f64>>,
+}
+
+/// `phase` with every step of more than 180° between neighbouring finite samples taken as a
+/// wrap (see the module doc); non-finite samples stay as they are and do not break the
+/// continuity of the others.
+pub(crate) fn unwrap_deg(phase: &[f64]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(phase.len());
+    let mut offset = 0.0;
+    let mut last: Option<f64> = None;
+    for &p in phase {
+        if !p.is_finite() {
+            out.push(p);
+            continue;
+        }
+        if let Some(prev) = last {
+            let d = p + offset - prev;
+            if d.abs() > 180.0 {
+                offset -= 360.0 * (d / 360.0).round();
+            }
+        }
+        let v = p + offset;
+        last = Some(v);
+        out.push(v);
+    }
+    out
+}
+
+/// Line style of curve `i`: solid, dashed, dotted in turn.
+fn style(i: usize) -> Dash {
+    [Dash::Solid, Dash::Dashed, Dash::Dotted][i % 3]
 }
 
 /// Writes a Bode plot (1200×900 px).
@@ -96,13 +132,19 @@ pub fn bode(data: &BodeData, path_stem: &Path, format: Format) -> Result<()> {
         AxisScale::Log => Axis::fit(pts.iter().map(|p| p.1), AxisScale::Log)
             .ok_or_else(|| ctx.empty("curves[..].amplitude_um"))?,
     };
+    let unwrapped: Vec<Vec<f64>> = data
+        .curves
+        .iter()
+        .map(|c| unwrap_deg(&c.phase_deg))
+        .collect();
     let ph: Vec<f64> = data
         .curves
         .iter()
-        .flat_map(|c| {
+        .zip(&unwrapped)
+        .flat_map(|(c, p)| {
             c.speed_rpm
                 .iter()
-                .zip(&c.phase_deg)
+                .zip(p)
                 .filter(|(s, _)| s.is_finite())
                 .map(|(_, p)| *p)
         })
@@ -126,6 +168,7 @@ pub fn bode(data: &BodeData, path_stem: &Path, format: Format) -> Result<()> {
             amp,
             phase,
             has_phase,
+            unwrapped,
         },
         path_stem,
         format,
@@ -170,11 +213,11 @@ impl Figure for Prepared<'_> {
         }
         for (i, c) in d.curves.iter().enumerate() {
             let segs = segments(&c.speed_rpm, &c.amplitude_um, &self.x, &self.amp);
-            polylines(&mut ch, target, &segs, series(i), 2.5, Dash::Solid)?;
+            polylines(&mut ch, target, &segs, series(i), 2.5, style(i))?;
             entries.push(LegendEntry {
                 label: c.label.clone(),
                 color: series(i),
-                kind: LegendKind::Line(Dash::Solid),
+                kind: LegendKind::Line(style(i)),
             });
         }
         let avoid: Vec<Vec<(f64, f64)>> = d
@@ -196,15 +239,42 @@ impl Figure for Prepared<'_> {
                     Dash::Dashed,
                 )?;
             }
-            for (i, c) in d.curves.iter().enumerate() {
-                if c.phase_deg.is_empty() {
+            for (i, (c, p)) in d.curves.iter().zip(&self.unwrapped).enumerate() {
+                if p.is_empty() {
                     continue;
                 }
-                let segs = segments(&c.speed_rpm, &c.phase_deg, &self.x, &self.phase);
-                polylines(&mut ch, target, &segs, series(i), 2.5, Dash::Solid)?;
+                let segs = segments(&c.speed_rpm, p, &self.x, &self.phase);
+                polylines(&mut ch, target, &segs, series(i), 2.5, style(i))?;
             }
         }
         root.present().map_err(de)?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::unwrap_deg;
+
+    /// A lag rising through 360° (given in [0, 360)) comes out rising; a falling one
+    /// falling; steps below 180° are kept; NaN stays and does not reset the offset.
+    #[test]
+    fn phase_unwraps_across_360() {
+        assert_eq!(
+            unwrap_deg(&[350.0, 355.0, 2.0, 10.0]),
+            vec![350.0, 355.0, 362.0, 370.0]
+        );
+        assert_eq!(
+            unwrap_deg(&[5.0, 1.0, 358.0, 350.0]),
+            vec![5.0, 1.0, -2.0, -10.0]
+        );
+        assert_eq!(
+            unwrap_deg(&[0.0, 90.0, 179.0, 0.0]),
+            vec![0.0, 90.0, 179.0, 0.0]
+        );
+        let u = unwrap_deg(&[350.0, f64::NAN, 5.0, 10.0]);
+        assert!(u[1].is_nan());
+        assert_eq!((u[0], u[2], u[3]), (350.0, 365.0, 370.0));
+        assert!(unwrap_deg(&[]).is_empty());
     }
 }
