@@ -56,7 +56,7 @@ N=${N:-16}                                  # number of shards = array size
 ROTORDYN=${ROTORDYN:-rotordyn}              # path to the binary
 CPUS=${CPUS:-4}                             # cores per shard task (= its --threads)
 MEM_PER_CPU=${MEM_PER_CPU:-500M}            # memory per core of a shard task
-TIME=${TIME:-02:00:00}                      # time limit of one shard task
+TIME_LIMIT=${TIME_LIMIT:-02:00:00}          # time limit of one shard task (and of the merge)
 SBATCH_OPTIONS=${SBATCH_OPTIONS:-}          # more sbatch options, e.g. "--partition=short --account=me"
 # --------------------------------------------------------------------------
 
@@ -71,11 +71,11 @@ submit)
     fi
     # shellcheck disable=SC2086  # SBATCH_OPTIONS is a word list on purpose
     jid=$(sbatch --parsable $SBATCH_OPTIONS --array=0-$((N - 1)) \
-        --cpus-per-task="$CPUS" --mem-per-cpu="$MEM_PER_CPU" --time="$TIME" \
+        --cpus-per-task="$CPUS" --mem-per-cpu="$MEM_PER_CPU" --time="$TIME_LIMIT" \
         --export=ALL,N="$N",STAGE=shard "$0")
     # shellcheck disable=SC2086
     mid=$(sbatch --parsable $SBATCH_OPTIONS --dependency=afterok:"$jid" \
-        --cpus-per-task=1 --mem-per-cpu="$MEM_PER_CPU" --time="$TIME" \
+        --cpus-per-task=1 --mem-per-cpu="$MEM_PER_CPU" --time="$TIME_LIMIT" \
         --export=ALL,N="$N",STAGE=merge "$0")
     echo "submitted shards as job $jid (0..$((N - 1))) and the merge as job $mid"
     ;;

@@ -23,7 +23,7 @@
 #     SlurmUser and SlurmdUser are then that user, which runs jobs of that
 #     user only) and stops each by its process id on exit, also on failure;
 #   * submits the sbatch script unchanged, its parameter block given through
-#     the environment (MODEL, PARAMS, OPTIONS, OUT, N, CPUS, MEM_PER_CPU, TIME,
+#     the environment (MODEL, PARAMS, OPTIONS, OUT, N, CPUS, MEM_PER_CPU, TIME_LIMIT,
 #     ROTORDYN).
 #
 # Environment: ROTORDYN_SLURM_KEEP=1 keeps the temporary folder (logs).
@@ -218,7 +218,7 @@ say "cluster up in $((SECONDS - T_START)) s: $(sinfo -h -o '%P %a %D %t %c cores
 export MODEL=paper
 export PARAMS="--param speed=3000:4500:100"
 export OPTIONS="--observe node4.y --ic cold --revs 1500 --discard 10 --steps-per-rev 128"
-export N=4 CPUS=1 MEM_PER_CPU=256M TIME=00:10:00 ROTORDYN=$BIN
+export N=4 CPUS=1 MEM_PER_CPU=256M TIME_LIMIT=00:10:00 ROTORDYN=$BIN
 WORK=$STATE/work
 cd "$WORK"
 

@@ -8,16 +8,16 @@
 //!   whose header names a time axis ([`time_header`]): `time` (any case) or `t`,
 //!   alone or with a unit as `time_s`, `t [s]`, `Time (s)`, `time [ms]` — s, ms,
 //!   µs (`us`), ns or min, converted to seconds; `time` with any other unit in
-//!   brackets is an error naming it. The time
-//!   must increase strictly and uniformly (each step within 1 % of the mean step),
-//!   and gives f_s = (N − 1)/(t_{N−1} − t_0). Without a time column,
-//!   [`CsvOptions::fs_hz`] is required; when both exist `fs_hz` wins.
+//!   brackets is an error naming it. The time must increase strictly and
+//!   uniformly (each step within 1 % of the mean step), and gives
+//!   f_s = (N − 1)/(t_{N−1} − t_0). Without a time column, [`CsvOptions::fs_hz`]
+//!   is required; when both exist `fs_hz` wins.
 //! - signals: the named x/y columns, else columns named `x` and `y`, else the first
-//!   numeric column and its partner (`node4.y [m]` for `node4.x [m]`, as in a run's
-//!   `probes.csv`) or the next numeric column, numeric meaning numeric in the first
-//!   data row, other than the tachometer
-//!   column and every column with a time header. y is optional (a single-channel
-//!   record). A time column is never a signal: naming it as x or y is an error.
+//!   numeric column (numeric in the first data row) and its partner (`node4.y [m]`
+//!   for `node4.x [m]`, as in a run's `probes.csv`) or the next numeric column,
+//!   leaving out the tachometer column and every column with a time header. y is
+//!   optional (a single-channel record). A time column is never a signal: naming
+//!   it as x or y is an error.
 //! - tachometer / key-phasor (optional, named): a pulse train with one rising edge
 //!   per revolution; the edges ([`crate::poincare::tach_instants`]) give the
 //!   once-per-revolution instants and the mean running speed. Otherwise the running
