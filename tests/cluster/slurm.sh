@@ -7,7 +7,8 @@
 #
 #     tests/cluster/slurm.sh [path/to/rotordyn]
 #
-# Default binary: target/debug/rotordyn (built if missing). Called by .ci/run.
+# Default binary: target/debug/rotordyn (under $CARGO_TARGET_DIR if set; built if
+# missing). Called by .ci/run.
 #
 # What it does:
 #   * installs Debian's slurm-wlm and munge with apt-get when they are missing
@@ -66,13 +67,15 @@ if ! have_slurm; then
 fi
 
 # ---- the binary --------------------------------------------------------------
-BIN=${1:-$ROOT/target/debug/rotordyn}
+TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
+[[ $TARGET == /* ]] || TARGET=$ROOT/$TARGET
+BIN=${1:-$TARGET/debug/rotordyn}
 if [[ ! -x "$BIN" ]]; then
     say "building $BIN"
     (cd "$ROOT" && cargo build -q -p rotordyn-cli --bin rotordyn)
 fi
-BIN=$(cd "$(dirname "$BIN")" && pwd)/$(basename "$BIN")
 [[ -x "$BIN" ]] || fail "no rotordyn binary at $BIN"
+BIN=$(cd "$(dirname "$BIN")" && pwd)/$(basename "$BIN")
 
 # ---- a private cluster -------------------------------------------------------
 STATE=$(mktemp -d "${TMPDIR:-/tmp}/rotordyn-slurm.XXXXXX")
