@@ -8,7 +8,9 @@
 //! restructuring into plan, state and observers, and re-taken when grazing
 //! excursions (two crossings of one surface in one step) began to be
 //! located: the data and summaries of the three commands changed then,
-//! the figures' SVG and the sweep's JSON did not. A change of results that
+//! the figures' SVG and the sweep's JSON did not; g2/summary.json once
+//! more when the summary began to count the secant law's jump-surface
+//! crossings. A change of results that
 //! an issue asks for re-pins them, and its commit says which outputs
 //! changed and why. Set `ROTORDYN_GOLDEN_PRINT=1` to print the current
 //! digests.
@@ -25,7 +27,7 @@ const PINNED: &[(&str, &str)] = &[
     ("g1/summary.json", "58e3c687da5b888e"),
     ("g2/poincare.parquet", "61947fc4c79d54da"),
     ("g2/probes.parquet", "9ee6b187b5e0ff3c"),
-    ("g2/summary.json", "b33dd50294d8ca29"),
+    ("g2/summary.json", "ae5a5181df33c4a7"),
     ("g3/bifurcation.png", "f669ea539d920e02"),
     ("g3/bifurcation.svg", "ee6c4a3cd479b168"),
     ("g3/journal.jsonl", "bc107f966e26806b"),

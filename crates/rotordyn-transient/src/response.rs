@@ -117,9 +117,9 @@ pub struct Summary {
     /// The modal reduction the run integrated (`None`: the full model).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reduction: Option<crate::reduction::ReductionSummary>,
-    /// Per switching surface with a force jump: located crossings, rests
-    /// on the surface and the time resting (the reference integrator; empty
-    /// when no law jumps or the integrator does not rest).
+    /// Per switching surface where a law's force jumps: located crossings,
+    /// rests on the surface and the time resting (rests under the
+    /// reference integrator only; empty when no law jumps).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub surfaces: Vec<SurfaceStats>,
 }

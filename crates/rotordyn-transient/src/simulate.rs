@@ -83,7 +83,9 @@ pub fn simulate_with_plan(
         output_extrema: output_extrema(elements, &integ.extrema),
         energy: integ.energy_balance(),
         reduction: integ.model.physical.as_ref().map(|p| p.basis.summary()),
-        surfaces: Vec::new(),
+        surfaces: crate::elements::jump_surface_stats(elements, |ei, j| {
+            (integ.surface_crossing_count(ei, j), 0, 0.0)
+        }),
     };
     Ok(run.response(plan.omega(), summary, &integ))
 }
@@ -130,7 +132,7 @@ pub fn simulate_reference(
         output_extrema: output_extrema(elements, &integ.extrema),
         energy: None,
         reduction: None,
-        surfaces: integ.surface_stats(),
+        surfaces: crate::elements::jump_surface_stats(elements, |ei, j| integ.surface_count(ei, j)),
     };
     Ok(run.response(plan.omega(), summary, &integ))
 }

@@ -156,12 +156,14 @@ fn cases() -> Vec<(&'static str, usize, &'static str, TransientSettings, bool)> 
 /// once when grazing excursions (two crossings of one surface inside one
 /// step) began to be located — every event-located case changed then, and
 /// only those (`no-events` kept its hash); with the grazing test disabled
-/// all eight reproduced the earlier pins.
+/// all eight reproduced the earlier pins; `secant-jump` again when the
+/// summary began to count the crossings of the secant law's jump surface
+/// (`Summary::surfaces`; its data unchanged).
 const PINNED: &[(&str, u64)] = &[
     ("modal-default", 0x9d60161e83f9ca28),
     ("physical-lattice", 0x44682ea5bc9ca581),
     ("physical-free-walk", 0xd4946be3c7393ae7),
-    ("secant-jump", 0x5da135f2abb1ac52),
+    ("secant-jump", 0x5cd807a23b332e07),
     ("no-events", 0xe154e4bd7a6af00f),
     ("hht", 0xa1f9583651068185),
     ("craig-bampton", 0x148dec92b79aa877),

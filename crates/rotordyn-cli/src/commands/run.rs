@@ -341,6 +341,20 @@ fn print_report(
             .collect();
         println!("  {}: {}", st.element, parts.join(", "));
     }
+    let revs = (r.summary.duration_s * r.omega_rad_s / std::f64::consts::TAU).max(1e-300);
+    for s in &r.summary.surfaces {
+        println!(
+            "  {} force jump (switching function {}): {} crossings ({:.1} per revolution), {} rests ({:.2} per revolution), resting {:.4} s ({:.2} %)",
+            s.element,
+            s.surface,
+            s.crossings,
+            s.crossings as f64 / revs,
+            s.rests,
+            s.rests as f64 / revs,
+            s.rest_time_s,
+            100.0 * s.rest_time_s / r.summary.duration_s.max(1e-300)
+        );
+    }
     if let Some(c) = &case.classification {
         println!(
             "  motion at {}: {} — {}",

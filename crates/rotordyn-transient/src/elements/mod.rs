@@ -253,6 +253,33 @@ pub struct ForceJump {
     pub above: f64,
 }
 
+/// The summary's per-surface statistics of every switching function at
+/// which an element's force jumps (see [`NonlinearElement::force_jump`]),
+/// from `count(element, function)` = (crossings, rests, rest time in s).
+pub(crate) fn jump_surface_stats(
+    elements: &[Box<dyn NonlinearElement>],
+    count: impl Fn(usize, usize) -> (u64, u64, f64),
+) -> Vec<crate::SurfaceStats> {
+    let mut out = Vec::new();
+    for (ei, e) in elements.iter().enumerate() {
+        let zero = vec![0.0; e.dofs().len()];
+        for j in 0..e.n_switching() {
+            if e.force_jump(j, 0.0, &zero, &zero).is_none() {
+                continue;
+            }
+            let (crossings, rests, rest_time_s) = count(ei, j);
+            out.push(crate::SurfaceStats {
+                element: e.name().to_string(),
+                surface: j,
+                crossings,
+                rests,
+                rest_time_s,
+            });
+        }
+    }
+    out
+}
+
 /// Per element and output, the empty (min, max) range: the accumulators of
 /// [`crate::Summary::output_extrema`].
 pub(crate) fn extrema_slots(elements: &[Box<dyn NonlinearElement>]) -> Vec<Vec<(f64, f64)>> {

@@ -39,6 +39,7 @@ pub struct Checkpoint {
     stats: Stats,
     energy: EnergyAcc,
     state_time: Vec<Vec<f64>>,
+    surface_crossings: Vec<u64>,
     extrema: Vec<Vec<(f64, f64)>>,
     trig: [(f64, f64, f64); 2],
     trig_next: usize,
@@ -79,6 +80,7 @@ impl Integrator<'_> {
             stats: self.stats.clone(),
             energy: self.energy.clone(),
             state_time: self.state_time.clone(),
+            surface_crossings: self.surface_crossings.clone(),
             extrema: self.extrema.clone(),
             trig: self.trig,
             trig_next: self.trig_next,
@@ -116,6 +118,7 @@ impl Integrator<'_> {
         self.stats.clone_from(&cp.stats);
         self.energy.clone_from(&cp.energy);
         self.state_time.clone_from(&cp.state_time);
+        self.surface_crossings.clone_from(&cp.surface_crossings);
         self.extrema.clone_from(&cp.extrema);
         self.trig = cp.trig;
         self.trig_next = cp.trig_next;

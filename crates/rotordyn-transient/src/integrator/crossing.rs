@@ -11,6 +11,7 @@ impl Integrator<'_> {
     pub(super) fn located(&mut self, t: f64) {
         self.stats.events += 1;
         let (element, surface) = self.crossing_at;
+        self.surface_crossings[self.sw_off[element] + surface] += 1;
         self.step_events.push(LocatedEvent {
             element,
             surface,

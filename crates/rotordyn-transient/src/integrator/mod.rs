@@ -247,6 +247,8 @@ pub struct Integrator<'e> {
     energy: EnergyAcc,
     /// Time in each state, per element.
     pub(crate) state_time: Vec<Vec<f64>>,
+    /// Located crossings per switching function (at `sw_off`).
+    surface_crossings: Vec<u64>,
     /// Per element, per output: (min, max).
     pub(crate) extrema: Vec<Vec<(f64, f64)>>,
     pub(crate) length_scale: f64,
@@ -449,6 +451,7 @@ impl<'e> Integrator<'e> {
             stats: Stats::default(),
             energy,
             state_time: crate::elements::state_time_slots(elements),
+            surface_crossings: vec![0; acc],
             extrema: crate::elements::extrema_slots(elements),
             length_scale,
             trace: Vec::with_capacity(settings.newton.max_iterations + 2),
@@ -573,6 +576,11 @@ impl<'e> Integrator<'e> {
         } else {
             self.model.nl_dofs.len()
         }
+    }
+
+    /// Located crossings of switching function `j` of element `ei` so far.
+    pub(crate) fn surface_crossing_count(&self, ei: usize, j: usize) -> u64 {
+        self.surface_crossings[self.sw_off[ei] + j]
     }
 
     /// The switching crossings located in the last step, in the order

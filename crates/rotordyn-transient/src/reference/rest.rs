@@ -178,28 +178,10 @@ impl ReferenceIntegrator<'_> {
         self.switching(&y, &mut sw);
         self.sw0 = sw;
     }
-
-    /// The summary's per-surface statistics: every switching function of
-    /// an element whose force jumps there.
-    pub(crate) fn surface_stats(&self) -> Vec<crate::SurfaceStats> {
-        let model = self.plan.model();
-        let mut out = Vec::new();
-        for (ei, e) in self.elements.iter().enumerate() {
-            for j in 0..e.n_switching() {
-                let q = vec![0.0; e.dofs().len()];
-                if e.force_jump(j, model.omega, &q, &q).is_none() {
-                    continue;
-                }
-                let c = self.surfaces[self.sw_off[ei] + j];
-                out.push(crate::SurfaceStats {
-                    element: e.name().to_string(),
-                    surface: j,
-                    crossings: c.crossings,
-                    rests: c.rests,
-                    rest_time_s: c.rest_time,
-                });
-            }
-        }
-        out
+    /// Crossings, rests and rest time (s) of switching function `j` of
+    /// element `ei`.
+    pub(crate) fn surface_count(&self, ei: usize, j: usize) -> (u64, u64, f64) {
+        let c = self.surfaces[self.sw_off[ei] + j];
+        (c.crossings, c.rests, c.rest_time)
     }
 }
