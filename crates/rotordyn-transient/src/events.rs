@@ -78,6 +78,15 @@ pub(crate) fn graze_extremum(s0: f64, s1: f64, m0: f64, m1: f64) -> Option<f64> 
     if s0 * s1 <= 0.0 || s0.is_nan() || s1.is_nan() || !m0.is_finite() || !m1.is_finite() {
         return None;
     }
+    // quick rejection: S(θ) = chord + θ(1−θ)[(1−θ)(m0 − Δ) − θ(m1 − Δ)]
+    // with Δ = s1 − s0 stays on s0's side when min(|s0|, |s1|) exceeds
+    // ¼·max(0, (Δ − m0)σ, (m1 − Δ)σ), σ = sign(s0)
+    let sg = s0.signum();
+    let d = s1 - s0;
+    let reach = 0.25 * ((d - m0) * sg).max((m1 - d) * sg).max(0.0);
+    if (s0 * sg).min(s1 * sg) > reach {
+        return None;
+    }
     let a = 6.0 * (s0 - s1) + 3.0 * (m0 + m1);
     let b = 6.0 * (s1 - s0) - 4.0 * m0 - 2.0 * m1;
     let c = m0;

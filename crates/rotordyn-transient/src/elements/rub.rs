@@ -253,7 +253,8 @@ impl NonlinearElement for RubElement {
     /// The penetration's rate is the radial velocity ṙ = (x ẋ + y ẏ)/r
     /// (0 at the centre); the slip velocity's needs the acceleration: NaN.
     fn switching_rate(&self, _omega: f64, q: &[f64], v: &[f64], out: &mut [f64]) {
-        let r = q[0].hypot(q[1]);
+        // no overflow: displacements stay far below 1e150 m
+        let r = (q[0] * q[0] + q[1] * q[1]).sqrt();
         out[0] = if r > 0.0 {
             (q[0] * v[0] + q[1] * v[1]) / r
         } else {
