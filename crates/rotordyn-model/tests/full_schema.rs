@@ -133,9 +133,15 @@ fn full_model_parses_and_round_trips() {
     assert!((m.materials[0].poisson() - 0.3).abs() < 1e-12);
     // rub at z = 0.2 (node 3) takes the inertia-form disk's outer radius
     assert_eq!(m.rub_contact_radius(0, 3), Some(0.15));
+    // Eq. 4 by hand (MODEL.md §4), ρ1 = 0.15 m (disk radius), ρ2 = 0.2 m:
+    //   S = (1 − 0.3²)/2.07e11 + (1 − 0.3²)/2.15e11
+    //     = 4.39613527e-12 + 4.23255814e-12 = 8.62869341e-12 m²/N
+    //   1/ρ1 − 1/ρ2 = 6.6666667 − 5 = 5/3 m⁻¹
+    //   9/16·S²·5/3 = 15/16 · 7.44543e-23 = 6.98009530e-23
+    //   a = 0.8·∛(6.98009530e-23) = 0.8 · 4.11737526e-8 = 3.29390021e-8 m
+    // nine digits written → rel 1e-8.
     let a = m.rub_hertz_a(0, 3).unwrap();
-    let want = hertz_a_eq4(2.07e11, 0.3, 2.15e11, 0.3, 0.15, 0.2);
-    assert_eq!(a, want);
+    assert!((a / 3.29390021e-8 - 1.0).abs() < 1e-8, "a = {a}");
     let (dm, _, _) = m.disk_inertia(1).unwrap();
     let w = 2700.0 * std::f64::consts::PI * (0.2f64.powi(2) - 0.04f64.powi(2)) / 4.0 * 0.02;
     assert!((dm / w - 1.0).abs() < 1e-14);

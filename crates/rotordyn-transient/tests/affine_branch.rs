@@ -114,9 +114,11 @@ fn affine_shortcut_equals_full_newton() {
         // the shortcut really replaced evaluations (most steps are affine:
         // rub free, pedestal on one piece) ...
         assert!(ea * 2 < eb, "{ea} vs {eb}");
-        // ... and solved the same equations: the runs differ by the Newton
-        // tolerance amplified over 20 revolutions of chatter, far below the
-        // time-step error (≈ 1e-4 of the orbit, see paper_model.rs)
-        assert!(d < 1e-6, "{d}");
+        // ... and solved the same equations: the runs differ by no more than
+        // the Newton tolerance 1e-10 (relative), far below the time-step
+        // error (≈ 1e-4 of the orbit, see paper_model.rs). Measured 2.4e-14
+        // (256 steps/rev) and 1.2e-14 (1024): the affine solve and Newton's
+        // first iterate are the same linear solve, so they differ by rounding.
+        assert!(d < 1e-10, "{d}");
     }
 }

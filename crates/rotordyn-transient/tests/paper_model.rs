@@ -1,9 +1,10 @@
 //! Smoke run of the paper preset (MODEL.md §1–§5) through the full contract:
 //! `presets::get("paper")` → `rotordyn_fe::assemble` → `simulate`.
-//! Checks only what is known independently: the run stays finite and
-//! bounded, and the discrete energy balance closes: average acceleration
-//! makes it exact up to the Newton tolerance (rel < 1e-9 without event
-//! location); event location adds the O(event_tolerance = 1e-6 Δt)
+//! Checks only what is known independently: the run stays finite, the
+//! rub node within 2 clearances and the pedestal within 2 gaps, and the
+//! discrete energy balance closes: average acceleration makes it exact up
+//! to the Newton tolerance (rel < 1e-9 without event location); event
+//! location adds the O(event_tolerance = 1e-6 Δt)
 //! one-sided re-initialisations and Taylor drifts at every located crossing
 //! (≈ 140 per revolution here: the pedestal chatters), rel < 1e-5.
 
@@ -31,11 +32,19 @@ fn paper_preset_runs_and_balances_energy() {
             r.summary
         );
         assert!(e.relative_residual < tol, "{e:?}");
-        assert!(r
-            .final_state
-            .q
-            .iter()
-            .all(|x| x.is_finite() && x.abs() < 1e-2));
+        assert!(r.final_state.q.iter().all(|x| x.is_finite()));
+        // Physical bounds. Rub at node 4, clearance c = 210 µm, k_r = 5e6 N/m:
+        // the disk cannot pass the casing by more than F_n/k_r (measured peak
+        // F_n ≈ 70 N → 1.4e-5 m = 0.07 c), so its radial displacement stays
+        // below 2c. Pedestal node 6 on the looseness support (gap δ = 10 µm,
+        // kf3 = 1e9 N/m): it moves inside the gap plus F/kf3 (≈ 6e-7 m for
+        // the measured 620 N peak) on either side, so |y6| < 2δ.
+        let q = &r.final_state.q;
+        let at = |name: &str| q[sys.dofs.index_by_name(name).expect(name)];
+        let r4 = at("node4.x").hypot(at("node4.y"));
+        assert!(r4 < 2.0 * 210e-6, "rub node radial displacement {r4}");
+        let y6 = at("node6.y");
+        assert!(y6.abs() < 2.0 * 10e-6, "pedestal y6 = {y6}");
     }
 }
 
