@@ -151,7 +151,14 @@ fn jeffcott_critical_speeds() {
         );
         assert!(c.damping_ratio.abs() < 1e-12);
     }
+    // 2X: the excitation 2Ω meets ω_n at Ω = ω_n/2 (undamped) and ω_d at
+    // Ω = ω_d/2 (damped), once per whirl direction: two of each in (0, 2ω_n).
     let res2 = critical_speeds(&sys, (0.0, 2.0 * wn()), Linearization::Closed, 2).unwrap();
+    assert_eq!(res2.undamped.len(), 2, "{:?}", res2.undamped);
+    assert_eq!(res2.damped.len(), 2, "{:?}", res2.damped);
+    for c in &res2.damped {
+        assert!(rel(c.speed_rad_s, 0.5 * wd) < 2e-10, "{} vs {}", c.speed_rad_s, 0.5 * wd);
+    }
     for c in &res2.undamped {
         assert!(rel(c.speed_rad_s, 0.5 * wn()) < 2e-10);
         assert!(rel(c.frequency_hz, wn() / (2.0 * PI)) < 1e-9);

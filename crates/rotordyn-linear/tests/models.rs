@@ -199,9 +199,11 @@ fn l4_paper_ross_preset() {
             (sys.clone(), case.to_string()),
             (undamped(&sys), case.replace("damped", "undamped")),
         ] {
-            let Some(refcase) = r["cases"].get(&case) else {
-                continue;
-            };
+            // every variant built here has a ROSS case: a missing one is a
+            // broken reference file, not a case to pass over
+            let refcase = r["cases"]
+                .get(&case)
+                .unwrap_or_else(|| panic!("reference lacks case {case}"));
             for (key, speed) in [("0rpm", 0.0), ("4500rpm", 4500.0)] {
                 let res = modal(&sys, rpm(speed), Linearization::Closed).unwrap();
                 let mut used = vec![false; res.modes.len()];
@@ -236,8 +238,46 @@ fn l4_paper_ross_preset() {
     println!("L4 paper-ross preset: worst relative frequency error {worst:.2e}");
 }
 
+/// 1X critical speeds (rpm) of the first lateral mode pairs from the ROSS
+/// reference (`paper_rotor_modal_n4.json`, the same rotor with the middle
+/// bearing to ground): ω(Ω) of each track is interpolated linearly between
+/// the 0 and 4500 rpm frequencies and ω(Ω) = Ω solved. The tracks change by
+/// < 0.06 % over that range, so the interpolation's error at a crossing
+/// near 4000–4500 rpm is far below 1e-4. Returned sorted by speed: the two
+/// undamped pairs (≈ 4015, 4019, 4108, 4112 rpm) and the first damped pair
+/// (≈ 4502 rpm; the second damped pair, 111.5 Hz at 0 rpm, would need an
+/// extrapolation to ≈ 6700 rpm and is not used).
+/// The paper preset's pedestal puts kf3 = 1e9 N/m in series with the middle
+/// bearing's 2e5 N/m (a 2e-4 relative softening of one of three bearings)
+/// and adds 1.1 kg that rings at 4.8 kHz, so its criticals agree with these
+/// to ~1e-4 (measured: worst 2.7e-5, undamped pair 1); tolerance 1e-4.
+fn ross_first_criticals() -> Option<(Vec<f64>, Vec<f64>)> {
+    let r = reference_json("paper_rotor_modal_n4.json")?;
+    let cross = |case: &str, tracks: &[usize], key: &str| -> Vec<f64> {
+        let modes = |speed: &str| r["cases"][case][speed]["modes"].as_array().unwrap().clone();
+        let (m0, m1) = (modes("0rpm"), modes("4500rpm"));
+        let mut out: Vec<f64> = tracks
+            .iter()
+            .map(|&i| {
+                let f0 = m0[i][key].as_f64().unwrap();
+                let f1 = m1[i][key].as_f64().unwrap();
+                // f(n) = f0 + (f1 − f0)·n/4500 with n in rpm; crossing f = n/60
+                let slope = (f1 - f0) / 4500.0;
+                f0 / (1.0 / 60.0 - slope)
+            })
+            .collect();
+        out.sort_by(f64::total_cmp);
+        out
+    };
+    Some((
+        cross("n4_undamped", &[0, 1, 2, 3], "wn_hz"),
+        cross("n4_damped", &[0, 1], "wd_hz"),
+    ))
+}
+
 /// Paper preset (pedestal on kf3 = 1e9): static-free modal checks and the 1X
-/// critical speeds around the 4500 rpm operating point (printed for the report).
+/// critical speeds around the 4500 rpm operating point, the first ones against
+/// the ROSS tracks ([`ross_first_criticals`], 1e-4).
 /// Checks: closed (kf3) and open (kf2) linearisations differ only through the
 /// pedestal, so the closed rotor is stiffer (lowest undamped critical higher:
 /// Rayleigh's principle, K_closed − K_open = (kf3 − kf2) e e ᵀ ≥ 0), and the system
@@ -248,6 +288,9 @@ fn paper_preset_critical_speeds() {
     let model = Model::from_toml_str(text, "paper").unwrap();
     let sys = rotordyn_fe::assemble(&model).unwrap();
     let range = (rpm(100.0), rpm(30000.0));
+    let Some((undamped_want, damped_want)) = ross_first_criticals() else {
+        return;
+    };
     let mut first_fwd = Vec::new();
     for lin in [Linearization::Closed, Linearization::Open] {
         let cs = critical_speeds(&sys, range, lin, 1).unwrap();
@@ -259,6 +302,22 @@ fn paper_preset_critical_speeds() {
             println!("paper {lin:?} {label}: {}", s.join(", "));
         }
         first_fwd.push(cs.undamped.first().map(|c| c.speed_rpm).unwrap());
+        if lin == Linearization::Closed {
+            for (label, list, want) in [
+                ("undamped", &cs.undamped, &undamped_want[..]),
+                ("damped", &cs.damped, &damped_want[..]),
+            ] {
+                for (w, c) in want.iter().zip(list.iter()) {
+                    println!("paper closed {label}: {:.2} rpm vs ROSS {w:.2} rpm", c.speed_rpm);
+                    assert!(
+                        rel(c.speed_rpm, *w) < 1e-4,
+                        "{label}: {} vs {w} rpm",
+                        c.speed_rpm
+                    );
+                }
+                assert!(list.len() >= want.len(), "{label}: {list:?}");
+            }
+        }
         let m = modal(&sys, model.omega_rad_s(), lin).unwrap();
         assert!(m.max_real_part < 0.0, "{lin:?}: unstable");
     }
@@ -334,7 +393,20 @@ fn static_paper_gravity_through_pedestal() {
         res.total_load_n[1]
     );
     assert!(res.reactions.iter().any(|r| r.name.contains("looseness")));
-    // Total weight = g · Σ of the mass matrix's y translational rigid-body mass.
+    // Total weight from the preset's geometry and densities, not from M:
+    // shaft ρπd²/4·L = 7810·π·0.010²/4·0.64, two steel annular disks
+    // ρπ(D² − d²)/4·w = 7810·π(0.080² − 0.010²)/4·0.015, pedestal 1.1 kg.
+    let rho = 7810.0;
+    let shaft = rho * PI * 0.010f64.powi(2) / 4.0 * 0.64;
+    let disk = rho * PI * (0.080f64.powi(2) - 0.010f64.powi(2)) / 4.0 * 0.015;
+    let weight = model.gravity.g * (shaft + 2.0 * disk + 1.1);
+    assert!(
+        rel(res.total_load_n[1], -weight) < 1e-12,
+        "load {} vs −g·m = {}",
+        res.total_load_n[1],
+        -weight
+    );
+    assert!(rel(ground, -weight) < 1e-10, "{ground} vs {}", -weight);
     println!("paper static reactions: {:?}", res.reactions);
 }
 
@@ -342,7 +414,8 @@ fn static_paper_gravity_through_pedestal() {
 /// (pedestal included, it sits at the plane of symmetry) and both unbalances are in
 /// phase, so disks 1 and 2 respond identically (1e-9 relative: rounding of a
 /// 21-DOF complex solve) and the antisymmetric modes are not excited. The response
-/// peak over 1000–9000 rpm is printed for the report.
+/// peak over 1000–9000 rpm lies at the first symmetric mode's unbalance peak
+/// (single-mode estimate from ROSS, 1 %).
 #[test]
 fn paper_unbalance_symmetry_and_peak() {
     let model = Model::from_toml_str(presets::toml("paper").unwrap(), "paper").unwrap();
@@ -359,6 +432,28 @@ fn paper_unbalance_symmetry_and_peak() {
         .iter()
         .enumerate()
         .fold((0, 0.0), |a, (k, &v)| if v > a.1 { (k, v) } else { a });
+    // Independent estimate of the peak: in-phase unbalances on a rotor
+    // symmetric about the middle bearing excite only the symmetric modes; the
+    // first is ROSS's second pair (n4_damped, 4500 rpm forward: f_n =
+    // 112.614 Hz, ζ = 0.13206; the first pair is antisymmetric, its node at
+    // the middle bearing). A single mode under a force ∝ Ω² peaks at
+    // Ω = ω_n/√(1 − 2ζ²) = 6877.9 rpm. Tolerance 1 % (69 rpm): the 50 rpm
+    // grid (±25) plus the other modes' quasi-static share and the track's
+    // 0.06 % gyroscopic drift between 4500 and 6900 rpm. Measured 6850 rpm.
+    if let Some(r) = reference_json("paper_rotor_modal_n4.json") {
+        let m = &r["cases"]["n4_damped"]["4500rpm"]["modes"][3];
+        assert_eq!(m["whirl"].as_str(), Some("Forward"));
+        let (fn_hz, z) = (
+            m["wn_hz"].as_f64().unwrap(),
+            m["damping_ratio"].as_f64().unwrap(),
+        );
+        let want = fn_hz * 60.0 / (1.0 - 2.0 * z * z).sqrt();
+        assert!(
+            rel(res.speeds_rpm[kmax], want) < 0.01,
+            "peak at {} rpm vs single-mode estimate {want:.1} rpm",
+            res.speeds_rpm[kmax]
+        );
+    }
     println!(
         "paper unbalance response at disk 2: peak {:.3e} m at {:.0} rpm; at 4500 rpm {:.3e} m, lag {:.1} deg",
         amax,
