@@ -138,8 +138,9 @@ fn period_one_to_four() {
     }
 }
 
-/// A two-tone quasi-periodic signal (ratio = golden mean) is quasi-periodic: K ≈ 0, a
-/// closed-curve section and a discrete spectrum (Hann window: two lines hold > 99 %).
+/// A two-tone quasi-periodic signal (ratio = golden mean) is quasi-periodic: K ≈ 0
+/// (< 0.1, S3), a closed-curve section and a discrete spectrum (Hann window: the
+/// main lobes of the two lines hold > 99 % of the power).
 #[test]
 fn quasi_periodic_two_tone() {
     let spr = 50;
@@ -171,6 +172,22 @@ fn quasi_periodic_two_tone() {
     eprintln!("{:?}", c.numbers);
     assert_eq!(c.verdict, Motion::QuasiPeriodic, "{}", c.reason);
     assert_eq!(c.verdict.to_string(), "quasi-periodic");
+    // K ≈ 0 (S3: a quasi-periodic signal; < 0.1 as for the logistic map),
+    // both as the classifier used it and from the 0-1 test on the section.
+    let k = c.numbers.zero_one_k.expect("0-1 test run");
+    let k_direct = zero_one_test(&sec.x, &ZeroOneOptions::default()).unwrap().k;
+    assert!(k < 0.1 && k_direct < 0.1, "K = {k}, direct {k_direct}");
+    // Two lines hold > 99 % of the power, counted here from the amplitudes
+    // (not by the classifier): the Hann main lobe of each tone is ±2 bins
+    // around the bin nearest 1X (1.0 amplitude) and g·1X (0.5).
+    let p: Vec<f64> = spec.amplitude.iter().map(|a| a * a).collect();
+    let total: f64 = p.iter().sum();
+    let lobe = |f: f64| -> f64 {
+        let i = (f / spec.bin_hz).round() as usize;
+        p[i - 2..=i + 2].iter().sum()
+    };
+    let two = (lobe(rev) + lobe(g * rev)) / total;
+    assert!(two > 0.99, "two lines hold {two}");
 }
 
 /// Too few points → undetermined with the reason; Δt vs Δt/2 comparison.
