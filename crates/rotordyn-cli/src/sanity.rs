@@ -344,6 +344,42 @@ mod tests {
             .fold(0.0, f64::max)
     }
 
+    /// |λ|/2π (Hz) of the root of det(λ²M + λ(C + ΩG) + K + kf3·e₆e₆ᵀ)
+    /// near the pedestal's i√(kf3/m6), by Newton on log det:
+    /// λ ← λ − 1/tr(D(λ)⁻¹ D′(λ)), D′ = 2λM + C + ΩG. The damping is
+    /// switched on in 20 steps (C → s·C, s = 0 … 1), each Newton solve
+    /// starting from the last root, so the root followed is the pedestal's;
+    /// without `damped` only s = 0 is solved.
+    fn pedestal_root_hz(sys: &RotorSystem, spin: f64, kf3: f64, m6: f64, damped: bool) -> f64 {
+        use faer::linalg::solvers::Solve;
+        use faer::{c64, Mat};
+        let n = sys.dofs.len();
+        let p = sys.dofs.index_by_name("node6.y").expect("pedestal DOF");
+        let mut lam = c64::new(0.0, (kf3 / m6).sqrt());
+        let steps = if damped { 20 } else { 0 };
+        for s in 0..=steps {
+            let cd = if damped { s as f64 / steps as f64 } else { 0.0 };
+            let cg = |i: usize, j: usize| cd * sys.c[(i, j)] + spin * sys.g[(i, j)];
+            for _ in 0..100 {
+                let d = Mat::<c64>::from_fn(n, n, |i, j| {
+                    let k = sys.k[(i, j)] + if i == p && j == p { kf3 } else { 0.0 };
+                    lam * lam * sys.m[(i, j)] + lam * cg(i, j) + k
+                });
+                let dp = Mat::<c64>::from_fn(n, n, |i, j| {
+                    lam * (2.0 * sys.m[(i, j)]) + c64::new(cg(i, j), 0.0)
+                });
+                let x = d.partial_piv_lu().solve(&dp);
+                let tr = (0..n).fold(c64::new(0.0, 0.0), |a, i| a + x[(i, i)]);
+                let step = c64::new(1.0, 0.0) / tr;
+                lam -= step;
+                if step.norm() < 1e-14 * lam.norm() {
+                    break;
+                }
+            }
+        }
+        lam.norm() / (2.0 * PI)
+    }
+
     /// Looseness contact frequency = √(kf3/m6)/2π with the lumped pedestal
     /// mass m6 = 1.1 kg and kf3 = 1e9 N/m (paper §3): 4798.70 Hz. The
     /// pedestal DOF carries only its lumped mass, so the match is to
@@ -415,6 +451,20 @@ mod tests {
         let (model, sys) = paper_with(&[]);
         let fmax = paper_fmax(&model, &sys);
         let n_mode = (8.0 * fmax / 75.0).ceil() as usize;
+        // f_max independently: the top mode is the pedestal (m6 = 1.1 kg on
+        // kf3 = 1e9 N/m plus the bearing's 2e5 N/m: √((kf3 + k_b)/m6)/2π =
+        // 4799.2 Hz alone), pulled down to ≈ 4.72 kHz because the bearing
+        // damper c = 2e3 N·s/m (impedance cω ≈ 6e7 N/m there) drags shaft
+        // mass along. A second algorithm finds that root: Newton on
+        // det(λ²M + λ(C + ΩG) + K + kf3·e₆e₆ᵀ) from the pedestal guess
+        // (the looseness support linearised closed adds kf3 on node6.y),
+        // not the state-space eigen-solver the check uses.
+        let f_newton = pedestal_root_hz(&sys, rpm(4500.0), 1e9, 1.1, true);
+        let f_alone = pedestal_root_hz(&sys, rpm(4500.0), 1e9, 1.1, false);
+        let sdof = ((1e9f64 + 2e5) / 1.1).sqrt() / (2.0 * PI);
+        assert!(((f_alone - sdof) / sdof).abs() < 1e-4, "{f_alone} vs {sdof}");
+        assert!(((f_newton - fmax) / fmax).abs() < 1e-9, "{f_newton} vs {fmax}");
+        assert_eq!(n_mode, (8.0 * f_newton / 75.0).ceil() as usize);
         assert_eq!(n_mode, 504, "f_max = {fmax}");
 
         let w = check(&model, &sys, 4500.0, 16);
