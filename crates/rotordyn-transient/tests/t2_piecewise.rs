@@ -81,42 +81,51 @@ fn ratios(f: impl Fn(usize) -> f64, ns: &[usize]) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// (a) F = −k1·y (y ≥ 0), −k2·y (y < 0); m = 1.1, k1 = 8e5, k2 = 1e9:
-/// T = π/ω1 + π/ω2 = 3.788038764e-3 s for any amplitude. Tolerance on the
-/// ratio: 4 ± 0.6 (second order with O(h) higher terms still visible at
-/// these N); without events the ratios are irregular and the finest error
-/// is larger.
+/// T = π/ω1 + π/ω2 = 3.788038764e-3 s for any amplitude. With events the
+/// error ratio per halving is 4 ± 0.15 (second order; the O(h³) remainder
+/// shifts it by ~2c·h: measured 4.27 from N = 1600, then 4.07 and 4.04, so
+/// the sequence is N = 3200, 6400, 12800; at 25600 the error, 5e-7 of the
+/// amplitude, nears the event and Newton tolerances and the ratio drifts to
+/// 4.4). Without events the
+/// kink inside a step costs O(h) per crossing: the error falls only ×2 per
+/// halving (2 ± 0.5, measured ≈ 1.9) and ends > 4× the located one.
 #[test]
 fn t2a_bilinear() {
     let (m, k1, k2): (f64, f64, f64) = (1.1, 8e5, 1e9);
     let t = std::f64::consts::PI * ((m / k1).sqrt() + (m / k2).sqrt());
     assert!((t - 3.788038764e-3).abs() < 1e-12);
     // gap δ = 1 m: the [0, δ] piece (k1) covers every y ≥ 0 reached here
-    let ns = [1600, 3200, 6400, 12800];
+    let ns = [3200, 6400, 12800];
     let (e, r) = ratios(
         |n| error(m, LoosenessForm::Continuous, 1.0, k1, k2, 0.1, t, n, true),
         &ns,
     );
     for q in &r {
-        assert!((q - 4.0).abs() < 0.6, "errors {e:?} ratios {r:?}");
+        assert!((q - 4.0).abs() < 0.15, "errors {e:?} ratios {r:?}");
     }
     let (e_no, r_no) = ratios(
         |n| error(m, LoosenessForm::Continuous, 1.0, k1, k2, 0.1, t, n, false),
         &ns,
     );
     println!("T2a N={ns:?}: errors {e:?}, ratios {r:?}; without events {e_no:?} ratios {r_no:?}");
-    // kink law without event location: irregular convergence and a larger error
-    assert!(
-        r_no.iter().any(|q| (q - 4.0).abs() > 0.6) && e_no[3] > 2.0 * e[3],
-        "no events {e_no:?} ({r_no:?})"
-    );
+    // kink law without event location: first order, and a larger error
+    for q in &r_no {
+        assert!((q - 2.0).abs() < 0.5, "no events {e_no:?} ({r_no:?})");
+    }
+    assert!(e_no[2] > 4.0 * e[2], "no events {e_no:?} vs events {e:?}");
 }
 
-/// (b) gap law, m = 1, δ = 0.3, released at y = 0 with v = 1: kink law
-/// T = 4.354170754218, jump law T = 3.977554558343. Note: these periods are
-/// those of k = 1 for y ≤ δ (below 0 too) and k = 25 above δ (a one-sided
-/// stop), not of "25 outside [0, δ]" as VALIDATION.md words it (that law has
-/// T = 1.8409 / 1.4643, checked independently by RK4 with dt = 1e-5); the
-/// one-sided law is the three-piece law with kf3 = kf2 = 1, kf1 + kf2 = 25.
+/// (b) gap law, m = 1, δ = 0.3, released at y = 0 with v = 1, one-sided
+/// stop (VALIDATION.md T2(b): k1 = 1 for y ≤ δ, below 0 too, k2 = 25
+/// above δ; the three-piece law with kf3 = kf2 = 1, kf1 + kf2 = 25): kink
+/// law T = 4.354170754218, jump law T = 3.977554558343.
+/// With events: ratio 4 ± 0.15 (measured 3.88–3.98, the O(h³) remainder
+/// ≈ 3 % at N = 100 halving with N). Without events (VALIDATION.md: the
+/// error stalls at 1e-5 to 1e-2, worst for the jump law): the jump law's
+/// error stays ≥ 1e-2 at every N and falls less than ×8 over three
+/// halvings (first order at best would be ×8, events give ×60; measured
+/// 0.136 → 0.038, ×3.6); the kink law converges irregularly (ratios
+/// spread by more than ×2; measured 1.9, 3.1, 9.1).
 #[test]
 fn t2b_gap_laws() {
     for (form, t) in [
@@ -129,7 +138,7 @@ fn t2b_gap_laws() {
             &ns,
         );
         for q in &r {
-            assert!((q - 4.0).abs() < 0.6, "{form:?}: errors {e:?} ratios {r:?}");
+            assert!((q - 4.0).abs() < 0.15, "{form:?}: errors {e:?} ratios {r:?}");
         }
         let (e_no, r_no) = ratios(
             |n| error3(1.0, form, 0.3, 1.0, 1.0, 25.0, 1.0, t, n, false),
@@ -137,22 +146,44 @@ fn t2b_gap_laws() {
         );
         println!("T2b {form:?} N={ns:?}: errors {e:?} ratios {r:?}; without events {e_no:?}");
         match form {
-            // jump law: without event location the error stalls (≥ 10× the
-            // located error at the finest step)
             LoosenessForm::Secant => {
                 assert!(
-                    e_no[3] > 10.0 * e[3],
+                    e_no.iter().all(|&x| x >= 1e-2) && e_no[0] / e_no[3] < 8.0,
                     "{form:?}: no events {e_no:?} ({r_no:?}) vs events {e:?}"
-                )
+                );
+                assert!(e_no[3] > 100.0 * e[3], "{e_no:?} vs {e:?}");
             }
-            // kink law: without event location convergence is irregular (the
-            // ratio leaves 4 ± 0.6 somewhere), with it it is a clean ×4
             LoosenessForm::Continuous => {
-                assert!(
-                    r_no.iter().any(|q| (q - 4.0).abs() > 0.6),
-                    "{form:?}: no events {e_no:?} ({r_no:?})"
-                )
+                let (lo, hi) = r_no
+                    .iter()
+                    .fold((f64::INFINITY, 0.0f64), |(a, b), &q| (a.min(q), b.max(q)));
+                assert!(hi / lo > 2.0, "{form:?}: no events {e_no:?} ({r_no:?})");
             }
+        }
+    }
+}
+
+/// (b) two-sided variant (VALIDATION.md T2(b)): k1 = 1 on [0, δ], k2 = 25
+/// for y < 0 and y > δ (three-piece with kf3 = 25, kf1 + kf2 = 25), same
+/// release: kink T = 1.840896631, jump T = 1.464280436 (RK45, rtol 1e-12;
+/// ten digits, far below the errors checked here). With events the error
+/// falls ×4 per halving (4 ± 0.15) and stays below the one-step error
+/// scale (< 1e-2 at N = 100).
+#[test]
+fn t2b_two_sided_gap_laws() {
+    for (form, t) in [
+        (LoosenessForm::Continuous, 1.840896631),
+        (LoosenessForm::Secant, 1.464280436),
+    ] {
+        let ns = [100, 200, 400, 800];
+        let (e, r) = ratios(
+            |n| error3(1.0, form, 0.3, 1.0, 25.0, 25.0, 1.0, t, n, true),
+            &ns,
+        );
+        println!("T2b two-sided {form:?} N={ns:?}: errors {e:?} ratios {r:?}");
+        assert!(e[0] < 1e-2, "{form:?}: {e:?}");
+        for q in &r {
+            assert!((q - 4.0).abs() < 0.15, "{form:?}: errors {e:?} ratios {r:?}");
         }
     }
 }
