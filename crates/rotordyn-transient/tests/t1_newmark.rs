@@ -4,13 +4,20 @@
 mod common;
 
 use common::*;
-use rotordyn_transient::{simulate, Probe, ProbeQuantity, Scheme, Start, TransientSettings};
+use rotordyn_transient::{
+    simulate, Probe, ProbeQuantity, Propagator, Scheme, Start, TransientSettings,
+};
 
 /// Undamped ü + ω²u = 0 with ω = 2π (T = 1 s), u₀ = 1, v₀ = 0, N steps per
 /// period, 100 periods. Returns (recorded u_k, period ratio estimated from
 /// the data by the exact three-term recurrence u_{k+1} + u_{k−1} = 2cos φ u_k
 /// of the trapezoidal map, least squares over all steps).
 fn run(n: usize) -> (Vec<f64>, f64) {
+    run_with(n, Scheme::default(), Propagator::Auto)
+}
+
+/// As [`run`] with another scheme and propagator.
+fn run_with(n: usize, scheme: Scheme, propagator: Propagator) -> (Vec<f64>, f64) {
     let w = 2.0 * std::f64::consts::PI;
     let sys = system(
         y_dof(),
@@ -24,6 +31,8 @@ fn run(n: usize) -> (Vec<f64>, f64) {
         steps_per_period: n,
         periods: 100,
         discard_periods: 0,
+        scheme,
+        propagator,
         probes: vec![Probe {
             dof: 0,
             quantity: ProbeQuantity::Displacement,
@@ -87,6 +96,79 @@ fn t1_period_ratio_exact() {
     let (_, r100) = run(100);
     let q = (r50 - 1.0) / (r100 - 1.0);
     assert!((q - 4.0).abs() < 0.05, "error ratio {q}");
+}
+
+/// T1, general γ = ½: the recurrence
+/// (1 + βh²)(u_{k+1} + u_{k−1}) = (2 − (1 − 2β)h²)u_k gives exactly
+/// u_k = cos kφ with cos φ = (1 − (½ − β)h²)/(1 + βh²) (u₁ = cos φ from the
+/// start a₀ = −ω²u₀; |z| = 1, no amplitude error), so T̄/T = h/φ, whose
+/// expansion is T̄/T = 1 + (β/2 − 1/24)h² + O(h⁴). At N = 50, 100
+/// (h ≤ 0.126, inside every member's stability limit, h < √6 for β = 1/12):
+/// - u_k = cos kφ to 1e-8 and the measured ratio = h/φ to 1e-11 (rounding
+///   over 1e4 steps; measured ≤ 2e-12);
+/// - (T̄/T − 1)/h² = β/2 − 1/24 to 0.02·h² (the O(h⁴) coefficient of h/φ,
+///   from its series, is −1/480 for β = 1/12, −0.0029 for 1/6, −0.0137 for
+///   ¼, −0.0079 for 0.3);
+/// - error ratio per halving 50 → 100 = `order_ratio` ± `tol`.
+///
+/// The physical propagator is forced so that β = ¼ runs the same step code
+/// as the other members (Auto would take the modal trapezoidal path).
+fn check_general_beta(beta: f64, order_ratio: f64, tol: f64) {
+    let tau = 2.0 * std::f64::consts::PI;
+    let scheme = Scheme::Newmark { gamma: 0.5, beta };
+    let c2 = beta / 2.0 - 1.0 / 24.0;
+    let mut err = Vec::new();
+    for n in [50usize, 100] {
+        let h = tau / n as f64;
+        let phi = ((1.0 - (0.5 - beta) * h * h) / (1.0 + beta * h * h)).acos();
+        let (u, ratio) = run_with(n, scheme, Propagator::Physical);
+        let worst = u
+            .iter()
+            .enumerate()
+            .map(|(k, &uk)| (uk - (k as f64 * phi).cos()).abs())
+            .fold(0.0, f64::max);
+        let c = (ratio - 1.0) / (h * h);
+        println!("β={beta} N={n}: max |u_k − cos kφ| {worst:.2e}, T̄/T = {ratio:.12} (exact {:.12}), (T̄/T − 1)/h² = {c:.6e} vs {c2:.6e}", h / phi);
+        assert!(worst < 1e-8, "β={beta} N={n}: max |u_k − cos kφ| = {worst:e}");
+        assert!(
+            (ratio - h / phi).abs() < 1e-11,
+            "β={beta} N={n}: ratio {ratio} vs {}",
+            h / phi
+        );
+        assert!((c - c2).abs() < 0.02 * h * h, "β={beta} N={n}: {c} vs {c2}");
+        err.push(ratio - 1.0);
+    }
+    let q = err[0] / err[1];
+    println!("β={beta}: error ratio {q}");
+    assert!((q - order_ratio).abs() < tol, "β={beta}: error ratio {q}");
+}
+
+/// T1 general γ = ½ for the unconditionally stable members β = ¼ (c₂ = 1/12)
+/// and β = 0.3 (c₂ = 13/120): error ratio 4 ± 0.05 (measured 3.997).
+#[test]
+fn t1_period_error_general_beta() {
+    check_general_beta(0.25, 4.0, 0.05);
+    check_general_beta(0.3, 4.0, 0.05);
+}
+
+/// T1 general γ = ½ for β = 1/6 (linear acceleration, c₂ = 1/24, ratio 4 ±
+/// 0.05) and β = 1/12 (Fox–Goodwin, c₂ = 0: fourth order, ratio 16 ± 0.3).
+///
+/// BUG (found by this test, issue 22; library not changed here): with
+/// β < ¼ the physical Newmark step does not follow the Newmark recurrence.
+/// u₁ is right (= cos φ to 1e-16), but later steps drift: at β = 1/6 the
+/// measured T̄/T is 0.99716 (N = 50) and 0.98106 (N = 100) against the exact
+/// 1.00066 and 1.00016 (max |u_k − cos kφ| 1.7e-3, 2.5e-3), at β = 1/12
+/// 0.93497 and 0.83915 against 0.9999995 and 0.99999997 (errors 1.9e-2,
+/// 0.38) — the error grows as Δt shrinks. β = ¼ and 0.3 (above) and
+/// γ = 0.6, β = 0.3025 (`general_newmark_equals_textbook_recurrence`) are
+/// right. Ignored so CI stays green until the step operator is fixed; run
+/// with `cargo test -p rotordyn-transient --test t1_newmark -- --ignored`.
+#[test]
+#[ignore = "BUG: Newmark with beta < 1/4 drifts from its recurrence (see doc)"]
+fn t1_period_error_conditionally_stable_beta() {
+    check_general_beta(1.0 / 6.0, 4.0, 0.05);
+    check_general_beta(1.0 / 12.0, 16.0, 0.3);
 }
 
 /// Energy conservation of an undamped free run (average acceleration):
