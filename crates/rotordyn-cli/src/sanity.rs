@@ -462,8 +462,14 @@ mod tests {
         let f_newton = pedestal_root_hz(&sys, rpm(4500.0), 1e9, 1.1, true);
         let f_alone = pedestal_root_hz(&sys, rpm(4500.0), 1e9, 1.1, false);
         let sdof = ((1e9f64 + 2e5) / 1.1).sqrt() / (2.0 * PI);
-        assert!(((f_alone - sdof) / sdof).abs() < 1e-4, "{f_alone} vs {sdof}");
-        assert!(((f_newton - fmax) / fmax).abs() < 1e-9, "{f_newton} vs {fmax}");
+        assert!(
+            ((f_alone - sdof) / sdof).abs() < 1e-4,
+            "{f_alone} vs {sdof}"
+        );
+        assert!(
+            ((f_newton - fmax) / fmax).abs() < 1e-9,
+            "{f_newton} vs {fmax}"
+        );
         assert_eq!(n_mode, (8.0 * f_newton / 75.0).ceil() as usize);
         assert_eq!(n_mode, 504, "f_max = {fmax}");
 

@@ -157,7 +157,12 @@ fn jeffcott_critical_speeds() {
     assert_eq!(res2.undamped.len(), 2, "{:?}", res2.undamped);
     assert_eq!(res2.damped.len(), 2, "{:?}", res2.damped);
     for c in &res2.damped {
-        assert!(rel(c.speed_rad_s, 0.5 * wd) < 2e-10, "{} vs {}", c.speed_rad_s, 0.5 * wd);
+        assert!(
+            rel(c.speed_rad_s, 0.5 * wd) < 2e-10,
+            "{} vs {}",
+            c.speed_rad_s,
+            0.5 * wd
+        );
     }
     for c in &res2.undamped {
         assert!(rel(c.speed_rad_s, 0.5 * wn()) < 2e-10);

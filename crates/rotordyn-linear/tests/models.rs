@@ -308,7 +308,10 @@ fn paper_preset_critical_speeds() {
                 ("damped", &cs.damped, &damped_want[..]),
             ] {
                 for (w, c) in want.iter().zip(list.iter()) {
-                    println!("paper closed {label}: {:.2} rpm vs ROSS {w:.2} rpm", c.speed_rpm);
+                    println!(
+                        "paper closed {label}: {:.2} rpm vs ROSS {w:.2} rpm",
+                        c.speed_rpm
+                    );
                     assert!(
                         rel(c.speed_rpm, *w) < 1e-4,
                         "{label}: {} vs {w} rpm",

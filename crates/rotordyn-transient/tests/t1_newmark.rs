@@ -129,7 +129,10 @@ fn check_general_beta(beta: f64, order_ratio: f64, tol: f64) {
             .fold(0.0, f64::max);
         let c = (ratio - 1.0) / (h * h);
         println!("β={beta} N={n}: max |u_k − cos kφ| {worst:.2e}, T̄/T = {ratio:.12} (exact {:.12}), (T̄/T − 1)/h² = {c:.6e} vs {c2:.6e}", h / phi);
-        assert!(worst < 1e-8, "β={beta} N={n}: max |u_k − cos kφ| = {worst:e}");
+        assert!(
+            worst < 1e-8,
+            "β={beta} N={n}: max |u_k − cos kφ| = {worst:e}"
+        );
         assert!(
             (ratio - h / phi).abs() < 1e-11,
             "β={beta} N={n}: ratio {ratio} vs {}",

@@ -138,7 +138,10 @@ fn t2b_gap_laws() {
             &ns,
         );
         for q in &r {
-            assert!((q - 4.0).abs() < 0.15, "{form:?}: errors {e:?} ratios {r:?}");
+            assert!(
+                (q - 4.0).abs() < 0.15,
+                "{form:?}: errors {e:?} ratios {r:?}"
+            );
         }
         let (e_no, r_no) = ratios(
             |n| error3(1.0, form, 0.3, 1.0, 1.0, 25.0, 1.0, t, n, false),
@@ -183,7 +186,10 @@ fn t2b_two_sided_gap_laws() {
         println!("T2b two-sided {form:?} N={ns:?}: errors {e:?} ratios {r:?}");
         assert!(e[0] < 1e-2, "{form:?}: {e:?}");
         for q in &r {
-            assert!((q - 4.0).abs() < 0.15, "{form:?}: errors {e:?} ratios {r:?}");
+            assert!(
+                (q - 4.0).abs() < 0.15,
+                "{form:?}: errors {e:?} ratios {r:?}"
+            );
         }
     }
 }
