@@ -173,7 +173,10 @@ fn output_is_deterministic() {
 }
 
 /// Runs `rotordyn modal FILE` on a pseudo-terminal (util-linux `script`),
-/// with `NO_COLOR` set or not; None when `script` is not there.
+/// with `NO_COLOR` set or not; None when `script` is not there or gives no
+/// pseudo-terminal. CI (`.ci/run`) installs `script` (package bsdutils) and
+/// sets `ROTORDYN_REQUIRE_REFERENCE`: then a missing `script` is a failure,
+/// not a skip.
 fn modal_on_a_terminal(path: &Path, no_color: bool) -> Option<String> {
     let cmd = format!(
         "'{}' modal '{}'",
@@ -190,11 +193,21 @@ fn modal_on_a_terminal(path: &Path, no_color: bool) -> Option<String> {
     } else {
         c.env_remove("NO_COLOR");
     }
-    let out = c.output().ok()?;
+    let skip = |why: String| -> Option<String> {
+        assert!(
+            std::env::var_os("ROTORDYN_REQUIRE_REFERENCE").is_none(),
+            "terminal check cannot run ({why}), and ROTORDYN_REQUIRE_REFERENCE is set (CI installs `script` from bsdutils)"
+        );
+        println!("SKIP terminal check: {why}");
+        None
+    };
+    let out = match c.output() {
+        Ok(out) => out,
+        Err(e) => return skip(format!("cannot run `script`: {e}")),
+    };
     if out.status.code() != Some(2) {
         // no pseudo-terminal here, or another `script`
-        println!("SKIP terminal check: script gave {:?}", out.status.code());
-        return None;
+        return skip(format!("script gave {:?}", out.status.code()));
     }
     Some(String::from_utf8_lossy(&out.stdout).into_owned())
 }

@@ -234,8 +234,17 @@ fn moments() -> Vec<Moment> {
 }
 
 fn interrupt_all(tag: &str, args_for: impl Fn(&str) -> Vec<String>, cap: Duration) {
+    interrupt_at(tag, args_for, cap, moments())
+}
+
+fn interrupt_at(
+    tag: &str,
+    args_for: impl Fn(&str) -> Vec<String>,
+    cap: Duration,
+    moments: Vec<Moment>,
+) {
     let mut problems = Vec::new();
-    for m in moments() {
+    for m in moments {
         let dir = Scratch::new(tag);
         let out = dir.0.to_string_lossy().into_owned();
         let args = args_for(&out);
@@ -389,9 +398,40 @@ fn killed_paper_report_leaves_no_truncated_file() {
     );
 }
 
+/// A transient stage of the report, `rotordyn paper --quick --only
+/// rub-stiffness` (three simulations, their figures and tables, the report;
+/// ≈ 3 s on this machine, its 12 files all written in the last ~0.3 s),
+/// killed at 0.5 s and 2.5 s (inside the simulations: nothing may be left)
+/// and as its 1st, 3rd and 8th entries appear. This is the part of the whole report below that the
+/// model + linear test does not reach, at a cost CI can pay on every run.
+#[test]
+fn killed_transient_report_stage_leaves_no_truncated_file() {
+    if !has_paper_command() {
+        println!("SKIP: this rotordyn has no `paper` command");
+        return;
+    }
+    interrupt_at(
+        "paper-rub",
+        paper_args(&["--only", "rub-stiffness"]),
+        Duration::from_secs(60),
+        vec![
+            Moment::After(Duration::from_millis(500)),
+            Moment::After(Duration::from_millis(2500)),
+            Moment::Entries(1),
+            Moment::Entries(3),
+            Moment::Entries(8),
+        ],
+    );
+}
+
 /// The whole `rotordyn paper --quick` (about 2 minutes on a shared 2-core
 /// machine, files written late): killed as its first 1, 2, 3, 5, 8 entries
-/// appear. Run with `cargo test -p rotordyn-cli --test interrupted_writes --
+/// appear. Ignored, so CI does not run it: the eight kills re-run most of
+/// the report each time (≈ 10–15 min of a 2-core CI machine), and every
+/// writer it reaches is also reached by the two tests above (model + linear
+/// stages, and a transient stage with its simulations, figures and tables;
+/// all stages write through the same atomic writer). Run it before a
+/// release with `cargo test -p rotordyn-cli --test interrupted_writes --
 /// --ignored`.
 #[test]
 #[ignore = "slow: runs the whole quick report up to seven times"]
