@@ -122,6 +122,8 @@ fn check_general_beta(beta: f64, order_ratio: f64, tol: f64) {
         let h = tau / n as f64;
         let phi = ((1.0 - (0.5 - beta) * h * h) / (1.0 + beta * h * h)).acos();
         let (u, ratio) = run_with(n, scheme, Propagator::Physical);
+        // the whole run was recorded (a divergence stop would truncate it)
+        assert_eq!(u.len(), 100 * n, "β={beta} N={n}: run stopped early");
         let worst = u
             .iter()
             .enumerate()
@@ -159,14 +161,17 @@ fn t1_period_error_general_beta() {
 ///
 /// BUG (found by this test, issue 22; library not changed here): with
 /// β < ¼ the physical Newmark step does not follow the Newmark recurrence.
-/// u₁ is right (= cos φ to 1e-16), but later steps drift: at β = 1/6 the
-/// measured T̄/T is 0.99716 (N = 50) and 0.98106 (N = 100) against the exact
-/// 1.00066 and 1.00016 (max |u_k − cos kφ| 1.7e-3, 2.5e-3), at β = 1/12
-/// 0.93497 and 0.83915 against 0.9999995 and 0.99999997 (errors 1.9e-2,
-/// 0.38) — the error grows as Δt shrinks. β = ¼ and 0.3 (above) and
-/// γ = 0.6, β = 0.3025 (`general_newmark_equals_textbook_recurrence`) are
-/// right. Ignored so CI stays green until the step operator is fixed; run
-/// with `cargo test -p rotordyn-transient --test t1_newmark -- --ignored`.
+/// u₁ is right (= cos φ to 1e-16), but later steps drift from cos kφ: at
+/// h = 0.126 (N = 50) the error is 1.7e-3 for β = 1/6 and 1.9e-2 for
+/// β = 1/12 (measured T̄/T 0.99716 and 0.93497 against the exact 1.00066
+/// and 0.9999995), and a scan against the textbook recurrence gives
+/// 5.6e-2 at β = 0.2, 4.9e-3 at β = 0.24, but 2e-14 at β = 0.249, ¼, 0.26,
+/// 0.3. The drift lifts |q| above its initial amplitude and the divergence
+/// watch then stops the run ("runaway |q| > bound 1.0": at t = 1.98 s for
+/// β = 0.2, 8.52 s for 0.24), so the record is also truncated. γ = 0.6,
+/// β = 0.3025 (`general_newmark_equals_textbook_recurrence`) is right.
+/// Ignored so CI stays green until the step operator is fixed; run with
+/// `cargo test -p rotordyn-transient --test t1_newmark -- --ignored`.
 #[test]
 #[ignore = "BUG: Newmark with beta < 1/4 drifts from its recurrence (see doc)"]
 fn t1_period_error_conditionally_stable_beta() {
