@@ -37,6 +37,9 @@ fn run_with(n: usize, scheme: Scheme, propagator: Propagator) -> (Vec<f64>, f64)
             dof: 0,
             quantity: ProbeQuantity::Displacement,
         }],
+        // the default bound of a model without elements is 1 m, the
+        // start amplitude itself: |cos kφ| may round above it
+        divergence_bound: Some(2.0),
         ..Default::default()
     };
     let r = simulate(
@@ -157,23 +160,18 @@ fn t1_period_error_general_beta() {
 }
 
 /// T1 general γ = ½ for β = 1/6 (linear acceleration, c₂ = 1/24, ratio 4 ±
-/// 0.05) and β = 1/12 (Fox–Goodwin, c₂ = 0: fourth order, ratio 16 ± 0.3).
+/// 0.05; measured 3.997) and β = 1/12 (Fox–Goodwin, c₂ = 0: fourth order,
+/// ratio 16 ± 0.3; measured 16.008), u_k = cos kφ to 1e-8 (measured
+/// 2e-11).
 ///
-/// BUG (found by this test, issue 22; library not changed here): with
-/// β < ¼ the physical Newmark step does not follow the Newmark recurrence.
-/// u₁ is right (= cos φ to 1e-16), but later steps drift from cos kφ: at
-/// h = 0.126 (N = 50) the error is 1.7e-3 for β = 1/6 and 1.9e-2 for
-/// β = 1/12 (measured T̄/T 0.99716 and 0.93497 against the exact 1.00066
-/// and 0.9999995), and a scan against the textbook recurrence gives
-/// 5.6e-2 at β = 0.2, 4.9e-3 at β = 0.24, but 2e-14 at β = 0.249, ¼, 0.26,
-/// 0.3. The drift lifts |q| above its initial amplitude and the divergence
-/// watch then stops the run ("runaway |q| > bound 1.0": at t = 1.98 s for
-/// β = 0.2, 8.52 s for 0.24), so the record is also truncated. γ = 0.6,
-/// β = 0.3025 (`general_newmark_equals_textbook_recurrence`) is right.
-/// Ignored so CI stays green until the step operator is fixed; run with
-/// `cargo test -p rotordyn-transient --test t1_newmark -- --ignored`.
+/// This test found a bug (issue 22): with β < ¼ the physical step drifted
+/// from the recurrence (1.7e-3 at β = 1/6, N = 50) until the divergence
+/// watch stopped it. The base step map eliminates the start acceleration
+/// with the equilibrium, but the next step's predictors read the stored
+/// one, whose own recursion a₁ = a₀c(q₁ − q₀ − hv₀) − ((½ − β)/β)·a₀
+/// multiplies its rounding by (½ − β)/β > 1 per step for β < ¼; the stored
+/// acceleration is now kept at the equilibrium (`commit_accept`).
 #[test]
-#[ignore = "BUG: Newmark with beta < 1/4 drifts from its recurrence (see doc)"]
 fn t1_period_error_conditionally_stable_beta() {
     check_general_beta(1.0 / 6.0, 4.0, 0.05);
     check_general_beta(1.0 / 12.0, 16.0, 0.3);

@@ -187,6 +187,15 @@ impl Integrator<'_> {
         self.f_prev_len = len;
         self.f0[..m].copy_from_slice(&self.fb[..m]);
         self.t = t_end;
+        let (gamma, beta, alpha) = self.scheme;
+        if alpha == 0.0 && !(gamma == 0.5 && beta == 0.25) && !self.linear.is_modal() {
+            // Newmark β ≠ ¼: the base step map eliminates the start
+            // acceleration with the equilibrium, but q̃, ṽ of the next step
+            // read the stored one, whose own recursion a₁ = a₀c(q₁ − q₀ −
+            // hv₀) − ((½ − β)/β)·a₀ amplifies its rounding by (½ − β)/β > 1
+            // per step for β < ¼: keep it at the equilibrium
+            self.equilibrium_acceleration();
+        }
     }
 
     /// Energy balance from the start to the current state.
