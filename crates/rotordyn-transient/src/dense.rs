@@ -226,15 +226,16 @@ mod tests {
                 }
                 a[j * n] += 0.1 * j as f64; // break structure
             }
-            a[0] = 0.0; // force a pivot swap at stage 0
+            if n > 1 {
+                a[0] = 0.0; // force a pivot swap at stage 0
+                a[1] += 1.0; // onto a non-zero pivot below
+            }
             let x_true: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
             let mut b = vec![0.0; n];
             matvec(&a, n, &x_true, &mut b);
             let mut lu = a.clone();
             let mut piv = vec![0; n];
-            if !lu_in_place(&mut lu, n, &mut piv) {
-                continue; // exactly singular sample: nothing to check
-            }
+            assert!(lu_in_place(&mut lu, n, &mut piv), "n={n}: regular sample");
             lu_solve(&lu, n, &piv, &mut b);
             let mut r = vec![0.0; n];
             matvec(&a, n, &b, &mut r);
@@ -243,6 +244,15 @@ mod tests {
             for i in 0..n {
                 assert!((r[i] - bb[i]).abs() < 1e-12 * (1.0 + bb[i].abs()), "n={n}");
             }
+        }
+        // a singular matrix is reported as such, 1×1 and larger
+        for n in 1..=4 {
+            let mut a = vec![1.0; n * n];
+            if n == 1 {
+                a[0] = 0.0;
+            }
+            let mut piv = vec![0; n];
+            assert!(!lu_in_place(&mut a, n, &mut piv), "n={n}: singular");
         }
     }
 }
