@@ -19,6 +19,7 @@ use rotordyn_transient::{
     elements_from_faults, lyapunov_with_plan, simulate_reference, simulate_with_plan,
     LyapunovSettings, NewtonSettings, NonlinearElement, Plan, Probe, ProbeQuantity,
     ReferenceSettings, Scheme, Start, TimeResponse, TransientError, TransientSettings,
+    ValidityBreach,
 };
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -235,6 +236,51 @@ pub struct CaseOutcome {
     pub half_dt: Option<Classification>,
     /// Agreement of the two verdicts.
     pub dt_check: Option<VerdictComparison>,
+}
+
+impl CaseOutcome {
+    /// The force laws the run used outside their range over the kept
+    /// window (`TimeResponse::validity`); `None` when within the model's
+    /// validity. Such a case has no motion verdict.
+    pub fn outside_validity(&self) -> Option<&[ValidityBreach]> {
+        let v = &self.response.validity;
+        (!v.is_empty()).then_some(v.as_slice())
+    }
+}
+
+/// The words for a case outside model validity:
+/// `outside model validity (rub@node4: max penetration … (46.6× the limit))`.
+pub fn validity_label(breaches: &[ValidityBreach]) -> String {
+    let parts: Vec<String> = breaches.iter().map(ValidityBreach::line).collect();
+    format!("outside model validity ({})", parts.join("; "))
+}
+
+/// Model validity of a run, as written to summaries.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "state", rename_all = "kebab-case")]
+pub enum ModelValidity {
+    /// Every force law stayed within its range over the kept window.
+    Within,
+    /// Some force law left its range: no motion verdict.
+    Outside {
+        /// `outside model validity (what, how far)`.
+        label: String,
+        /// The breaches, one per element.
+        breaches: Vec<ValidityBreach>,
+    },
+}
+
+impl ModelValidity {
+    /// The validity of a finished case.
+    pub fn of(case: &CaseOutcome) -> ModelValidity {
+        match case.outside_validity() {
+            None => ModelValidity::Within,
+            Some(b) => ModelValidity::Outside {
+                label: validity_label(b),
+                breaches: b.to_vec(),
+            },
+        }
+    }
 }
 
 fn series<'a>(r: &'a TimeResponse, name: &str) -> CliResult<&'a [f64]> {
@@ -562,14 +608,19 @@ pub fn run_case(
         }
     };
     let response = run(&settings, false).map_err(|e| failed("Δt", &e, None))?;
+    // a run outside the model's validity gets no verdict: no evidence for one
+    let valid = response.validity.is_empty();
     // the exponent only of a run that stayed bounded
     let lyapunov = |s: &TransientSettings, r: &TimeResponse| {
-        (checks.lyapunov && r.diverged.is_none())
+        (checks.lyapunov && valid && r.diverged.is_none())
             .then(|| lyapunov_of(&plan, &elements, s, &start))
             .flatten()
     };
     let lam = lyapunov(&settings, &response);
-    let a = analyse(&response, observe, &settings, speed_rpm, lam.as_ref())?;
+    let mut a = analyse(&response, observe, &settings, speed_rpm, lam.as_ref())?;
+    if !valid {
+        a.classification = None;
+    }
     let mut outcome = CaseOutcome {
         speed_rpm,
         observe: observe.clone(),

@@ -185,6 +185,7 @@ fn waterfall_data() -> WaterfallData {
                 speed_rpm: n,
                 freq_hz: f,
                 amplitude_um: a,
+                outside_validity: false,
             }
         })
         .collect();

@@ -164,6 +164,7 @@ fn hostile_values_never_panic() {
                     speed_rpm: r.value(),
                     freq_hz: r.vec(m),
                     amplitude_um: r.vec(m),
+                    outside_validity: i % 2 == 1,
                 })
                 .collect(),
             orders: r.vec(2),

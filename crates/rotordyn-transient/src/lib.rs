@@ -163,7 +163,8 @@ mod settings;
 mod simulate;
 
 pub use elements::{
-    elements_from_faults, LoosenessElement, NonlinearElement, OutputSpec, RubElement,
+    elements_from_faults, ElementWindow, LoosenessElement, NonlinearElement, OutputSpec,
+    RubElement, ValidityBreach,
 };
 pub use error::TransientError;
 pub use integrator::{Checkpoint, Integrator, LocatedEvent, Plan, StepOutcome};

@@ -165,4 +165,13 @@ pub struct TimeResponse {
     pub final_state: StateVector,
     /// `Some` when the run stopped on divergence; everything above is kept.
     pub diverged: Option<Divergence>,
+    /// Per element, the ranges of its local displacements and outputs over
+    /// the kept window (after the discarded periods).
+    #[serde(default)]
+    pub kept_extrema: Vec<crate::observe::KeptExtrema>,
+    /// The force laws used outside their range over the kept window
+    /// ([`crate::NonlinearElement::validity`]); empty: the run is within
+    /// the model's validity.
+    #[serde(default)]
+    pub validity: Vec<crate::ValidityBreach>,
 }

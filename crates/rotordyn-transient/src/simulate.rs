@@ -1,13 +1,14 @@
 //! The driver of a transient run: an [`Integrator`] over the time grid with
 //! the observers of [`crate::observe`] (probe recording, Poincaré sampling,
-//! divergence watch, whirl tracking), assembled into a [`TimeResponse`].
+//! divergence watch, whirl tracking, kept-window extrema for model
+//! validity), assembled into a [`TimeResponse`].
 
 use crate::elements::{elements_from_faults, NonlinearElement};
 use crate::error::TransientError;
 use crate::integrator::{Integrator, Plan};
 use crate::observe::{
-    diagnose, drive, DivergenceWatch, Observer, PoincareSampler, ProbeRecorder, Stepper,
-    WhirlTracker,
+    diagnose, drive, validity_breaches, DivergenceWatch, KeptExtrema, KeptWindowExtrema, Observer,
+    PoincareSampler, ProbeRecorder, Stepper, WhirlTracker,
 };
 use crate::reference::{ReferenceIntegrator, ReferenceSettings};
 use crate::response::{
@@ -61,6 +62,7 @@ pub fn simulate_with_plan(
     let mut integ = Integrator::with_plan(plan, elements, settings, start)?;
     let bound = divergence_bound(settings, elements, integ.length_scale);
     let run = observed_run(&mut integ, sys, elements, settings, bound)?;
+    let validity = validity_breaches(elements, &run.kept);
     let st = &integ.stats;
     let summary = Summary {
         steps: st.steps,
@@ -84,7 +86,7 @@ pub fn simulate_with_plan(
         energy: integ.energy_balance(),
         reduction: integ.model.physical.as_ref().map(|p| p.basis.summary()),
     };
-    Ok(run.response(plan.omega(), summary, &integ))
+    Ok(run.response(plan.omega(), summary, validity, &integ))
 }
 
 /// As [`simulate_with_plan`] with the [`ReferenceIntegrator`] (adaptive
@@ -108,6 +110,7 @@ pub fn simulate_reference(
         .fold(0.0_f64, f64::max);
     let bound = divergence_bound(settings, elements, if scale > 0.0 { scale } else { 1.0 });
     let run = observed_run(&mut integ, sys, elements, settings, bound)?;
+    let validity = validity_breaches(elements, &run.kept);
     let st = integ.stats();
     let summary = Summary {
         steps: st.grid_steps,
@@ -130,7 +133,7 @@ pub fn simulate_reference(
         energy: None,
         reduction: None,
     };
-    Ok(run.response(plan.omega(), summary, &integ))
+    Ok(run.response(plan.omega(), summary, validity, &integ))
 }
 
 /// The divergence bound: the settings' or 1e3 element length scales
@@ -153,11 +156,18 @@ struct ObservedRun {
     series: Vec<ProbeSeries>,
     poincare: PoincareSection,
     diverged: Option<Divergence>,
+    kept: Vec<KeptExtrema>,
 }
 
 impl ObservedRun {
     /// The response with the stepper's final state.
-    fn response<S: Stepper>(self, omega: f64, summary: Summary, s: &S) -> TimeResponse {
+    fn response<S: Stepper>(
+        self,
+        omega: f64,
+        summary: Summary,
+        validity: Vec<crate::ValidityBreach>,
+        s: &S,
+    ) -> TimeResponse {
         TimeResponse {
             omega_rad_s: omega,
             t: self.times,
@@ -170,6 +180,8 @@ impl ObservedRun {
                 v: s.v().to_vec(),
             },
             diverged: self.diverged,
+            kept_extrema: self.kept,
+            validity,
         }
     }
 }
@@ -211,9 +223,15 @@ fn observed_run<S: Stepper>(
     let mut poincare = PoincareSampler::new(pc_dofs, &sys.dofs, spp, discard, n_pc);
     let mut watch = DivergenceWatch::new(bound, spp);
     let mut whirl = WhirlTracker::new(&*s, elements, spp);
+    let mut kept = KeptWindowExtrema::new(elements, discard);
     {
-        let observers: &mut [&mut dyn Observer<S>] =
-            &mut [&mut watch, &mut whirl, &mut recorder, &mut poincare];
+        let observers: &mut [&mut dyn Observer<S>] = &mut [
+            &mut watch,
+            &mut whirl,
+            &mut recorder,
+            &mut poincare,
+            &mut kept,
+        ];
         drive(s, total, observers)?;
     }
     let omega = s.omega();
@@ -227,6 +245,7 @@ fn observed_run<S: Stepper>(
         series,
         poincare: poincare.into_section(),
         diverged,
+        kept: kept.into_extrema(),
     })
 }
 

@@ -24,8 +24,8 @@
 
 use super::common::{assemble, load_model, print_json, staged_output};
 use crate::case::{
-    add_probes, run_case, settings_from_model, CaseError, CaseIntegrator, Observe, SolverFailure,
-    VerdictChecks,
+    add_probes, run_case, settings_from_model, CaseError, CaseIntegrator, ModelValidity, Observe,
+    SolverFailure, VerdictChecks,
 };
 use crate::error::{CliError, CliResult};
 use rotordyn_io::{ColumnData, Table};
@@ -72,6 +72,9 @@ struct RunSummary<'a> {
     solver: &'a rotordyn_transient::Summary,
     diverged: &'a Option<rotordyn_transient::Divergence>,
     observe: &'a Observe,
+    /// Whether the force laws stayed within their range over the kept
+    /// window; outside it there is no motion verdict.
+    model_validity: ModelValidity,
     classification: &'a Option<rotordyn_signals::classify::Classification>,
     orders: &'a Option<rotordyn_signals::spectrum::OrderTable>,
     classification_half_dt: &'a Option<rotordyn_signals::classify::Classification>,
@@ -214,6 +217,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         solver: &r.summary,
         diverged: &r.diverged,
         observe: &observe,
+        model_validity: ModelValidity::of(&case),
         classification: &case.classification,
         orders: &case.orders,
         classification_half_dt: &case.half_dt,
@@ -337,6 +341,13 @@ fn print_report(
             .map(|(s, t)| format!("{s} {t:.4} s"))
             .collect();
         println!("  {}: {}", st.element, parts.join(", "));
+    }
+    if let Some(b) = case.outside_validity() {
+        println!(
+            "  motion at {}: no verdict — {}",
+            case.observe.dof,
+            crate::case::validity_label(b)
+        );
     }
     if let Some(c) = &case.classification {
         println!(

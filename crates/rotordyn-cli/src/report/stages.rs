@@ -503,6 +503,9 @@ fn verdict_of(r: &Result<CaseOutcome, String>) -> (String, String, bool) {
             if let Some(d) = &c.response.diverged {
                 return (format!("diverged ({})", d.cause), String::new(), false);
             }
+            if let Some(b) = c.outside_validity() {
+                return (crate::case::validity_label(b), String::new(), false);
+            }
             let a = c
                 .classification
                 .as_ref()
@@ -682,6 +685,7 @@ fn waterfall_section(
                         speed_rpm: s,
                         freq_hz: sp.freq_hz.clone(),
                         amplitude_um: sp.amplitude.iter().map(|a| a * 1e6).collect(),
+                        outside_validity: c.outside_validity().is_some(),
                     });
                 }
             }
@@ -806,6 +810,9 @@ fn bands_section(doc: &mut Doc, results: &Results, res: &Resolution, out: &Path)
 
 fn motion_category(c: &Result<CaseOutcome, String>) -> (usize, String) {
     match c {
+        Ok(c) if c.response.diverged.is_none() && c.outside_validity().is_some() => {
+            (7, "outside model validity".into())
+        }
         Ok(c) if c.response.diverged.is_none() => {
             match c.classification.as_ref().map(|k| k.verdict) {
                 Some(Motion::Period(1)) => (0, "period-1".into()),
@@ -835,11 +842,13 @@ fn bifurcation_section(
         "chaos",
         "undetermined",
         "diverged / failed",
+        "outside model validity",
     ]
     .iter()
     .map(|l| plot::Category {
         label: l.to_string(),
-        rgb: None,
+        // greyed: no verdict is claimed there
+        rgb: (*l == "outside model validity").then_some([150, 150, 150]),
     })
     .collect();
     type Sweep<'a> = (String, Vec<(f64, String)>, plot::AxisScale, &'a str);

@@ -23,6 +23,7 @@ pub fn motion_class(r: &PointRecord) -> MotionClass {
         PointStatus::Ok => match r.verdict.as_str() {
             "chaos" => MotionClass::Chaos,
             "quasi-periodic" => MotionClass::QuasiPeriodic,
+            super::record::OUTSIDE_VALIDITY => MotionClass::OutsideValidity,
             v => match v.strip_prefix("period-").and_then(|n| n.parse().ok()) {
                 Some(n) => MotionClass::Period(n),
                 None => MotionClass::Undetermined,
@@ -135,6 +136,7 @@ pub fn draw(
                             speed_rpm: rpm,
                             freq_hz: r.spectrum_order.iter().map(|o| o * rpm / 60.0).collect(),
                             amplitude_um: r.spectrum_amp.iter().map(|a| a * 1e6).collect(),
+                            outside_validity: !r.validity.is_empty(),
                         })
                     })
                     .collect();

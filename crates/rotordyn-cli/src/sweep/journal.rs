@@ -65,6 +65,8 @@ struct Shadow {
     poincare_velocity: Vec<F>,
     verdict_half_dt: String,
     dt_sensitive: bool,
+    #[serde(default)]
+    validity: String,
     diagnosis: String,
     #[serde(default)]
     spectrum_order: Vec<F>,
@@ -139,6 +141,7 @@ impl From<&PointRecord> for Shadow {
             poincare_velocity: fv(&r.poincare_velocity),
             verdict_half_dt: r.verdict_half_dt.clone(),
             dt_sensitive: r.dt_sensitive,
+            validity: r.validity.clone(),
             diagnosis: r.diagnosis.clone(),
             spectrum_order: fv(&r.spectrum_order),
             spectrum_amp: fv(&r.spectrum_amp),
@@ -169,6 +172,7 @@ impl TryFrom<Shadow> for PointRecord {
             poincare_velocity: vf(s.poincare_velocity),
             verdict_half_dt: s.verdict_half_dt,
             dt_sensitive: s.dt_sensitive,
+            validity: s.validity,
             diagnosis: s.diagnosis,
             spectrum_order: vf(s.spectrum_order),
             spectrum_amp: vf(s.spectrum_amp),

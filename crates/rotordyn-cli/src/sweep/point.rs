@@ -8,7 +8,9 @@
 //! largest rub `penetration` output (m) and the share of the simulated time
 //! (discard included) that a rub element spent in its `contact` state.
 
-use super::record::{PointRecord, PointStatus, SPECTRUM_MAX_BINS, SPECTRUM_MAX_ORDER};
+use super::record::{
+    PointRecord, PointStatus, OUTSIDE_VALIDITY, SPECTRUM_MAX_BINS, SPECTRUM_MAX_ORDER,
+};
 use crate::case::{run_case, settings_from_model, CaseOutcome, Observe};
 use crate::commands::common::{assemble, rpm_to_rad_s};
 use crate::error::{CliError, CliResult};
@@ -281,6 +283,10 @@ pub fn record_from_case(index: usize, values: &[f64], case: &CaseOutcome) -> Poi
         return rec;
     }
     let mut rec = PointRecord::failed(index, values.to_vec(), PointStatus::Ok, String::new());
+    if let Some(b) = case.outside_validity() {
+        rec.verdict = OUTSIDE_VALIDITY.to_string();
+        rec.validity = crate::case::validity_label(b);
+    }
     match &case.classification {
         Some(c) => {
             rec.verdict = verdict_label(c.verdict);
@@ -295,7 +301,8 @@ pub fn record_from_case(index: usize, values: &[f64], case: &CaseOutcome) -> Poi
                 .as_ref()
                 .map_or(f64::NAN, |l| l.per_second);
         }
-        None => rec.verdict = "undetermined".to_string(),
+        None if rec.validity.is_empty() => rec.verdict = "undetermined".to_string(),
+        None => {}
     }
     if let Some(t) = &case.orders {
         for (slot, line) in rec.orders.iter_mut().zip(&t.lines) {

@@ -16,6 +16,9 @@ pub enum PointStatus {
     Failed,
 }
 
+/// The verdict label of a point outside model validity.
+pub const OUTSIDE_VALIDITY: &str = "outside-validity";
+
 impl PointStatus {
     /// Lowercase label.
     pub fn as_str(self) -> &'static str {
@@ -62,6 +65,11 @@ pub struct PointRecord {
     pub verdict_half_dt: String,
     /// True when the Δt/2 verdict differs (a numerical artefact).
     pub dt_sensitive: bool,
+    /// `outside model validity (what, how far)` when a force law left its
+    /// range over the kept window (the verdict is then `outside-validity`
+    /// and no motion is claimed); empty within validity.
+    #[serde(default)]
+    pub validity: String,
     /// Diagnosis or failure message (empty when ok).
     pub diagnosis: String,
     /// Decimated amplitude spectrum of the observed DOF for the waterfall:
@@ -104,6 +112,7 @@ impl PointRecord {
             poincare_velocity: vec![],
             verdict_half_dt: String::new(),
             dt_sensitive: false,
+            validity: String::new(),
             diagnosis,
             spectrum_order: vec![],
             spectrum_amp: vec![],

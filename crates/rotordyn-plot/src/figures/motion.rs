@@ -15,6 +15,9 @@ pub enum MotionClass {
     Chaos,
     /// The classifier could not decide.
     Undetermined,
+    /// A force law left the range in which it is meaningful: no verdict
+    /// (drawn greyed).
+    OutsideValidity,
     /// The time integration diverged or failed.
     Diverged,
 }
@@ -28,6 +31,7 @@ impl MotionClass {
             MotionClass::QuasiPeriodic => "quasi-periodic".to_string(),
             MotionClass::Chaos => "chaos".to_string(),
             MotionClass::Undetermined => "undetermined".to_string(),
+            MotionClass::OutsideValidity => "outside model validity".to_string(),
             MotionClass::Diverged => "diverged".to_string(),
         }
     }
@@ -46,6 +50,7 @@ impl MotionClass {
             MotionClass::QuasiPeriodic => [240, 200, 60],
             MotionClass::Chaos => [213, 94, 0],
             MotionClass::Undetermined => [200, 200, 200],
+            MotionClass::OutsideValidity => [150, 150, 150],
             MotionClass::Diverged => [70, 70, 70],
         }
     }

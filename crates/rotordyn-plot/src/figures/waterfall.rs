@@ -33,6 +33,12 @@ pub struct SpeedSpectrum {
     pub freq_hz: Vec<f64>,
     /// Amplitude of each bin (µm), same length as `freq_hz`.
     pub amplitude_um: Vec<f64>,
+    /// The run at this speed left its model's validity (no verdict): the
+    /// stacked waterfall draws it greyed, clipped at the height of the
+    /// valid spectra's peak, and marks it; the amplitude scale is set by
+    /// the valid spectra only.
+    #[serde(default)]
+    pub outside_validity: bool,
 }
 
 /// Input of [`waterfall`] and [`waterfall_map`].
@@ -51,6 +57,9 @@ pub struct WaterfallData {
     /// Colour-map dynamic range in decades below the peak (default 4 when `None`).
     pub map_decades: Option<f64>,
 }
+
+/// Stroke of a spectrum outside model validity.
+const GREYED: RGBColor = RGBColor(150, 150, 150);
 
 struct Prepared<'a> {
     d: &'a WaterfallData,
@@ -71,6 +80,7 @@ fn prepare<'a>(data: &'a WaterfallData, ctx: &Ctx<'_>, map: bool) -> Result<Prep
         return Err(ctx.empty("spectra"));
     }
     let mut a_max = 0.0f64;
+    let mut a_valid = 0.0f64;
     let mut f_top = 0.0f64;
     for (i, s) in data.spectra.iter().enumerate() {
         if !s.speed_rpm.is_finite() {
@@ -87,9 +97,15 @@ fn prepare<'a>(data: &'a WaterfallData, ctx: &Ctx<'_>, map: bool) -> Result<Prep
         for (f, a) in s.freq_hz.iter().zip(&s.amplitude_um) {
             if f.is_finite() && a.is_finite() && *f >= 0.0 {
                 a_max = a_max.max(*a);
+                if !s.outside_validity {
+                    a_valid = a_valid.max(*a);
+                }
                 f_top = f_top.max(*f);
             }
         }
+    }
+    if a_valid > 0.0 {
+        a_max = a_valid;
     }
     if a_max <= 0.0 {
         return Err(ctx.empty("spectra[..].amplitude_um (no positive finite amplitude)"));
@@ -213,7 +229,14 @@ impl Prepared<'_> {
                 .iter()
                 .zip(&s.amplitude_um)
                 .filter(|(f, a)| f.is_finite() && a.is_finite() && **f >= 0.0 && **f <= self.f.hi())
-                .map(|(f, a)| (*f, s.speed_rpm + a.max(0.0) * self.rpm_per_um))
+                .map(|(f, a)| {
+                    let a = if s.outside_validity {
+                        a.clamp(0.0, self.a_max)
+                    } else {
+                        a.max(0.0)
+                    };
+                    (*f, s.speed_rpm + a * self.rpm_per_um)
+                })
                 .collect();
             if pts.is_empty() {
                 continue;
@@ -240,7 +263,21 @@ impl Prepared<'_> {
             area.draw(&Polygon::new(poly, WHITE.filled())).map_err(de)?;
             let runs = clip_polyline(&pix, &geo.rect);
             let _ = rank;
-            stroke_pixels(&area, target, &geo.rect, &runs, series(0), 1.6)?;
+            if s.outside_validity {
+                stroke_pixels(&area, target, &geo.rect, &runs, GREYED, 1.2)?;
+                let (xr, yr) = geo.px((self.f.hi(), s.speed_rpm));
+                area.draw(&Text::new(
+                    "outside model validity",
+                    (
+                        (xr - 4.0).clamp(-1e6, 1e6) as i32 - base.0,
+                        (yr - 3.0).clamp(-1e6, 1e6) as i32 - base.1,
+                    ),
+                    anchored(SMALL, HPos::Right, VPos::Bottom),
+                ))
+                .map_err(de)?;
+            } else {
+                stroke_pixels(&area, target, &geo.rect, &runs, series(0), 1.6)?;
+            }
             let baseline = vec![vec![(self.f.lo(), s.speed_rpm), (self.f.hi(), s.speed_rpm)]];
             polylines(
                 &mut ch,

@@ -21,7 +21,7 @@
 //! breakpoints; at a breakpoint the branch of the closed interval [0, δ] is
 //! taken). Switching functions: `s₀ = y`, `s₁ = y − δ` (m).
 
-use super::{check_positive, NonlinearElement, OutputSpec};
+use super::{check_positive, ElementWindow, NonlinearElement, OutputSpec, ValidityBreach};
 use crate::error::TransientError;
 use rotordyn_fe::{LoosenessForm, LoosenessPieces, LoosenessSpec};
 
@@ -36,6 +36,11 @@ pub struct LoosenessElement {
     k_gap: f64,
     k_above: f64,
 }
+
+/// Largest travel of the pedestal beyond the gap band [0, δ], in gaps δ, at
+/// which the support law is meaningful (see
+/// [`LoosenessElement::validity`](NonlinearElement::validity)).
+pub const MAX_TRAVEL_BEYOND_GAP: f64 = 1.0;
 
 const OUTPUTS: &[OutputSpec] = &[OutputSpec {
     name: "support_force",
@@ -142,6 +147,35 @@ impl NonlinearElement for LoosenessElement {
     /// Piecewise linear in y on every branch (both forms).
     fn affine_on_state(&self, _code: usize) -> bool {
         true
+    }
+
+    /// The law describes a bolted pedestal that lifts off within its bolt
+    /// play δ and is stopped on either side by the foundation and the bolt
+    /// (elastic, linear). Beyond the band [0, δ] the pedestal deflects the
+    /// stiff pieces: that deflection is meant to be small against the play
+    /// itself. The law is taken as meaningful while the travel beyond the
+    /// band over the kept window, `max(−y_min, y_max − δ)`, is at most one
+    /// play δ ([`MAX_TRAVEL_BEYOND_GAP`]): on the paper's kf3 = 1e9 N/m one
+    /// δ = 10 µm is already a support force of 1e4 N, ~300× the unbalance
+    /// force, far beyond what a linear bolt and foundation spring describe
+    /// (yield, separation of the foundation).
+    fn validity(&self, w: &ElementWindow<'_>) -> Option<ValidityBreach> {
+        let (lo, hi) = *w.q.first()?;
+        let travel = (-lo).max(hi - self.gap).max(0.0);
+        let limit = MAX_TRAVEL_BEYOND_GAP * self.gap;
+        (travel > limit).then(|| ValidityBreach {
+            element: self.name.clone(),
+            quantity: "pedestal travel beyond the gap band".into(),
+            unit: "m".into(),
+            value: travel,
+            limit,
+            ratio: travel / limit,
+            why: format!(
+                "a piecewise-linear support holds while the pedestal stays within its play \
+                 δ = {:.3e} m plus at most {MAX_TRAVEL_BEYOND_GAP}·δ of elastic deflection of the stops",
+                self.gap
+            ),
+        })
     }
 
     /// The secant form jumps by (k_f3 − k_f2)·δ at the gap edges.

@@ -20,9 +20,11 @@
 
 mod looseness;
 mod rub;
+mod validity;
 
 pub use looseness::LoosenessElement;
 pub use rub::RubElement;
+pub use validity::{ElementWindow, ValidityBreach};
 
 use crate::error::TransientError;
 use rotordyn_fe::{DofMap, FaultSpec};
@@ -146,6 +148,15 @@ pub trait NonlinearElement: Debug + Send + Sync {
     /// (`backward`: the orbit turns against Ω) and the growth rate of its
     /// orbit radius (1/s). `None` when the element has nothing to say.
     fn divergence_hint(&self, _backward_whirl: bool, _growth_rate: f64) -> Option<String> {
+        None
+    }
+
+    /// Whether the force law was used outside the range in which it is
+    /// meaningful, judged from the extrema of the element's local state and
+    /// outputs over the kept (analysed) window of a run (see
+    /// [`ElementWindow`]). `None`: within its range, or the element states
+    /// no range (the default).
+    fn validity(&self, _window: &ElementWindow<'_>) -> Option<ValidityBreach> {
         None
     }
 }

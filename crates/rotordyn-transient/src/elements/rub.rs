@@ -28,7 +28,7 @@
 //! `r = 0`. Switching functions: `s₀ = δr` (m), and for un-regularised `Slip`
 //! `s₁ = v_s` (m/s).
 
-use super::{check_positive, NonlinearElement, OutputSpec};
+use super::{check_positive, ElementWindow, NonlinearElement, OutputSpec, ValidityBreach};
 use crate::error::TransientError;
 use rotordyn_fe::{FrictionLaw, NormalLaw, RubSpec};
 
@@ -43,6 +43,13 @@ pub struct RubElement {
     friction: FrictionLaw,
     radius: f64,
 }
+
+/// Largest penetration, as a fraction of the clearance, at which the contact
+/// law is meaningful (see [`RubElement::validity`](NonlinearElement::validity)).
+pub const MAX_PENETRATION_PER_CLEARANCE: f64 = 0.5;
+
+/// Index of the `penetration` output in `OUTPUTS`.
+const PENETRATION: usize = 3;
 
 const OUTPUTS: &[OutputSpec] = &[
     OutputSpec {
@@ -293,6 +300,36 @@ impl NonlinearElement for RubElement {
 
     fn whirl_pair(&self) -> Option<(usize, usize)> {
         Some((0, 1))
+    }
+
+    /// The contact law stands for a small local deformation of disk and
+    /// casing about a rigid circular stator of radius `c`: the normal force
+    /// `k_r·δr` (or Hertz) and the normal `n = q/r` of the undeformed
+    /// circle. It is meaningful while the largest penetration over the kept
+    /// window is small against the clearance, `max δr ≤ ½c`
+    /// ([`MAX_PENETRATION_PER_CLEARANCE`]): at δr = c the "local"
+    /// deformation is as large as the whole gap, the casing would have to
+    /// move as a body (its own mass and supports, not modelled) and the
+    /// penetration is no longer small against the contact geometry. The
+    /// paper preset at 4500 rpm reaches δr/c ≈ 0.07; in full annular rub
+    /// above ≈ 5000 rpm the disk orbit is ≈ 10 mm, δr/c ≈ 47.
+    fn validity(&self, w: &ElementWindow<'_>) -> Option<ValidityBreach> {
+        let pen = w.outputs.get(PENETRATION)?.1;
+        let limit = MAX_PENETRATION_PER_CLEARANCE * self.clearance;
+        (pen > limit).then(|| ValidityBreach {
+            element: self.name.clone(),
+            quantity: "max penetration".into(),
+            unit: "m".into(),
+            value: pen,
+            limit,
+            ratio: pen / limit,
+            why: format!(
+                "a contact spring on a rigid stator holds for penetrations small against the \
+                 clearance (≤ {MAX_PENETRATION_PER_CLEARANCE}·c, c = {:.3e} m); this run reaches {:.2}·c",
+                self.clearance,
+                pen / self.clearance
+            ),
+        })
     }
 
     fn divergence_hint(&self, backward_whirl: bool, growth_rate: f64) -> Option<String> {

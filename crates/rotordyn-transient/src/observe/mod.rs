@@ -14,6 +14,7 @@
 //! | [`WhirlTracker`] | the lateral elements' last state and per-period orbit radius | every step |
 //! | [`ProbeRecorder`] | the probe and element-output series | kept steps, decimated |
 //! | [`PoincareSampler`] | the once-per-period section | kept periods |
+//! | [`KeptWindowExtrema`] | the elements' state and output ranges (model validity) | kept steps |
 //!
 //! Order matters where an observer reconstructs state rows (the modal
 //! propagator keeps only the nonlinear DOFs' rows current between syncs):
@@ -21,11 +22,13 @@
 //! state the step left, and the recorder reads only the rows it reconstructs.
 
 mod divergence;
+mod kept_window;
 mod poincare;
 mod probes;
 mod whirl;
 
 pub use divergence::{diagnose, DivergenceWatch, Trigger};
+pub use kept_window::{validity_breaches, KeptExtrema, KeptWindowExtrema};
 pub use poincare::PoincareSampler;
 pub use probes::ProbeRecorder;
 pub use whirl::{WhirlTrack, WhirlTracker};
