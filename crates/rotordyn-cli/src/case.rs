@@ -9,7 +9,8 @@ use rotordyn_fe::RotorSystem;
 use rotordyn_model::Model;
 use rotordyn_signals::chaos::LyapunovExponent;
 use rotordyn_signals::classify::{
-    classify, compare_verdicts, Classification, ClassifyInput, ClassifyOptions, VerdictComparison,
+    classify, compare_verdicts, Classification, ClassifyInput, ClassifyOptions, Quantity,
+    SectionCoordinate, VerdictComparison,
 };
 use rotordyn_signals::poincare::PoincareSection;
 use rotordyn_signals::spectrum::{
@@ -368,7 +369,8 @@ pub fn analyse(
         .ok()
     });
     // Tolerances are relative to the attractor's size (the whole recorded
-    // waveform), not to the spread of the section itself.
+    // waveforms), per quantity over both axes of the orbit, not to the
+    // spread of the section itself.
     let span = |v: &[f64]| {
         let (lo, hi) = v
             .iter()
@@ -377,6 +379,28 @@ pub fn analyse(
             });
         hi - lo
     };
+    let vx = series(r, &format!("{}.vel", observe.orbit_x))
+        .map(<[f64]>::to_vec)
+        .unwrap_or_default();
+    let (sx, svx) = (take(&x), take(&vx));
+    let extra = [
+        SectionCoordinate {
+            values: &sx,
+            quantity: Quantity::Displacement,
+            span: Some(span(&x)),
+        },
+        SectionCoordinate {
+            values: &svx,
+            quantity: Quantity::Velocity,
+            span: (!vx.is_empty()).then(|| span(&vx)),
+        },
+    ];
+    let extra = if observe.orbit_x == observe.dof {
+        &extra[..0]
+    } else {
+        &extra[..]
+    };
+    let opts = accuracy_floor(settings, &[&y, &x], [span(&y).max(span(&x)), span(&vy)]);
     let classification = Some(classify(
         &ClassifyInput {
             section: &section,
@@ -384,8 +408,9 @@ pub fn analyse(
             lyapunov,
             rev_hz,
             attractor_span: Some([span(&y), span(&vy)]),
+            extra,
         },
-        &ClassifyOptions::default(),
+        &opts,
     ));
     Ok(Analysis {
         y,
@@ -396,6 +421,35 @@ pub fn analyse(
         orders,
         classification,
     })
+}
+
+/// The classifier's options with the integrator's absolute accuracy floor:
+/// a section mismatch below what the run resolves is not structure. The
+/// displacement floor is the Newton solve's rounding floor 1e3·ε·max|q|
+/// plus its increment tolerance accumulated over one revolution,
+/// `tol_increment`·(displacement travelled per revolution ≈ 2·span); the
+/// velocity floor is the same fraction of the velocity span
+/// (`spans` = [displacement, velocity] of the observed motion).
+pub fn accuracy_floor(
+    settings: &TransientSettings,
+    displacements: &[&[f64]],
+    spans: [f64; 2],
+) -> ClassifyOptions {
+    let q_max = displacements
+        .iter()
+        .flat_map(|d| d.iter())
+        .fold(0.0f64, |m, a| m.max(a.abs()));
+    let floor = 1e3 * f64::EPSILON * q_max + settings.newton.tol_increment * 2.0 * spans[0];
+    let rel = if spans[0] > 0.0 {
+        floor / spans[0]
+    } else {
+        0.0
+    };
+    ClassifyOptions {
+        abs_tol: floor,
+        abs_tol_velocity: rel * spans[1],
+        ..ClassifyOptions::default()
+    }
 }
 
 /// Which integrator a case runs on.

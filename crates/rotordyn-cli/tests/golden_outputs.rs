@@ -19,10 +19,10 @@ mod common;
 const PINNED: &[(&str, &str)] = &[
     ("g1/poincare.parquet", "c381926522f14ae1"),
     ("g1/probes.parquet", "ea8dce32d1889774"),
-    ("g1/summary.json", "cd7cd3a4015a326e"),
+    ("g1/summary.json", "f6ac7729ebfdc841"),
     ("g2/poincare.parquet", "909803ee22fb8a5e"),
     ("g2/probes.parquet", "cfb1adba601eae5e"),
-    ("g2/summary.json", "0c77cb52b6d1b82e"),
+    ("g2/summary.json", "a76224a1a795e036"),
     ("g3/bifurcation.png", "f669ea539d920e02"),
     ("g3/bifurcation.svg", "ee6c4a3cd479b168"),
     ("g3/journal.jsonl", "17a4738aee88fc4f"),

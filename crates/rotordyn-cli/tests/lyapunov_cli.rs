@@ -1,9 +1,12 @@
 //! `rotordyn run --lyapunov` / `rotordyn sweep --lyapunov`: the largest
 //! Lyapunov exponent (two trajectories, Benettin) reaches the motion
 //! classifier. On the paper preset: at 2000 rpm the orbit is period-1 and
-//! must contract (λ < 0: a stable periodic orbit); at 6000 rpm the pedestal
+//! must contract (λ < 0: a stable periodic orbit); at 5000 rpm the pedestal
 //! (node 6) is chaotic by the 0-1 test and λ must be positive beyond the
 //! classifier's 0.01 per revolution, as the verdict's reason then states.
+//! (Until issue 15 this used 6000 rpm; there the preset is in full annular
+//! rub with a 9 mm orbit, outside the contact law's validity, and gets no
+//! verdict. 5000 rpm is within it.)
 //! Without the flag no exponent is computed.
 
 use std::path::PathBuf;
@@ -44,7 +47,7 @@ fn run_lyapunov_tells_a_stable_orbit_from_chaos() {
         "chaos",
         &[
             "--speed",
-            "6000",
+            "5000",
             "--figure",
             "node6",
             "--revs",
@@ -71,7 +74,7 @@ fn sweep_lyapunov_fills_the_column_and_the_identity() {
         "sweep",
         "paper",
         "--param",
-        "speed=2000,6000",
+        "speed=2000,5000",
         "--observe",
         "node6.y",
         "--revs",

@@ -329,6 +329,7 @@ pub fn analyze_input(
         lyapunov: extras.lyapunov,
         rev_hz,
         attractor_span,
+        extra: &[],
     };
     let mut classification = classify(&input, &opts.classify);
     let mut ros = None;

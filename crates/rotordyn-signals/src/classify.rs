@@ -5,14 +5,24 @@
 //! largest-Lyapunov-exponent estimate (two-trajectory from the simulator or Rosenstein).
 //!
 //! **Numbers** (all in [`ClassificationNumbers`]):
-//! - period mismatch e(n) = max_k max_c |P_c(k+n) − P_c(k)| / span_c, over the section
-//!   coordinates c (displacement, velocity) with span_c = max − min of that
-//!   coordinate, or the attractor span given by the caller (the span of the whole
-//!   signal, recommended), floored at 1e-9·max|P_c| so that round-off of a constant
-//!   section is not taken for structure; the period is the smallest n ≤ `max_period` with
-//!   e(n) ≤ tol = `rel_tol` + `abs_tol`/span_x (`abs_tol` in displacement units; a
-//!   constant section is period-1). Tie `rel_tol` to the integration accuracy: a
-//!   section that changes at Δt/2 by more than tol·span cannot be resolved at that tol.
+//! - period mismatch e(n) = max_c max(0, max_k |P_c(k+n) − P_c(k)| − a_q) / S_q, over
+//!   the section coordinates c: the observed displacement and velocity, plus any
+//!   further coordinates sampled at the same instants ([`ClassifyInput::extra`], e.g.
+//!   the other axis of the orbit). **Scales are per physical quantity, not per axis**:
+//!   every displacement coordinate shares one scale S_x, every velocity coordinate
+//!   another S_v, the largest span (max − min) among the coordinates of that
+//!   quantity, or the attractor spans given by the caller (the span of the whole
+//!   signals, recommended) if larger. So a coordinate that barely moves (a pedestal
+//!   DOF of 1e-9 m beside a shaft orbit of 1e-5 m) is judged against the motion's
+//!   scale: its 1e-14 m ringing of a stiff mode is 1e-9 of the motion, not 1e-5 of
+//!   its own span. `a_q` is the absolute accuracy floor of the quantity
+//!   ([`ClassifyOptions::abs_tol`], [`ClassifyOptions::abs_tol_velocity`]): a mismatch
+//!   below what the integrator resolves is not structure. Each scale is floored at
+//!   1e-9·max|P| of its quantity, so that round-off of a constant section is not taken
+//!   for structure. The period is the smallest n ≤ `max_period` with
+//!   e(n) ≤ tol = `rel_tol` (a constant section is period-1). Tie `rel_tol` to the
+//!   integration accuracy: a section that changes at Δt/2 by more than tol·S cannot be
+//!   resolved at that tol.
 //! - K of the 0-1 test on the displacement section ([`crate::chaos::zero_one`]).
 //! - λ per revolution, λ/f_rev, from the given exponent.
 //! - harmonic power fraction at f_rev/n (n the period, or the best n ≤ 8), line power
@@ -79,8 +89,12 @@ pub struct ClassifyOptions {
     pub max_period: usize,
     /// Relative period tolerance, fraction of the section span (default 1e-6).
     pub rel_tol: f64,
-    /// Absolute tolerance floor, displacement units (default 0).
+    /// Absolute accuracy floor of displacement coordinates, displacement units
+    /// (default 0): a section mismatch below it is not structure.
     pub abs_tol: f64,
+    /// Absolute accuracy floor of velocity coordinates, velocity units (default 0).
+    #[serde(default)]
+    pub abs_tol_velocity: f64,
     /// Minimum section points for any verdict (default 64).
     pub min_points: usize,
     /// Minimum section points for the 0-1 test (default 200).
@@ -110,6 +124,7 @@ impl Default for ClassifyOptions {
             max_period: 32,
             rel_tol: 1e-6,
             abs_tol: 0.0,
+            abs_tol_velocity: 0.0,
             min_points: 64,
             min_points_chaos: 200,
             k_chaos: 0.8,
@@ -129,9 +144,12 @@ impl Default for ClassifyOptions {
 pub struct ClassificationNumbers {
     /// Number of section points used.
     pub n_points: usize,
-    /// Scale of the displacement used for the tolerance (attractor span or section
-    /// span, see module doc), signal units.
+    /// Shared scale S_x of the displacement coordinates used for the tolerance
+    /// (attractor or section span, see module doc), signal units.
     pub span: f64,
+    /// Shared scale S_v of the velocity coordinates (0: no velocity coordinate).
+    #[serde(default)]
+    pub velocity_span: f64,
     /// Normalised period tolerance used.
     pub tolerance: f64,
     /// Minimal period found, revolutions.
@@ -179,9 +197,35 @@ pub struct ClassifyInput<'a> {
     pub lyapunov: Option<&'a LyapunovExponent>,
     /// Running speed, Hz.
     pub rev_hz: f64,
-    /// Attractor size (max − min of the whole displacement and velocity signals) used
-    /// to scale the period tolerance; None: the section's own span.
+    /// Attractor size (max − min of the whole displacement and velocity signals, the
+    /// largest over the coordinates of each quantity) used to scale the period
+    /// tolerance; None: the section coordinates' own spans.
     pub attractor_span: Option<[f64; 2]>,
+    /// Further section coordinates at the same instants (e.g. the other axis of the
+    /// orbit and its velocity); each shares the scale of its quantity.
+    pub extra: &'a [SectionCoordinate<'a>],
+}
+
+/// Physical quantity of a section coordinate: coordinates of one quantity share a
+/// tolerance scale.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// A displacement (m, or signal units).
+    Displacement,
+    /// A velocity (m/s, or signal units per second).
+    Velocity,
+}
+
+/// One further section coordinate: its values at the section instants and quantity.
+#[derive(Debug, Clone, Copy)]
+pub struct SectionCoordinate<'a> {
+    /// Values, one per section point (same length as the section).
+    pub values: &'a [f64],
+    /// What they measure.
+    pub quantity: Quantity,
+    /// Span (max − min) of the coordinate's whole waveform, if known: joins the
+    /// attractor span of its quantity.
+    pub span: Option<f64>,
 }
 
 fn span_of(v: &[f64]) -> f64 {
@@ -194,18 +238,35 @@ fn span_of(v: &[f64]) -> f64 {
     }
 }
 
-/// Normalised period mismatch e(n) (see module doc).
-fn mismatch(coords: &[(&[f64], f64)], n: usize) -> f64 {
+/// Normalised period mismatch e(n) (see module doc): coordinates with their shared
+/// scale S_q and absolute floor a_q.
+fn mismatch(coords: &[(&[f64], f64, f64)], n: usize) -> f64 {
     let mut e: f64 = 0.0;
-    for &(c, span) in coords {
-        if span <= 0.0 {
+    for &(c, scale, floor) in coords {
+        if scale <= 0.0 {
             continue;
         }
+        let mut d: f64 = 0.0;
         for k in 0..c.len().saturating_sub(n) {
-            e = e.max((c[k + n] - c[k]).abs() / span);
+            d = d.max((c[k + n] - c[k]).abs());
         }
+        e = e.max((d - floor).max(0.0) / scale);
     }
     e
+}
+
+/// Shared scale of the coordinates `cs` of one quantity: the largest of their spans
+/// and the attractor span `given`, floored at 1e-9·max|P| (see module doc).
+fn shared_scale(cs: &[&[f64]], given: Option<f64>) -> f64 {
+    let span = cs.iter().map(|c| span_of(c)).fold(0.0, f64::max);
+    let amp = cs
+        .iter()
+        .flat_map(|c| c.iter())
+        .fold(0.0f64, |m, a| m.max(a.abs()));
+    given
+        .filter(|s| *s > 0.0 && s.is_finite())
+        .map_or(span, |g| g.max(span))
+        .max(1e-9 * amp)
 }
 
 /// Median nearest-neighbour distance among `pts`.
@@ -267,18 +328,45 @@ fn undetermined(numbers: ClassificationNumbers, reason: String) -> Classificatio
 pub fn classify(input: &ClassifyInput<'_>, opts: &ClassifyOptions) -> Classification {
     let sec = input.section;
     let n_points = sec.x.len();
-    let scale = |v: &[f64], given: Option<f64>| {
-        let floor = 1e-9 * v.iter().fold(0.0f64, |m, a| m.max(a.abs()));
-        given
-            .filter(|s| *s > 0.0 && s.is_finite())
-            .unwrap_or_else(|| span_of(v))
-            .max(floor)
+    // the section's coordinates by quantity (finite, full length only)
+    let usable = |c: &[f64]| c.len() == n_points && c.iter().all(|a| a.is_finite());
+    let mut disp: Vec<&[f64]> = vec![&sec.x];
+    let mut vel: Vec<&[f64]> = Vec::new();
+    let mut given = input
+        .attractor_span
+        .map(|s| s.map(Some))
+        .unwrap_or([None; 2]);
+    if let Some(v) = sec.v.as_deref().filter(|v| usable(v)) {
+        vel.push(v);
+    }
+    let join = |g: &mut Option<f64>, s: Option<f64>| {
+        if let Some(s) = s.filter(|s| s.is_finite() && *s > 0.0) {
+            *g = Some(g.filter(|g| g.is_finite()).map_or(s, |g| g.max(s)));
+        }
     };
-    let span = scale(&sec.x, input.attractor_span.map(|s| s[0]));
-    let tolerance = opts.rel_tol + if span > 0.0 { opts.abs_tol / span } else { 0.0 };
+    for c in input.extra.iter().filter(|c| usable(c.values)) {
+        match c.quantity {
+            Quantity::Displacement => {
+                disp.push(c.values);
+                join(&mut given[0], c.span);
+            }
+            Quantity::Velocity => {
+                vel.push(c.values);
+                join(&mut given[1], c.span);
+            }
+        }
+    }
+    let span = shared_scale(&disp, given[0]);
+    let velocity_span = if vel.is_empty() {
+        0.0
+    } else {
+        shared_scale(&vel, given[1])
+    };
+    let tolerance = opts.rel_tol;
     let mut numbers = ClassificationNumbers {
         n_points,
         span,
+        velocity_span,
         tolerance,
         lyapunov: input.lyapunov.cloned(),
         lyapunov_per_rev: input
@@ -308,16 +396,18 @@ pub fn classify(input: &ClassifyInput<'_>, opts: &ClassifyOptions) -> Classifica
             "the Poincaré section contains non-finite values".into(),
         );
     }
-    let mut coords: Vec<(&[f64], f64)> = vec![(&sec.x, span)];
-    if let Some(v) = &sec.v {
-        if v.len() == n_points && v.iter().all(|a| a.is_finite()) {
-            coords.push((v, scale(v, input.attractor_span.map(|s| s[1]))));
-        }
-    }
+    let coords: Vec<(&[f64], f64, f64)> = disp
+        .iter()
+        .map(|c| (*c, span, opts.abs_tol.max(0.0)))
+        .chain(
+            vel.iter()
+                .map(|c| (*c, velocity_span, opts.abs_tol_velocity.max(0.0))),
+        )
+        .collect();
     let mut best: Option<(u32, f64)> = None;
     let mut period = None;
     for n in 1..=opts.max_period {
-        let e = if span <= 0.0 && coords.iter().all(|c| c.1 <= 0.0) {
+        let e = if coords.iter().all(|c| c.1 <= 0.0) {
             0.0
         } else {
             mismatch(&coords, n)

@@ -93,6 +93,7 @@ fn degenerate_inputs_are_errors_not_panics() {
             lyapunov: None,
             rev_hz: 0.0,
             attractor_span: Some([f64::NAN, -1.0]),
+            extra: &[],
         },
         &ClassifyOptions::default(),
     );
@@ -271,6 +272,7 @@ fn noisy_measured_period_two() {
             lyapunov: None,
             rev_hz: rev,
             attractor_span: Some([span, 0.0]),
+            extra: &[],
         },
         &ClassifyOptions {
             rel_tol: 8.0 * sigma / span,

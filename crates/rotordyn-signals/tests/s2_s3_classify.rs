@@ -65,6 +65,7 @@ fn s2_poincare_period_six() {
                 lyapunov: None,
                 rev_hz: 1.0,
                 attractor_span: None,
+                extra: &[],
             },
             &ClassifyOptions::default(),
         );
@@ -128,6 +129,7 @@ fn period_one_to_four() {
                 lyapunov: None,
                 rev_hz: rev,
                 attractor_span: Some([span(&y), span(&v)]),
+                extra: &[],
             },
             &ClassifyOptions::default(),
         );
@@ -165,6 +167,7 @@ fn quasi_periodic_two_tone() {
             lyapunov: None,
             rev_hz: rev,
             attractor_span: None,
+            extra: &[],
         },
         &ClassifyOptions::default(),
     );
@@ -187,6 +190,7 @@ fn too_few_points_and_verdict_comparison() {
             lyapunov: None,
             rev_hz: 1.0,
             attractor_span: None,
+            extra: &[],
         },
         &ClassifyOptions::default(),
     );
@@ -203,6 +207,7 @@ fn too_few_points_and_verdict_comparison() {
             lyapunov: None,
             rev_hz: 1.0,
             attractor_span: None,
+            extra: &[],
         },
         &ClassifyOptions::default(),
     );
@@ -217,6 +222,7 @@ fn too_few_points_and_verdict_comparison() {
             lyapunov: None,
             rev_hz: 1.0,
             attractor_span: None,
+            extra: &[],
         },
         &ClassifyOptions::default(),
     );
