@@ -3,14 +3,15 @@
 //! optional evidence for the verdict (the Δt/2 check, the largest Lyapunov
 //! exponent). Shared by `run`, `sweep` and `paper`.
 
+use crate::certify::Certify;
 use crate::commands::common::rpm_to_rad_s;
 use crate::error::{CliError, CliResult};
 use rotordyn_fe::RotorSystem;
 use rotordyn_model::Model;
+use rotordyn_signals::certificate::Certificate;
 use rotordyn_signals::chaos::LyapunovExponent;
 use rotordyn_signals::classify::{
-    classify, compare_verdicts, Classification, ClassifyInput, ClassifyOptions, Quantity,
-    SectionCoordinate, VerdictComparison,
+    classify, Classification, ClassifyInput, ClassifyOptions, Motion, Quantity, SectionCoordinate,
 };
 use rotordyn_signals::poincare::PoincareSection;
 use rotordyn_signals::spectrum::{
@@ -231,15 +232,25 @@ pub struct CaseOutcome {
     pub spectrum: Option<Spectrum>,
     /// Order amplitudes (1X, 2X, 3X, ½X, ⅓X, ¼X).
     pub orders: Option<OrderTable>,
-    /// Motion classification at Δt.
+    /// Motion classification at Δt (None outside model validity).
     pub classification: Option<Classification>,
-    /// Classification at Δt/2 (when verified).
-    pub half_dt: Option<Classification>,
-    /// Agreement of the two verdicts.
-    pub dt_check: Option<VerdictComparison>,
+    /// The verdict's certificate (when `VerdictChecks::certify` asks for
+    /// one and the case has a verdict).
+    pub certificate: Option<Certificate>,
 }
 
 impl CaseOutcome {
+    /// The verdict at the second convergence level (Δt/2), when it ran.
+    pub fn half_dt_verdict(&self) -> Option<Motion> {
+        self.certificate
+            .as_ref()?
+            .convergence
+            .as_ref()?
+            .verdicts
+            .get(1)
+            .copied()
+    }
+
     /// The force laws the run used outside their range over the kept
     /// window (`TimeResponse::validity`); `None` when within the model's
     /// validity. Such a case has no motion verdict.
@@ -459,19 +470,18 @@ pub enum CaseIntegrator {
     #[default]
     Newmark,
     /// The adaptive reference integrator (`rotordyn_transient::reference`)
-    /// on the same grid; its "Δt/2" check re-runs at rtol/100.
+    /// on the same grid; its convergence levels are rtol/100 and rtol/10⁴.
     Reference(ReferenceSettings),
 }
 
 /// Optional evidence for a case's motion verdict, each costing runs.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct VerdictChecks {
-    /// Re-run at Δt/2 and compare the verdicts (one more run at twice the
-    /// steps).
-    pub half_dt: bool,
+    /// How much of the verdict's certificate runs ([`crate::certify`]).
+    pub certify: Certify,
     /// Estimate the largest Lyapunov exponent over the kept revolutions
     /// (two trajectories, see [`lyapunov_of`]) and give it to the
-    /// classifier (one more pair of runs; at Δt/2 too with `half_dt`).
+    /// classifier (one more pair of runs, at Δt).
     pub lyapunov: bool,
     /// The integrator of the case's runs.
     pub integrator: CaseIntegrator,
@@ -514,7 +524,8 @@ pub fn lyapunov_of(
 /// step matrix): what failed, and what to change.
 #[derive(Clone, Debug, Serialize)]
 pub struct SolverFailure {
-    /// Which run failed: `Δt` (the case's run) or `Δt/2` (the verdict check).
+    /// Which run failed: `Δt` (the case's run) or a certificate run (`Δt/2`,
+    /// `Δt/4`, `persistence`, `reference`).
     pub run: &'static str,
     /// The solver's message.
     pub message: String,
@@ -647,30 +658,19 @@ pub fn run_case(
         .validate()
         .and_then(|()| Plan::new(sys, omega, &elements, settings.reduction))
         .map_err(|e| failed("Δt", &e, None))?;
-    let run = |s: &TransientSettings, tighter: bool| match checks.integrator {
-        CaseIntegrator::Newmark => simulate_with_plan(&plan, sys, &elements, s, &start),
+    let response = match checks.integrator {
+        CaseIntegrator::Newmark => simulate_with_plan(&plan, sys, &elements, &settings, &start),
         CaseIntegrator::Reference(r) => {
-            let r = ReferenceSettings {
-                rtol: if tighter {
-                    (r.rtol / 100.0).max(1e-13)
-                } else {
-                    r.rtol
-                },
-                ..r
-            };
-            simulate_reference(&plan, sys, &elements, s, &start, &r)
+            simulate_reference(&plan, sys, &elements, &settings, &start, &r)
         }
-    };
-    let response = run(&settings, false).map_err(|e| failed("Δt", &e, None))?;
+    }
+    .map_err(|e| failed("Δt", &e, None))?;
     // a run outside the model's validity gets no verdict: no evidence for one
     let valid = response.validity.is_empty();
     // the exponent only of a run that stayed bounded
-    let lyapunov = |s: &TransientSettings, r: &TimeResponse| {
-        (checks.lyapunov && valid && r.diverged.is_none())
-            .then(|| lyapunov_of(&plan, &elements, s, &start))
-            .flatten()
-    };
-    let lam = lyapunov(&settings, &response);
+    let lam = (checks.lyapunov && valid && response.diverged.is_none())
+        .then(|| lyapunov_of(&plan, &elements, &settings, &start))
+        .flatten();
     let mut a = analyse(&response, observe, &settings, speed_rpm, lam.as_ref())?;
     if !valid {
         a.classification = None;
@@ -686,24 +686,23 @@ pub fn run_case(
         spectrum: a.spectrum,
         orders: a.orders,
         classification: a.classification,
-        half_dt: None,
-        dt_check: None,
+        certificate: None,
     };
-    if let (Some(c), true) = (&outcome.classification, checks.half_dt) {
-        let mut half = settings.clone();
-        half.steps_per_period *= 2;
-        half.decimation = settings.decimation.max(1) * 2;
-        // the reference integrator's check is a tighter tolerance on the same grid
-        let reference = matches!(checks.integrator, CaseIntegrator::Reference(_));
-        let half = if reference { settings.clone() } else { half };
-        let r2 = match run(&half, reference) {
-            Ok(r2) => r2,
-            Err(e) => return Err(failed("Δt/2", &e, Some(Box::new(outcome)))),
+    if outcome.classification.is_some() && checks.certify != Certify::None {
+        let ctx = crate::certify::Context {
+            plan: &plan,
+            sys,
+            elements: &elements,
+            settings: &settings,
+            start: &start,
+            observe,
+            speed_rpm,
+            integrator: checks.integrator,
         };
-        let lam2 = lyapunov(&half, &r2);
-        let c2 = analyse(&r2, observe, &half, speed_rpm, lam2.as_ref())?.classification;
-        outcome.dt_check = c2.as_ref().map(|c2| compare_verdicts(c, c2));
-        outcome.half_dt = c2;
+        match crate::certify::certify(&ctx, &outcome, checks.certify) {
+            Ok(c) => outcome.certificate = Some(c),
+            Err(f) => return Err(failed(f.run, &f.error, Some(Box::new(outcome)))),
+        }
     }
     Ok(outcome)
 }

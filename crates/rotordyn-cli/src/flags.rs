@@ -99,3 +99,21 @@ mod tests {
         );
     }
 }
+
+/// The certificate level of `--verify-dt` and `--certify LEVEL`:
+/// `--verify-dt` alone is `dt`; both together must agree on at least `dt`
+/// (`--verify-dt --certify none` is a contradiction).
+pub fn certify_level(
+    verify_dt: bool,
+    certify: Option<crate::certify::Certify>,
+) -> crate::error::CliResult<crate::certify::Certify> {
+    use crate::certify::Certify;
+    match (verify_dt, certify) {
+        (true, Some(Certify::None)) => Err(crate::error::CliError::input(
+            "--verify-dt with --certify none: drop one of the two (--verify-dt is --certify dt)",
+        )),
+        (true, None) => Ok(Certify::Dt),
+        (_, Some(c)) => Ok(c),
+        (false, None) => Ok(Certify::None),
+    }
+}

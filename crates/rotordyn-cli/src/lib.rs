@@ -1,6 +1,7 @@
 //! The `rotordyn` command-line program, as a library so tests can drive it.
 
 pub mod case;
+pub mod certify;
 pub mod commands;
 pub mod diagnostic;
 pub mod error;

@@ -127,16 +127,23 @@ enum Command {
         /// Draw the 4-panel figure at this node (e.g. node4, node6) and classify there.
         #[arg(long)]
         figure: Option<String>,
-        /// Re-run at Δt/2 and check the motion verdict.
+        /// Re-run at Δt/2 and certify the motion verdict on the two steps
+        /// (the same as --certify dt).
         #[arg(long)]
         verify_dt: bool,
+        /// The verdict's certificate: `none`, `dt` (convergence at Δt and
+        /// Δt/2: one more run at twice the steps) or `full` (Δt, Δt/2, Δt/4,
+        /// persistence over a second kept window, and the reference
+        /// integrator: about eight runs' worth). Outcome: certified,
+        /// artefact, transient or unresolved, with its numbers in the summary.
+        #[arg(long, value_enum, value_name = "none|dt|full")]
+        certify: Option<rotordyn_cli::certify::Certify>,
         /// Estimate the largest Lyapunov exponent (two trajectories from the
         /// run's start, separation 1e-6 of the fault length scale,
         /// renormalised every revolution, averaged over the kept
         /// revolutions) and give it to the motion classifier: chaos then
         /// needs λ > 0.01 per revolution besides the 0-1 test, and
-        /// quasi-periodic motion λ ≤ 0.01. Costs two more runs (four with
-        /// --verify-dt).
+        /// quasi-periodic motion λ ≤ 0.01. Costs two more runs.
         #[arg(long)]
         lyapunov: bool,
         /// Craig–Bampton modal reduction: keep the nonlinear elements' DOFs
@@ -164,8 +171,9 @@ enum Command {
         /// HHT-α with event location) or `reference` (adaptive
         /// Dormand–Prince 5(4) with event location, error-controlled to
         /// --rtol: the independent check of Newmark's results; explicit, so
-        /// slow on stiff models; no --lyapunov). With `reference`,
-        /// --verify-dt re-runs at rtol/100 instead of Δt/2.
+        /// slow on stiff models; no --lyapunov). With `reference`, the
+        /// certificate's levels are rtol/100 and rtol/10⁴ instead of Δt/2
+        /// and Δt/4, and its independent check is Newmark.
         #[arg(long, value_name = "newmark|reference", default_value = "newmark")]
         integrator: String,
         /// Relative tolerance of the reference integrator's local error, in
@@ -283,6 +291,7 @@ fn run(cli: Cli) -> CliResult<()> {
             json,
             figure,
             verify_dt,
+            certify,
             lyapunov,
             modes,
             propagator,
@@ -290,6 +299,7 @@ fn run(cli: Cli) -> CliResult<()> {
             rtol,
             no_faults,
         } => {
+            let certify = rotordyn_cli::flags::certify_level(verify_dt, certify)?;
             let integrator = commands::run::parse_integrator(&integrator, rtol, lyapunov)?;
             let o = commands::run::RunOptions {
                 no_faults,
@@ -300,7 +310,7 @@ fn run(cli: Cli) -> CliResult<()> {
                 csv,
                 json,
                 figure,
-                verify_dt,
+                certify,
                 lyapunov,
                 modes,
                 propagator,

@@ -64,6 +64,7 @@
 //!   or [`chaos::lyapunov_from_renormalisations`]); Rosenstein is then skipped.
 
 pub mod analyze;
+pub mod certificate;
 pub mod chaos;
 pub mod classify;
 pub mod csv_signal;

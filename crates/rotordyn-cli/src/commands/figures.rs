@@ -29,23 +29,14 @@ pub fn four_panel(
     let yname = short(&case.observe.dof);
     let xname = short(&case.observe.orbit_x);
     let rev_hz = case.speed_rpm / 60.0;
-    let verdict = match (&case.classification, &case.dt_check) {
-        (Some(c), Some(chk)) => format!(
-            "{} ({})",
-            c.verdict,
-            if chk.agree {
-                "same at Δt/2"
-            } else {
-                "differs at Δt/2"
-            }
-        ),
+    let verdict = match (&case.classification, &case.certificate) {
+        (Some(c), Some(cert)) => format!("{} ({})", c.verdict, cert.outcome.label()),
         (Some(c), None) => c.verdict.to_string(),
-        (None, _) => case
-            .response
-            .diverged
-            .as_ref()
-            .map(|d| format!("diverged: {}", d.cause))
-            .unwrap_or_else(|| "not classified".into()),
+        (None, _) => match (&case.response.diverged, case.outside_validity()) {
+            (Some(d), _) => format!("diverged: {}", d.cause),
+            (None, Some(_)) => "outside model validity: no verdict".into(),
+            (None, None) => "not classified".into(),
+        },
     };
     let (freq, amp) = case
         .spectrum

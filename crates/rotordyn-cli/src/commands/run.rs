@@ -3,7 +3,8 @@
 //! Writes `probes.parquet` (time and every probe after the discard; CSV too
 //! with `--csv`), `poincare.parquet` (once-per-revolution state of the probed
 //! DOFs), `summary.json` (solver summary, divergence diagnosis, motion
-//! classification at the observation, Δt/2 check; with `--lyapunov` the
+//! classification at the observation, the verdict's certificate with
+//! `--certify dt|full` (or `--verify-dt`); with `--lyapunov` the
 //! largest Lyapunov exponent among the classifier's numbers) and, with
 //! `--figure NODE`, the 4-panel figure `figure-nodeN.svg/png`.
 //!
@@ -14,8 +15,8 @@
 //! The folder is written as one unit (see `rotordyn_io::staging`): a re-run
 //! replaces it whole, a killed run leaves the earlier one. A run whose
 //! transient fails (Newton) still writes `summary.json`, with the failure
-//! and what to change, and exits with code 1; a failed Δt/2 check keeps the
-//! Δt run's files and records the failure in the summary.
+//! and what to change, and exits with code 1; a failed certificate run keeps
+//! the Δt run's files and records the failure in the summary.
 //!
 //! `--modes N` integrates the Craig–Bampton reduced model (see
 //! `rotordyn_transient::reduction`); the summary's `settings.reduction` and
@@ -49,8 +50,8 @@ pub struct RunOptions {
     pub json: bool,
     /// Node for the 4-panel figure and the classification (default: the first probe's node).
     pub figure: Option<String>,
-    /// Check the verdict at Δt/2.
-    pub verify_dt: bool,
+    /// How much of the verdict's certificate runs (`--verify-dt` is `dt`).
+    pub certify: crate::certify::Certify,
     /// Estimate the largest Lyapunov exponent for the classifier.
     pub lyapunov: bool,
     /// Craig–Bampton reduction with this many fixed-interface modes (None: full model).
@@ -77,8 +78,9 @@ struct RunSummary<'a> {
     model_validity: ModelValidity,
     classification: &'a Option<rotordyn_signals::classify::Classification>,
     orders: &'a Option<rotordyn_signals::spectrum::OrderTable>,
-    classification_half_dt: &'a Option<rotordyn_signals::classify::Classification>,
-    dt_check: &'a Option<rotordyn_signals::classify::VerdictComparison>,
+    /// The verdict's certificate (`--certify dt|full`): convergence under
+    /// Δt halving, persistence, the reference integrator.
+    certificate: &'a Option<rotordyn_signals::certificate::Certificate>,
     /// The Δt/2 check that failed (only then present).
     #[serde(skip_serializing_if = "Option::is_none")]
     failure: Option<&'a SolverFailure>,
@@ -130,7 +132,11 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
     }
     let mut with_observe = settings.clone();
     add_probes(&mut with_observe, &sys, &[&observe.dof, &observe.orbit_x])?;
-    crate::limits::check_record_memory(&sys, &with_observe, o.verify_dt)?;
+    crate::limits::check_record_memory(
+        &sys,
+        &with_observe,
+        o.certify != crate::certify::Certify::None,
+    )?;
     // every file goes to a staging folder that replaces `out` whole at the end
     let staged = staged_output(out, "run")?;
     let dir = staged.path().to_path_buf();
@@ -143,7 +149,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         &observe,
         None,
         VerdictChecks {
-            half_dt: o.verify_dt,
+            certify: o.certify,
             lyapunov: o.lyapunov,
             integrator: o.integrator,
         },
@@ -220,8 +226,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         model_validity: ModelValidity::of(&case),
         classification: &case.classification,
         orders: &case.orders,
-        classification_half_dt: &case.half_dt,
-        dt_check: &case.dt_check,
+        certificate: &case.certificate,
         failure: failure.as_ref(),
     };
     rotordyn_io::write_json(&dir.join("summary.json"), &summary)?;
@@ -361,8 +366,8 @@ fn print_report(
             );
         }
     }
-    if let Some(chk) = &case.dt_check {
-        println!("  Δt/2 check: {}", chk.message);
+    if let Some(cert) = &case.certificate {
+        println!("  certificate [{}]: {}", cert.scope(), cert.outcome);
     }
 }
 

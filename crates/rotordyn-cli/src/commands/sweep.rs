@@ -72,9 +72,15 @@ pub struct SweepArgs {
     /// Worker threads (0 = all cores). Results do not depend on it.
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
-    /// Re-run every point at Δt/2 and mark points whose verdict changes.
+    /// Re-run every point at Δt/2 and certify its verdict on the two steps
+    /// (the same as --certify dt); marks points whose verdict changes.
     #[arg(long)]
     pub verify_dt: bool,
+    /// Every point's verdict certificate: `none`, `dt` (Δt and Δt/2, the
+    /// cheap part) or `full` (Δt…Δt/4, persistence, reference integrator;
+    /// see `run --certify`). The `certificate` column holds the outcome.
+    #[arg(long, value_enum, value_name = "none|dt|full")]
+    pub certify: Option<crate::certify::Certify>,
     /// Estimate every point's largest Lyapunov exponent (the `lyapunov`
     /// column; see `run --lyapunov`) and give it to the motion classifier.
     /// Triples the cost of a point.
@@ -141,6 +147,10 @@ pub fn manifest_of(
         "verify_dt": args.verify_dt,
         "transient": base_settings,
     });
+    // only when given, so the manifests of earlier sweeps are unchanged
+    if let (Some(c), Some(obj)) = (args.certify, settings.as_object_mut()) {
+        obj.insert("certify".into(), serde_json::json!(c));
+    }
     // only when on, so the manifests of earlier sweeps are unchanged
     if let (true, Some(obj)) = (args.lyapunov, settings.as_object_mut()) {
         obj.insert("lyapunov".into(), true.into());
@@ -191,6 +201,7 @@ fn draw_figures(dir: &Path, m: &SweepManifest, records: &[PointRecord], f: Figur
 
 /// Runs `sweep`.
 pub fn run(args: &SweepArgs) -> CliResult<()> {
+    let certify = crate::flags::certify_level(args.verify_dt, args.certify)?;
     let lm = load_model(&args.model)?;
     let params = args
         .params
@@ -217,7 +228,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         observe: args.observe.clone(),
         no_faults: args.no_faults,
         checks: crate::case::VerdictChecks {
-            half_dt: args.verify_dt,
+            certify,
             lyapunov: args.lyapunov,
             ..Default::default()
         },
@@ -236,7 +247,11 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         &first_point.sys,
         &[&first_point.observe.dof, &first_point.observe.orbit_x],
     )?;
-    crate::limits::check_record_memory(&first_point.sys, &point_settings, args.verify_dt)?;
+    crate::limits::check_record_memory(
+        &first_point.sys,
+        &point_settings,
+        certify != crate::certify::Certify::None,
+    )?;
     let mut base_settings = crate::case::settings_from_model(&lm.model);
     run_overrides.apply(&mut base_settings, &lm.name)?;
     let hash = lm
@@ -299,8 +314,12 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         done,
         count(PointStatus::Diverged),
         count(PointStatus::Failed),
-        if args.verify_dt {
-            format!(", {sensitive} Δt-sensitive")
+        if certify != crate::certify::Certify::None {
+            let certified = records
+                .iter()
+                .filter(|r| r.certificate.starts_with("certified"))
+                .count();
+            format!(", {sensitive} Δt-sensitive, {certified} certified")
         } else {
             String::new()
         },

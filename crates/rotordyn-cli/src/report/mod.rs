@@ -11,6 +11,7 @@
 pub mod cases;
 pub mod doc;
 mod stages;
+pub mod verdicts;
 
 use crate::error::{CliError, CliResult};
 use std::path::{Path, PathBuf};
@@ -90,6 +91,9 @@ pub struct Resolution {
     /// Estimate the main cases' largest Lyapunov exponents for the
     /// classifier (full mode only: two more runs per verdict).
     pub lyapunov: bool,
+    /// The certificate of the nine cases' verdicts (both looseness laws):
+    /// `full` in the full report, `dt` (Δt and Δt/2 only) with `--quick`.
+    pub certify: crate::certify::Certify,
     /// Speed step of the Campbell diagram (rpm).
     pub campbell_step_rpm: f64,
 }
@@ -108,6 +112,7 @@ impl Resolution {
                 kr_points: 4,
                 variants: false,
                 lyapunov: false,
+                certify: crate::certify::Certify::Dt,
                 campbell_step_rpm: 500.0,
             }
         } else {
@@ -121,6 +126,7 @@ impl Resolution {
                 kr_points: 31,
                 variants: true,
                 lyapunov: true,
+                certify: crate::certify::Certify::Full,
                 campbell_step_rpm: 100.0,
             }
         }

@@ -1,10 +1,12 @@
 //! The report's stages: plan the nonlinear jobs, run them in parallel, then
 //! turn results into report blocks, figures and data files.
 
-use super::cases::{case_model, paper_cases, PaperMotion, Study, Variant};
+use super::cases::{case_model, paper_cases, Study, Variant};
 use super::doc::{Block, Doc};
+use super::verdicts::{comparison_section, Results, Standing};
 use super::{PaperOptions, Resolution, Stage};
 use crate::case::{run_case, settings_from_model, CaseOutcome, Observe};
+use crate::certify::Certify;
 use crate::commands::common::rpm_to_rad_s;
 use crate::commands::figures;
 use crate::error::{CliError, CliResult};
@@ -14,7 +16,6 @@ use rotordyn_linear::Whirl;
 use rotordyn_model::{presets, Model};
 use rotordyn_plot as plot;
 use rotordyn_signals::classify::Motion;
-use std::collections::BTreeMap;
 use std::path::Path;
 use std::time::Instant;
 
@@ -23,14 +24,13 @@ struct Job {
     key: String,
     model: Model,
     node: usize,
-    verify: bool,
+    /// How much of the verdict's certificate runs.
+    certify: Certify,
     /// Give the classifier the largest Lyapunov exponent (at Δt/2 too
     /// with `verify`).
     lyapunov: bool,
     keep_series: bool,
 }
-
-type Results = BTreeMap<String, Result<CaseOutcome, String>>;
 
 fn rt<E: std::fmt::Display>(e: E) -> CliError {
     CliError::runtime(e.to_string())
@@ -77,7 +77,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                     key: format!("{}/{}", case.id, v.tag()),
                     model: case_model(base, &case, v),
                     node: case.node,
-                    verify: true,
+                    certify: res.certify,
                     lyapunov: res.lyapunov,
                     keep_series: in_study && v == Variant::Base,
                 });
@@ -89,7 +89,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                     key: format!("{}/{}", case.id, v.tag()),
                     model: case_model(base, &case, v),
                     node: case.node,
-                    verify: false,
+                    certify: Certify::None,
                     lyapunov: false,
                     keep_series: false,
                 });
@@ -108,7 +108,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                 key: format!("speed/{s}"),
                 model: m,
                 node: 4,
-                verify: false,
+                certify: Certify::None,
                 lyapunov: false,
                 keep_series: false,
             });
@@ -122,7 +122,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                 key: format!("kr/{i:03}"),
                 model: m,
                 node: 4,
-                verify: false,
+                certify: Certify::None,
                 lyapunov: false,
                 keep_series: false,
             });
@@ -136,7 +136,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                 key: format!("bands/{s}"),
                 model: m,
                 node: 4,
-                verify: false,
+                certify: Certify::None,
                 lyapunov: false,
                 keep_series: true,
             });
@@ -164,7 +164,7 @@ fn run_job(job: &Job) -> Result<CaseOutcome, String> {
         &observe,
         None,
         crate::case::VerdictChecks {
-            half_dt: job.verify,
+            certify: job.certify,
             lyapunov: job.lyapunov,
             ..Default::default()
         },
@@ -496,32 +496,6 @@ fn linear_section(doc: &mut Doc, m: &Model, res: &Resolution, out: &Path) -> Cli
     Ok(())
 }
 
-fn verdict_of(r: &Result<CaseOutcome, String>) -> (String, String, bool) {
-    match r {
-        Err(e) => (format!("failed: {e}"), String::new(), false),
-        Ok(c) => {
-            if let Some(d) = &c.response.diverged {
-                return (format!("diverged ({})", d.cause), String::new(), false);
-            }
-            if let Some(b) = c.outside_validity() {
-                return (crate::case::validity_label(b), String::new(), false);
-            }
-            let a = c
-                .classification
-                .as_ref()
-                .map(|c| c.verdict.to_string())
-                .unwrap_or_else(|| "—".into());
-            let b = c
-                .half_dt
-                .as_ref()
-                .map(|c| c.verdict.to_string())
-                .unwrap_or_else(|| "—".into());
-            let agree = c.dt_check.as_ref().map(|k| k.agree).unwrap_or(false);
-            (a, b, agree)
-        }
-    }
-}
-
 fn amp(c: &CaseOutcome, label: &str) -> String {
     c.orders
         .as_ref()
@@ -591,7 +565,7 @@ fn study_section(
         for v in [Variant::Base, Variant::Secant] {
             let r = results.get(&format!("{}/{}", case.id, v.tag()));
             let Some(r) = r else { continue };
-            let (a, b, agree) = verdict_of(r);
+            let standing = Standing::of(r);
             let (k, lam, amps, cont, gap) = match r {
                 Ok(c) => (
                     c.classification
@@ -620,13 +594,8 @@ fn study_section(
             rows.push(vec![
                 case.label.to_string(),
                 v.label().to_string(),
-                a,
-                b,
-                if agree {
-                    "stable".into()
-                } else {
-                    "**changes**".into()
-                },
+                standing.verdict_cell(),
+                standing.certificate_cell(),
                 k,
                 lam,
                 amps,
@@ -639,9 +608,8 @@ fn study_section(
         headers: [
             "case",
             "looseness law",
-            "verdict at Δt",
-            "at Δt/2",
-            "Δt check",
+            "verdict (Δt)",
+            "certificate",
             "0-1 K",
             "λ per rev",
             "1X / 2X / ½X / ⅓X / ¼X [µm]",
@@ -962,124 +930,6 @@ fn fmt_param(x: f64) -> String {
     } else {
         format!("{x:.0}")
     }
-}
-
-fn agrees(paper: PaperMotion, ours: &Result<CaseOutcome, String>) -> bool {
-    let Ok(c) = ours else { return false };
-    if c.response.diverged.is_some() {
-        return false;
-    }
-    match (paper, c.classification.as_ref().map(|k| k.verdict)) {
-        (PaperMotion::Period(n), Some(Motion::Period(m))) => n == m,
-        (PaperMotion::Chaos, Some(Motion::Chaos)) => true,
-        (PaperMotion::Many, Some(Motion::Period(m))) => m > 4,
-        (PaperMotion::Many, Some(Motion::QuasiPeriodic | Motion::Chaos)) => true,
-        _ => false,
-    }
-}
-
-/// True unless a Δt/2 check was made and changed the verdict.
-fn not_refuted_by_half_dt(r: &Result<CaseOutcome, String>) -> bool {
-    match r {
-        Ok(c) => c.dt_check.as_ref().is_none_or(|k| k.agree),
-        Err(_) => false,
-    }
-}
-
-fn comparison_section(doc: &mut Doc, results: &Results, out: &Path) -> CliResult<()> {
-    doc.push(Block::H2("7. Comparison with the paper".into()));
-    doc.push(Block::P("Each row of MODEL.md §7: the paper's finding, this implementation's verdict with the `continuous` and the paper-literal `secant` looseness law (each at Δt and Δt/2), and the verdict under each variant that tests an unstated choice (variants at Δt only, to keep the report fast; re-run any of them with `rotordyn run --verify-dt`). A verdict that changes when the step is halved is a numerical artefact, flagged as such; **agree** requires the Δt verdict to match the paper and to survive Δt/2.".into()));
-    let mut rows = Vec::new();
-    let mut csv_rows: Vec<[String; 4]> = Vec::new();
-    for case in paper_cases() {
-        let base = results.get(&format!("{}/base", case.id));
-        let Some(base) = base else { continue };
-        let cell = |v: Variant| -> String {
-            match results.get(&format!("{}/{}", case.id, v.tag())) {
-                Some(r) => {
-                    let (a, b, stable) = verdict_of(r);
-                    if b.is_empty() || b == "—" || stable {
-                        a
-                    } else {
-                        format!("{a} (Δt/2: {b})")
-                    }
-                }
-                None => "—".into(),
-            }
-        };
-        let (_, _, stable) = verdict_of(base);
-        let ok = agrees(case.motion, base) && stable;
-        let movers: Vec<&str> = Variant::TESTS
-            .iter()
-            .chain([Variant::Secant].iter())
-            .filter(|v| {
-                results
-                    .get(&format!("{}/{}", case.id, v.tag()))
-                    .is_some_and(|r| agrees(case.motion, r) && not_refuted_by_half_dt(r))
-            })
-            .map(|v| v.label())
-            .collect();
-        let note = if ok {
-            String::new()
-        } else if movers.is_empty() {
-            "no tested variant reproduces the paper's verdict".into()
-        } else {
-            format!("moved to the paper's verdict by: {}", movers.join(", "))
-        };
-        let mut row = vec![
-            format!("{} (node {})", case.label, case.node),
-            case.paper.to_string(),
-            cell(Variant::Base),
-            cell(Variant::Secant),
-            if ok { "agree".into() } else { "differ".into() },
-        ];
-        for v in Variant::TESTS {
-            row.push(cell(v));
-        }
-        row.push(note);
-        csv_rows.push([
-            case.id.to_string(),
-            case.paper.to_string(),
-            cell(Variant::Base),
-            cell(Variant::Secant),
-        ]);
-        rows.push(row);
-    }
-    let mut headers: Vec<String> = [
-        "case",
-        "paper",
-        "ours: continuous",
-        "ours: secant",
-        "agree / differ",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    for v in Variant::TESTS {
-        headers.push(v.label().to_string());
-    }
-    headers.push("what moves it".into());
-    doc.push(Block::Table { headers, rows });
-    Table::new("comparison")
-        .with(
-            "case",
-            ColumnData::Str(csv_rows.iter().map(|r| r[0].clone()).collect()),
-        )
-        .with(
-            "paper",
-            ColumnData::Str(csv_rows.iter().map(|r| r[1].clone()).collect()),
-        )
-        .with(
-            "continuous",
-            ColumnData::Str(csv_rows.iter().map(|r| r[2].clone()).collect()),
-        )
-        .with(
-            "secant",
-            ColumnData::Str(csv_rows.iter().map(|r| r[3].clone()).collect()),
-        )
-        .write_csv(&out.join("data/comparison.csv"))?;
-    doc.push(Block::P("The band-energy row (Table 1) is compared in section 5: the paper's shares are rig measurements, ours come from the simulated rotor, so only the band that holds 2X is expected to agree.".into()));
-    Ok(())
 }
 
 fn provenance(

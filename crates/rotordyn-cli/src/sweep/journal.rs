@@ -66,6 +66,8 @@ struct Shadow {
     verdict_half_dt: String,
     dt_sensitive: bool,
     #[serde(default)]
+    certificate: String,
+    #[serde(default)]
     validity: String,
     diagnosis: String,
     #[serde(default)]
@@ -141,6 +143,7 @@ impl From<&PointRecord> for Shadow {
             poincare_velocity: fv(&r.poincare_velocity),
             verdict_half_dt: r.verdict_half_dt.clone(),
             dt_sensitive: r.dt_sensitive,
+            certificate: r.certificate.clone(),
             validity: r.validity.clone(),
             diagnosis: r.diagnosis.clone(),
             spectrum_order: fv(&r.spectrum_order),
@@ -172,6 +175,7 @@ impl TryFrom<Shadow> for PointRecord {
             poincare_velocity: vf(s.poincare_velocity),
             verdict_half_dt: s.verdict_half_dt,
             dt_sensitive: s.dt_sensitive,
+            certificate: s.certificate,
             validity: s.validity,
             diagnosis: s.diagnosis,
             spectrum_order: vf(s.spectrum_order),

@@ -107,6 +107,7 @@ pub fn tables(manifest: &SweepManifest, records: &[PointRecord]) -> (Table, Tabl
             "dt_sensitive",
             ColumnData::Bool(records.iter().map(|r| r.dt_sensitive).collect()),
         )
+        .with("certificate", s(&|r| r.certificate.clone()))
         .with("validity", s(&|r| r.validity.clone()))
         .with("diagnosis", s(&|r| r.diagnosis.clone()))
         .with("poincare [m]", list(&|r| &r.poincare))

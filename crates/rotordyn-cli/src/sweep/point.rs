@@ -318,12 +318,12 @@ pub fn record_from_case(index: usize, values: &[f64], case: &CaseOutcome) -> Poi
     rec.contact_fraction = contact_fraction(r);
     rec.poincare = case.section.x.clone();
     rec.poincare_velocity = case.section.v.clone().unwrap_or_default();
-    if let Some(h) = &case.half_dt {
-        rec.verdict_half_dt = verdict_label(h.verdict);
-        rec.dt_sensitive = case
-            .classification
-            .as_ref()
-            .is_some_and(|c| c.verdict != h.verdict);
+    if let Some(h) = case.half_dt_verdict() {
+        rec.verdict_half_dt = verdict_label(h);
+        rec.dt_sensitive = case.classification.as_ref().is_some_and(|c| c.verdict != h);
+    }
+    if let Some(cert) = &case.certificate {
+        rec.certificate = format!("{} [{}]", cert.outcome, cert.scope());
     }
     rec.final_state = final_state(r);
     rec

@@ -65,6 +65,10 @@ pub struct PointRecord {
     pub verdict_half_dt: String,
     /// True when the Δt/2 verdict differs (a numerical artefact).
     pub dt_sensitive: bool,
+    /// The verdict's certificate, `outcome (why) [checks]` (`certified`,
+    /// `artefact …`, `transient …`, `unresolved …`); empty when none ran.
+    #[serde(default)]
+    pub certificate: String,
     /// `outside model validity (what, how far)` when a force law left its
     /// range over the kept window (the verdict is then `outside-validity`
     /// and no motion is claimed); empty within validity.
@@ -112,6 +116,7 @@ impl PointRecord {
             poincare_velocity: vec![],
             verdict_half_dt: String::new(),
             dt_sensitive: false,
+            certificate: String::new(),
             validity: String::new(),
             diagnosis,
             spectrum_order: vec![],

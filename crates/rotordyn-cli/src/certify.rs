@@ -1,0 +1,205 @@
+//! The runs behind a verdict's certificate (`rotordyn_signals::certificate`):
+//! the case re-run at Δt/2 and Δt/4, continued for a second kept window
+//! from its final state, and re-run on the reference integrator; each run
+//! analysed like the case itself. The judgement is the library's.
+//!
+//! Levels: `dt` is the case at Δt and Δt/2 (one more run at twice the
+//! steps: the old `--verify-dt`); `full` adds Δt/4 (four times the steps),
+//! the persistence continuation (the kept revolutions once more, no
+//! discard) and the reference integrator (the whole run on the case's grid
+//! from the case's start). With the reference integrator as the case's integrator the
+//! levels are its tolerance rtol/100 and rtol/10⁴ on the same grid, and
+//! the independent check is Newmark.
+
+use crate::case::{analyse, CaseIntegrator, CaseOutcome, Observe};
+use rotordyn_fe::RotorSystem;
+use rotordyn_signals::certificate::{
+    judge_convergence, judge_persistence, Certificate, Features, Independence,
+};
+use rotordyn_signals::classify::ClassifyOptions;
+use rotordyn_transient::{
+    simulate_reference, simulate_with_plan, NonlinearElement, Plan, ReferenceSettings, Start,
+    TimeResponse, TransientError, TransientSettings,
+};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+/// How much of the certificate runs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Certify {
+    /// No certificate: the verdict at Δt only.
+    #[default]
+    None,
+    /// Convergence at Δt and Δt/2 (one more run at twice the steps).
+    Dt,
+    /// Convergence at Δt, Δt/2, Δt/4, persistence and the reference
+    /// integrator (about 7.5 runs' worth of steps plus the reference run).
+    Full,
+}
+
+/// What the certificate's runs share with the case.
+pub struct Context<'a> {
+    /// The case's plan (speed, elements).
+    pub plan: &'a Arc<Plan>,
+    /// The system.
+    pub sys: &'a RotorSystem,
+    /// The nonlinear elements.
+    pub elements: &'a [Box<dyn NonlinearElement>],
+    /// The case's settings (probes included).
+    pub settings: &'a TransientSettings,
+    /// The case's start.
+    pub start: &'a Start,
+    /// The observation.
+    pub observe: &'a Observe,
+    /// Speed (rpm).
+    pub speed_rpm: f64,
+    /// The case's integrator.
+    pub integrator: CaseIntegrator,
+}
+
+/// A certificate run that failed: which one, and why.
+pub struct CheckFailure {
+    /// `Δt/2`, `Δt/4`, `persistence` or `reference`.
+    pub run: &'static str,
+    /// The solver's error.
+    pub error: TransientError,
+}
+
+fn fail(run: &'static str) -> impl Fn(TransientError) -> CheckFailure {
+    move |error| CheckFailure { run, error }
+}
+
+impl Context<'_> {
+    fn simulate(
+        &self,
+        integrator: CaseIntegrator,
+        s: &TransientSettings,
+        start: &Start,
+    ) -> Result<TimeResponse, TransientError> {
+        match integrator {
+            CaseIntegrator::Newmark => {
+                simulate_with_plan(self.plan, self.sys, self.elements, s, start)
+            }
+            CaseIntegrator::Reference(r) => {
+                simulate_reference(self.plan, self.sys, self.elements, s, start, &r)
+            }
+        }
+    }
+
+    /// The features of a run at `s` (None: not classifiable there).
+    fn features(&self, r: &TimeResponse, s: &TransientSettings) -> Option<Features> {
+        let a = analyse(r, self.observe, s, self.speed_rpm, None).ok()?;
+        let c = a.classification?;
+        Some(Features::of(
+            s.steps_per_period,
+            &c,
+            a.orders.as_ref(),
+            &a.section,
+        ))
+    }
+}
+
+/// The settings and integrator of refinement level `i` (1: Δt/2, 2: Δt/4).
+fn level(ctx: &Context<'_>, i: u32) -> (TransientSettings, CaseIntegrator) {
+    let mut s = ctx.settings.clone();
+    match ctx.integrator {
+        CaseIntegrator::Newmark => {
+            let f = 1usize << i;
+            s.steps_per_period *= f;
+            s.decimation = ctx.settings.decimation.max(1) * f;
+            (s, CaseIntegrator::Newmark)
+        }
+        CaseIntegrator::Reference(r) => {
+            let rtol = (r.rtol / 100f64.powi(i as i32)).max(1e-13);
+            (
+                s,
+                CaseIntegrator::Reference(ReferenceSettings { rtol, ..r }),
+            )
+        }
+    }
+}
+
+/// Runs the certificate of `case` at `how` (not `None`). `case` must be
+/// classified and within model validity.
+pub fn certify(
+    ctx: &Context<'_>,
+    case: &CaseOutcome,
+    how: Certify,
+) -> Result<Certificate, CheckFailure> {
+    let c = case
+        .classification
+        .as_ref()
+        .expect("certify runs on a classified case");
+    let base = Features::of(
+        ctx.settings.steps_per_period,
+        c,
+        case.orders.as_ref(),
+        &case.section,
+    );
+    let depth = if how == Certify::Full { 2 } else { 1 };
+    let mut levels = vec![base];
+    let names = ["Δt/2", "Δt/4"];
+    for i in 1..=depth {
+        let (s, integ) = level(ctx, i);
+        let r = ctx
+            .simulate(integ, &s, ctx.start)
+            .map_err(fail(names[i as usize - 1]))?;
+        match ctx.features(&r, &s) {
+            Some(f) => levels.push(f),
+            None => break,
+        }
+    }
+    let convergence = Some(judge_convergence(&levels));
+    let (mut persistence, mut independence) = (None, None);
+    if how == Certify::Full {
+        // persistence: the kept window once more, from the run's final state
+        let fs = &case.response.final_state;
+        let mut s = ctx.settings.clone();
+        let kept = s.periods - s.discard_periods;
+        s.periods = kept;
+        s.discard_periods = 0;
+        let cont = Start::State {
+            t0_s: fs.t_s,
+            q: fs.q.clone(),
+            v: fs.v.clone(),
+        };
+        let r = ctx
+            .simulate(ctx.integrator, &s, &cont)
+            .map_err(fail("persistence"))?;
+        if let Ok(a) = analyse(&r, ctx.observe, &s, ctx.speed_rpm, None) {
+            if let Some(last) = &a.classification {
+                let mut section = case.section.x.clone();
+                section.extend_from_slice(&a.section.x);
+                let (finding, mut p) = judge_persistence(
+                    c,
+                    last,
+                    (kept, kept),
+                    &section,
+                    c.numbers.span,
+                    ClassifyOptions::default().rel_tol,
+                );
+                let last_f = Features::of(s.steps_per_period, last, a.orders.as_ref(), &a.section);
+                p.order_amplitudes = Some([levels[0].orders, last_f.orders]);
+                persistence = Some((finding, p));
+            }
+        }
+        // independence: the other integrator over the same run
+        let other = match ctx.integrator {
+            CaseIntegrator::Newmark => CaseIntegrator::Reference(ReferenceSettings::default()),
+            CaseIntegrator::Reference(_) => CaseIntegrator::Newmark,
+        };
+        let r = ctx
+            .simulate(other, ctx.settings, ctx.start)
+            .map_err(fail("reference"))?;
+        if let Some(f) = ctx.features(&r, ctx.settings) {
+            independence = Some(Independence::of(c.verdict, f.verdict));
+        }
+    }
+    Ok(Certificate::combine(
+        c.verdict,
+        convergence,
+        persistence,
+        independence,
+    ))
+}
