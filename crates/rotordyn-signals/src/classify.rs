@@ -43,7 +43,10 @@
 //!    orders ≤ `flatness_max_order` at least `noise_flatness`: measurement noise also
 //!    gives K ≈ 1 and a large Rosenstein exponent); else chaos if no λ is given or
 //!    λ/f_rev > `lyapunov_min_per_rev`; otherwise undetermined (the tests conflict);
-//! 5. K ≤ `k_regular`: quasi-periodic if 0.5 < D < `dimension_max` (closed curve), the
+//! 5. K ≤ `k_regular`: quasi-periodic if the section lies on a closed curve — recognised
+//!    geometrically from a few hundred points ([`crate::invariant_curve`]: ordered by angle
+//!    about their centroid the points form a dense smooth closed curve and a rotation
+//!    number exists) or by its dimension 0.5 < D < `dimension_max` — the
 //!    spectrum (when given) is discrete (line fraction ≥ `line_fraction_min`) and λ (when
 //!    given) is not positive; otherwise undetermined (a finite set with no period ≤
 //!    max_period means a longer period or an unfinished transient);
@@ -170,6 +173,10 @@ pub struct ClassificationNumbers {
     pub spectral_flatness: Option<f64>,
     /// Nearest-neighbour dimension of the section.
     pub section_dimension: Option<f64>,
+    /// The section recognised as a closed invariant curve (rotation number,
+    /// gaps, roughness; [`crate::invariant_curve`]), when it is one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub closed_curve: Option<crate::invariant_curve::ClosedCurve>,
 }
 
 /// A verdict with its numbers and a one-paragraph reason.
@@ -452,6 +459,7 @@ pub fn classify(input: &ClassifyInput<'_>, opts: &ClassifyOptions) -> Classifica
         .filter_map(harmonic)
         .max_by(|a, b| a.1.total_cmp(&b.1));
     numbers.section_dimension = section_dimension(sec);
+    numbers.closed_curve = crate::invariant_curve::closed_curve(sec);
     let (bn, be) = best.unwrap_or((0, f64::NAN));
     if n_points < opts.min_points_chaos {
         return undetermined(
@@ -504,11 +512,23 @@ pub fn classify(input: &ClassifyInput<'_>, opts: &ClassifyOptions) -> Classifica
         let lines = numbers.line_power_fraction;
         let discrete = lines.is_none_or(|l| l >= opts.line_fraction_min);
         let lam_ok = lam.is_none_or(|l| l <= opts.lyapunov_min_per_rev);
-        if dim > 0.5 && dim < opts.dimension_max && discrete && lam_ok {
+        let curve = numbers.closed_curve.clone();
+        let on_curve = dim > 0.5 && dim < opts.dimension_max;
+        if (on_curve || curve.is_some()) && discrete && lam_ok {
+            let geometry = match (&curve, on_curve) {
+                (Some(c), _) => format!(
+                    "Poincaré points on a closed curve: ordered by angle about their centroid they form a smooth closed curve (largest gap {:.1}× the mean, radius roughness {:.3}), turning by a consistent angle each revolution (rotation number {:.5}, {:.0} % of the turns one way)",
+                    c.max_gap,
+                    c.roughness,
+                    c.rotation_number,
+                    100.0 * c.same_sign
+                ),
+                (None, _) => format!("Poincaré points on a closed curve (dimension {dim:.2})"),
+            };
             return Classification {
                 verdict: Motion::QuasiPeriodic,
                 reason: format!(
-                    "no period ≤ {}; 0-1 test K = {k:.3} ≤ {}; Poincaré points on a closed curve (dimension {dim:.2}); {}; {lam_txt}",
+                    "no period ≤ {}; 0-1 test K = {k:.3} ≤ {}; {geometry}; {}; {lam_txt}",
                     opts.max_period,
                     opts.k_regular,
                     lines

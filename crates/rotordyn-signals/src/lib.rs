@@ -69,6 +69,7 @@ pub mod chaos;
 pub mod classify;
 pub mod csv_signal;
 pub mod error;
+pub mod invariant_curve;
 pub mod orbit;
 pub mod poincare;
 pub mod rng;
