@@ -6,8 +6,17 @@
 //! Levels: `dt` is the case at Δt and Δt/2 (one more run at twice the
 //! steps: the old `--verify-dt`); `full` adds Δt/4 (four times the steps),
 //! the persistence continuation (the kept revolutions once more, no
-//! discard) and the reference integrator (the whole run on the case's grid
-//! from the case's start). With the reference integrator as the case's integrator the
+//! discard) and the reference integrator: from the Newmark run's final
+//! state (the same attractor basin), at rtol [`REFERENCE_RTOL`],
+//! [`REFERENCE_DISCARD`] revolutions to settle onto its own attractor, then
+//! [`REFERENCE_KEPT_PERIODIC`] kept
+//! revolutions for a periodic verdict (enough for any period ≤ 32) or
+//! [`REFERENCE_KEPT_APERIODIC`] otherwise (the 0-1 test needs 200). The
+//! reference integrator is explicit and locates every switching event: on a
+//! force law with a jump (the secant looseness law, an exact friction
+//! sign) the chattering contact makes it cost 65–86 s per run of the
+//! paper's cases (against 9 s for the continuous law), so it is skipped
+//! there and the certificate says so. With the reference integrator as the case's integrator the
 //! levels are its tolerance rtol/100 and rtol/10⁴ on the same grid, and
 //! the independent check is Newmark.
 
@@ -16,7 +25,7 @@ use rotordyn_fe::RotorSystem;
 use rotordyn_signals::certificate::{
     judge_convergence, judge_persistence, Certificate, Features, Independence,
 };
-use rotordyn_signals::classify::ClassifyOptions;
+use rotordyn_signals::classify::{ClassifyOptions, Motion};
 use rotordyn_transient::{
     simulate_reference, simulate_with_plan, NonlinearElement, Plan, ReferenceSettings, Start,
     TimeResponse, TransientError, TransientSettings,
@@ -37,6 +46,22 @@ pub enum Certify {
     /// integrator (about 7.5 runs' worth of steps plus the reference run).
     Full,
 }
+
+/// Revolutions the reference integrator runs before its kept window: the
+/// Newmark attractor differs from the exact one by O(Δt²) ≈ 1e-4 of the
+/// motion at 512 steps/rev; contracting that below the classifier's 1e-6
+/// at the paper rotor's slowest contraction (λ ≈ −0.18 per revolution at
+/// 4500 rpm) takes ln(100)/0.18 ≈ 26 revolutions.
+pub const REFERENCE_DISCARD: usize = 30;
+/// Kept revolutions of the reference run for a periodic verdict (the
+/// classifier's minimum for any period ≤ 32).
+pub const REFERENCE_KEPT_PERIODIC: usize = 64;
+/// Local relative tolerance of the independence run: 100 times below the
+/// classifier's period tolerance (1e-6 of the motion) and 1.8× cheaper than
+/// the reference integrator's default 1e-10 on the paper model.
+pub const REFERENCE_RTOL: f64 = 1e-8;
+/// Kept revolutions of the reference run otherwise.
+pub const REFERENCE_KEPT_APERIODIC: usize = 200;
 
 /// What the certificate's runs share with the case.
 pub struct Context<'a> {
@@ -152,6 +177,7 @@ pub fn certify(
     }
     let convergence = Some(judge_convergence(&levels));
     let (mut persistence, mut independence) = (None, None);
+    let mut skipped = Vec::new();
     if how == Certify::Full {
         // persistence: the kept window once more, from the run's final state
         let fs = &case.response.final_state;
@@ -164,8 +190,9 @@ pub fn certify(
             q: fs.q.clone(),
             v: fs.v.clone(),
         };
+        let cont = &cont;
         let r = ctx
-            .simulate(ctx.integrator, &s, &cont)
+            .simulate(ctx.integrator, &s, cont)
             .map_err(fail("persistence"))?;
         if let Ok(a) = analyse(&r, ctx.observe, &s, ctx.speed_rpm, None) {
             if let Some(last) = &a.classification {
@@ -184,22 +211,39 @@ pub fn certify(
                 persistence = Some((finding, p));
             }
         }
-        // independence: the other integrator over the same run
+        // independence: the other integrator from the run's final state
         let other = match ctx.integrator {
-            CaseIntegrator::Newmark => CaseIntegrator::Reference(ReferenceSettings::default()),
+            CaseIntegrator::Newmark => CaseIntegrator::Reference(ReferenceSettings {
+                rtol: REFERENCE_RTOL,
+                ..ReferenceSettings::default()
+            }),
             CaseIntegrator::Reference(_) => CaseIntegrator::Newmark,
         };
-        let r = ctx
-            .simulate(other, ctx.settings, ctx.start)
-            .map_err(fail("reference"))?;
-        if let Some(f) = ctx.features(&r, ctx.settings) {
-            independence = Some(Independence::of(c.verdict, f.verdict));
+        let jump = ctx.elements.iter().find(|e| e.has_force_jump());
+        match (other, jump) {
+            (CaseIntegrator::Reference(_), Some(e)) => skipped.push(format!(
+                "reference integrator (the force of `{}` jumps: the explicit integrator would locate every chatter event)",
+                e.name()
+            )),
+            _ => {
+                let mut s = ctx.settings.clone();
+                let kept = if matches!(c.verdict, Motion::Period(_)) {
+                    REFERENCE_KEPT_PERIODIC
+                } else {
+                    REFERENCE_KEPT_APERIODIC
+                };
+                s.discard_periods = REFERENCE_DISCARD;
+                s.periods = REFERENCE_DISCARD + kept;
+                let r = ctx.simulate(other, &s, cont).map_err(fail("reference"))?;
+                let f = ctx.features(&r, &s);
+                independence = Some(Independence::of(
+                    c.verdict,
+                    f.map_or(Motion::Undetermined, |f| f.verdict),
+                ));
+            }
         }
     }
-    Ok(Certificate::combine(
-        c.verdict,
-        convergence,
-        persistence,
-        independence,
-    ))
+    let mut cert = Certificate::combine(c.verdict, convergence, persistence, independence);
+    cert.skipped = skipped;
+    Ok(cert)
 }

@@ -174,6 +174,21 @@ fn quick_report_has_every_section_figure_and_table() {
         md.contains("model hash") || md.contains("hash `"),
         "provenance lacks the model hash"
     );
+    // issue 15: the quick report says which parts of the certificate it
+    // skips; the verdict tables show the certificate; 6000 rpm is in full
+    // annular rub (disk-2 orbit ≈ 9 mm against 210 µm), outside the rub
+    // law's validity, and the comparison says so instead of a verdict
+    assert!(
+        md.contains("Quick mode: the certificate is its cheap part only"),
+        "the quick report does not say what it skips"
+    );
+    assert!(md.contains("| verdict (Δt) | certificate |"));
+    let row = md
+        .lines()
+        .find(|l| l.starts_with("| 6000 rpm (node 6) |"))
+        .expect("comparison row for 6000 rpm");
+    assert!(row.contains("outside model validity (rub@node4"), "{row}");
+    assert!(!row.contains("agree") && !row.contains("differ"), "{row}");
     screenshot(
         &out.join("index.html"),
         &std::env::temp_dir().join("rotordyn-report-screenshot.png"),

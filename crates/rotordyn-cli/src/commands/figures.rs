@@ -13,6 +13,26 @@ fn short(dof: &str) -> String {
     }
 }
 
+/// Dynamic range of the four-panel spectrum (dB below its peak): bins
+/// below are drawn at the floor. 120 dB = 6 decades: a subharmonic of 1e-6
+/// of the 1X line (the classifier's tolerance) is still on the axis, the
+/// rounding noise of the FFT (≈ 1e-13 of the peak) is not.
+pub const SPECTRUM_FLOOR_DB: f64 = 120.0;
+
+/// Amplitudes (µm) raised to the floor `SPECTRUM_FLOOR_DB` below their
+/// largest value.
+fn floored(a: &[f64]) -> Vec<f64> {
+    let peak = a
+        .iter()
+        .cloned()
+        .filter(|x| x.is_finite())
+        .fold(0.0, f64::max);
+    let floor = peak * 10f64.powf(-SPECTRUM_FLOOR_DB / 20.0);
+    a.iter()
+        .map(|x| if x.is_finite() { x.max(floor) } else { *x })
+        .collect()
+}
+
 /// The paper's 4-panel figure (waveform, orbit, spectrum, Poincaré) of a case.
 /// `waveform_revs` limits the waveform panel to the last revolutions.
 pub fn four_panel(
@@ -41,8 +61,14 @@ pub fn four_panel(
     let (freq, amp) = case
         .spectrum
         .as_ref()
-        .map(|s| (s.freq_hz.clone(), um(&s.amplitude)))
+        .map(|s| (s.freq_hz.clone(), floored(&um(&s.amplitude))))
         .unwrap_or_default();
+    // a spectrum without a positive bin (no motion) keeps the linear axis
+    let scale = if amp.iter().any(|a| *a > 0.0) {
+        plot::AxisScale::Log
+    } else {
+        plot::AxisScale::Linear
+    };
     let data = plot::FourPanelData {
         case_label: label.to_string(),
         verdict,
@@ -62,7 +88,9 @@ pub fn four_panel(
             amplitude_um: amp,
             coordinate: yname.clone(),
             style: plot::SpectrumStyle::Line,
-            amplitude_scale: plot::AxisScale::Linear,
+            // log amplitude (20 dB a decade) floored SPECTRUM_FLOOR_DB below
+            // the peak: the ½X, ⅓X, 2X lines a verdict rests on stay visible
+            amplitude_scale: scale,
             rotor_freq_hz: Some(rev_hz),
             orders: vec![0.5, 1.0, 2.0, 3.0],
             max_freq_hz: Some(6.0 * rev_hz),

@@ -534,10 +534,12 @@ fn study_section(
     };
     doc.push(Block::H2(title.into()));
     doc.push(Block::P(format!(
-        "{intro} Newmark average acceleration with Newton and event location, {} steps/rev, {} revolutions of which {} discarded; every verdict re-checked at Δt/2.{}",
+        "{intro} Newmark average acceleration with Newton and event location, {} steps/rev, {} revolutions of which {} discarded. {} Spectrum panels: log amplitude axis (20 dB a decade) floored {:.0} dB below the peak.{}",
         res.steps_per_rev,
         res.revs,
         res.discard,
+        certificate_note(res),
+        figures::SPECTRUM_FLOOR_DB,
         if res.lyapunov && study != Study::RubStiffness {
             " λ: the largest Lyapunov exponent per revolution, as in 3.1."
         } else if res.lyapunov {
@@ -622,6 +624,15 @@ fn study_section(
         rows,
     });
     Ok(())
+}
+
+/// What the verdict tables' certificate column rests on.
+fn certificate_note(res: &Resolution) -> String {
+    match res.certify {
+        Certify::Full => format!("Every verdict carries its certificate: the features it rests on (½X, ⅓X, ¼X and harmonic amplitudes, Poincaré clusters, 0-1 K) at Δt, Δt/2 and Δt/4 ({}, {} and {} steps/rev) — a component shrinking toward zero at the scheme's order (2) is an **artefact**, named with its observed rates; the kept {} revolutions continued for {} more — a verdict that changes is a **transient**, with its contraction rate; and the reference integrator (Dormand–Prince 5(4), rtol 1e-8) from the run's final state, 30 revolutions to settle and 64 (200 for an aperiodic verdict) kept — skipped for the `secant` law, whose force jump makes the explicit integrator locate every chatter event (65–86 s a run), as the certificate then says. **certified** means every check that ran supports the verdict; **unresolved** that they do not decide. A run whose force law leaves its range (rub penetration > ½ clearance, pedestal travel > δ beyond its gap band) is **outside model validity** and has no verdict.", res.steps_per_rev, 2 * res.steps_per_rev, 4 * res.steps_per_rev, res.revs - res.discard, res.revs - res.discard),
+        Certify::Dt => format!("Quick mode: the certificate is its cheap part only — convergence at Δt and Δt/2 ({} and {} steps/rev); the Δt/4 level, the persistence run and the reference integrator are skipped, so no verdict here is more than a two-step check (run the full report for certified verdicts). A run outside model validity has no verdict.", res.steps_per_rev, 2 * res.steps_per_rev),
+        Certify::None => "No certificate (verdicts at Δt only).".into(),
+    }
 }
 
 fn write_series(c: &CaseOutcome, path: &Path) -> CliResult<()> {
@@ -845,10 +856,33 @@ fn bifurcation_section(
         for dof in ["node4.y", "node6.y"] {
             let (mut p, mut q, mut cat) = (Vec::new(), Vec::new(), Vec::new());
             let mut rows = Vec::new();
+            let section = |c: &CaseOutcome| -> Vec<f64> {
+                c.response
+                    .poincare
+                    .dofs
+                    .iter()
+                    .position(|d| d == dof)
+                    .map(|k| c.response.poincare.q[k].iter().map(|v| v * 1e6).collect())
+                    .unwrap_or_default()
+            };
+            let valid_range = crate::sweep::figures::finite_range(
+                points
+                    .iter()
+                    .filter_map(|(_, key)| results.get(key)?.as_ref().ok())
+                    .filter(|c| c.outside_validity().is_none())
+                    .flat_map(section),
+            );
             for (x, key) in &points {
                 let Some(r) = results.get(key) else { continue };
                 let (ci, label) = motion_category(r);
-                if let Ok(c) = r {
+                let outside = matches!(r, Ok(c) if c.outside_validity().is_some());
+                if outside {
+                    for v in crate::sweep::figures::hatch_column(valid_range) {
+                        p.push(*x);
+                        q.push(v);
+                        cat.push(ci);
+                    }
+                } else if let Ok(c) = r {
                     if let Some(k) = c.response.poincare.dofs.iter().position(|d| d == dof) {
                         for v in &c.response.poincare.q[k] {
                             p.push(*x);
@@ -889,7 +923,7 @@ fn bifurcation_section(
                 plot::Format::Both,
             )
             .map_err(rt)?;
-            fig(doc, &stem, format!("Poincaré points of {short} against {xlabel}, coloured by the motion verdict at node 4 (cold start at every point)."));
+            fig(doc, &stem, format!("Poincaré points of {short} against {xlabel}, coloured by the motion verdict at node 4 (cold start at every point, Δt only: these points are not certified). A grey column marks a value outside model validity (no verdict; its own orbit, in millimetres, is not drawn)."));
             Table::new("bifurcation")
                 .with(xlabel, ColumnData::F64(p))
                 .with(format!("{short} [um]"), ColumnData::F64(q))
@@ -945,8 +979,13 @@ fn provenance(
     doc.push(Block::List(vec![
         format!("rotordyn {} — `rotordyn paper{}`", env!("CARGO_PKG_VERSION"), if res.quick { " --quick" } else { "" }),
         format!("model: preset `paper`, hash `{}`", base.model_hash().unwrap_or_default()),
-        format!("integrator: {:?}, γ = {}, β = {}, {} steps/rev (Δt/2 check at {}), {} revolutions, {} discarded, Newton tolerances {:.0e} (residual) / {:.0e} (increment), event location {}", i.scheme, i.gamma(), i.beta(), res.steps_per_rev, 2 * res.steps_per_rev, res.revs, res.discard, i.tol_residual, i.tol_increment, if i.event_location { "on" } else { "off" }),
-        format!("{jobs} nonlinear runs (+ their Δt/2 twins{}) in {run_secs:.1} s; report written in {total_secs:.1} s on {} threads", if res.lyapunov { " and the Lyapunov pairs of the main cases" } else { "" }, rayon::current_num_threads()),
+        format!("integrator: {:?}, γ = {}, β = {}, {} steps/rev, {} revolutions, {} discarded, Newton tolerances {:.0e} (residual) / {:.0e} (increment), event location {}", i.scheme, i.gamma(), i.beta(), res.steps_per_rev, res.revs, res.discard, i.tol_residual, i.tol_increment, if i.event_location { "on" } else { "off" }),
+        format!("certificate of the nine cases' verdicts (both looseness laws): {}", match res.certify {
+            Certify::Full => format!("full — Δt, Δt/2, Δt/4 ({}, {}, {} steps/rev), persistence over {} more revolutions, reference integrator", res.steps_per_rev, 2 * res.steps_per_rev, 4 * res.steps_per_rev, res.revs - res.discard),
+            Certify::Dt => "quick mode: Δt and Δt/2 only (Δt/4, persistence and the reference integrator skipped)".into(),
+            Certify::None => "none".into(),
+        }),
+        format!("{jobs} nonlinear runs (+ their certificate runs{}) in {run_secs:.1} s; report written in {total_secs:.1} s on {} threads", if res.lyapunov { " and the Lyapunov pairs of the main cases" } else { "" }, rayon::current_num_threads()),
         "data behind every figure: `data/` (CSV, Parquet)".into(),
     ]));
 }

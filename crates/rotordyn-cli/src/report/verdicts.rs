@@ -25,6 +25,8 @@ pub enum Standing {
         motion: Motion,
         /// Its certificate (None: not certified, e.g. a variant at Δt only).
         outcome: Option<Outcome>,
+        /// The checks behind the certificate (empty without one).
+        scope: String,
     },
     /// A force law left its range: no verdict.
     Outside(String),
@@ -50,6 +52,11 @@ impl Standing {
                     Some(k) => Standing::Verdict {
                         motion: k.verdict,
                         outcome: c.certificate.as_ref().map(|x| x.outcome.clone()),
+                        scope: c
+                            .certificate
+                            .as_ref()
+                            .map(|x| x.scope())
+                            .unwrap_or_default(),
                     },
                     None => Standing::Failed("not classified".into()),
                 }
@@ -63,6 +70,7 @@ impl Standing {
             Standing::Verdict {
                 motion,
                 outcome: Some(Outcome::Certified),
+                ..
             } => Some(*motion),
             _ => None,
         }
@@ -82,8 +90,10 @@ impl Standing {
     pub fn certificate_cell(&self) -> String {
         match self {
             Standing::Verdict {
-                outcome: Some(o), ..
-            } => o.to_string(),
+                outcome: Some(o),
+                scope,
+                ..
+            } => format!("{o} [{scope}]"),
             Standing::Verdict { outcome: None, .. } => "uncertified (Δt only)".into(),
             _ => "— (no verdict)".into(),
         }
@@ -92,7 +102,9 @@ impl Standing {
     /// Short form for the comparison: `period-2 (certified)`.
     pub fn short(&self) -> String {
         match self {
-            Standing::Verdict { motion, outcome } => format!(
+            Standing::Verdict {
+                motion, outcome, ..
+            } => format!(
                 "{motion} ({})",
                 outcome.as_ref().map_or("uncertified", |o| o.label())
             ),
@@ -108,18 +120,22 @@ impl Standing {
             Standing::Verdict {
                 motion,
                 outcome: Some(Outcome::Certified),
+                ..
             } => format!("physics of the stated model: {motion}"),
             Standing::Verdict {
                 motion,
                 outcome: Some(Outcome::Artefact(w)),
+                ..
             } => format!("numerical artefact: the {motion} ({w})"),
             Standing::Verdict {
                 motion,
                 outcome: Some(Outcome::Transient(w)),
+                ..
             } => format!("slow transient, not a steady {motion} ({w})"),
             Standing::Verdict {
                 motion,
                 outcome: Some(Outcome::Unresolved(w)),
+                ..
             } => format!("unresolved: {motion} not certified ({w})"),
             Standing::Verdict { motion, .. } => format!("{motion}, uncertified"),
             Standing::Outside(w) => format!("{w}: no verdict"),

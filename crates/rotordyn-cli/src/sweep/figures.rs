@@ -4,6 +4,9 @@
 //! verdict) and waterfall (1-D speed sweeps: the decimated spectrum of each
 //! point, frequency = order × n/60 Hz, amplitude in µm).
 //!
+//! A point outside model validity is drawn as a grey column over the valid
+//! points' range ([`hatch_column`]), not with its own section.
+//!
 //! A log axis is used for a parameter whose values are positive and
 //! geometrically spaced (constant ratio to 1e-9), as `a:b:N:log` produces.
 
@@ -30,6 +33,30 @@ pub fn motion_class(r: &PointRecord) -> MotionClass {
             },
         },
     }
+}
+
+/// Points drawn per parameter value outside model validity (see
+/// [`hatch_column`]).
+pub const HATCH_POINTS: usize = 25;
+
+/// The ordinates of the grey column that marks a parameter value outside
+/// model validity in a bifurcation diagram: [`HATCH_POINTS`] evenly spaced
+/// over the range `(lo, hi)` of the valid points' ordinates (±1 without
+/// any). Its own section is not drawn: it has no verdict, and its
+/// millimetre orbit would squash the valid points' axis.
+pub fn hatch_column(range: Option<(f64, f64)>) -> Vec<f64> {
+    let (lo, hi) = range.filter(|(a, b)| b > a).unwrap_or((-1.0, 1.0));
+    (0..HATCH_POINTS)
+        .map(|i| lo + (hi - lo) * i as f64 / (HATCH_POINTS - 1) as f64)
+        .collect()
+}
+
+/// Range of finite values, None when empty.
+pub fn finite_range(v: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    v.filter(|x| x.is_finite()).fold(None, |r, x| match r {
+        None => Some((x, x)),
+        Some((a, b)) => Some((a.min(x), b.max(x))),
+    })
 }
 
 /// Axis scale for a parameter's values (see module doc).
@@ -96,6 +123,12 @@ pub fn draw(
             };
             let mut classes: Vec<MotionClass> = Vec::new();
             let mut cat = Vec::new();
+            let valid_range = finite_range(
+                records
+                    .iter()
+                    .filter(|r| motion_class(r) != MotionClass::OutsideValidity)
+                    .flat_map(|r| r.poincare.iter().map(|y| y * 1e6)),
+            );
             for r in records {
                 let c = motion_class(r);
                 let k = match classes.iter().position(|x| *x == c) {
@@ -105,6 +138,15 @@ pub fn draw(
                         classes.len() - 1
                     }
                 };
+                if c == MotionClass::OutsideValidity {
+                    for y in hatch_column(valid_range) {
+                        data.parameter
+                            .push(r.values.first().copied().unwrap_or(f64::NAN));
+                        data.coordinate.push(y);
+                        cat.push(k);
+                    }
+                    continue;
+                }
                 for &y in r.poincare.iter().filter(|y| y.is_finite()) {
                     data.parameter
                         .push(r.values.first().copied().unwrap_or(f64::NAN));

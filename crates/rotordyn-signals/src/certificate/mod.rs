@@ -193,6 +193,10 @@ pub struct Certificate {
     pub persistence: Option<Persistence>,
     /// The reference integrator's verdict (None: not run).
     pub independence: Option<Independence>,
+    /// Checks skipped and why (e.g. the reference integrator on a force law
+    /// with a jump).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub skipped: Vec<String>,
 }
 
 impl Certificate {
@@ -247,6 +251,7 @@ impl Certificate {
             convergence,
             persistence,
             independence,
+            skipped: Vec::new(),
         }
     }
 
@@ -265,6 +270,9 @@ impl Certificate {
         }
         if self.independence.is_some() {
             parts.push("reference integrator".into());
+        }
+        for s in &self.skipped {
+            parts.push(format!("skipped: {s}"));
         }
         parts.join(", ")
     }
