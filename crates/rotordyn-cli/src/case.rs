@@ -6,6 +6,7 @@
 use crate::certify::Certify;
 use crate::commands::common::rpm_to_rad_s;
 use crate::error::{CliError, CliResult};
+pub use crate::validity::{validity_label, ModelValidity};
 use rotordyn_fe::RotorSystem;
 use rotordyn_model::Model;
 use rotordyn_signals::certificate::Certificate;
@@ -257,41 +258,6 @@ impl CaseOutcome {
     pub fn outside_validity(&self) -> Option<&[ValidityBreach]> {
         let v = &self.response.validity;
         (!v.is_empty()).then_some(v.as_slice())
-    }
-}
-
-/// The words for a case outside model validity:
-/// `outside model validity (rub@node4: max penetration … (46.6× the limit))`.
-pub fn validity_label(breaches: &[ValidityBreach]) -> String {
-    let parts: Vec<String> = breaches.iter().map(ValidityBreach::line).collect();
-    format!("outside model validity ({})", parts.join("; "))
-}
-
-/// Model validity of a run, as written to summaries.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "state", rename_all = "kebab-case")]
-pub enum ModelValidity {
-    /// Every force law stayed within its range over the kept window.
-    Within,
-    /// Some force law left its range: no motion verdict.
-    Outside {
-        /// `outside model validity (what, how far)`.
-        label: String,
-        /// The breaches, one per element.
-        breaches: Vec<ValidityBreach>,
-    },
-}
-
-impl ModelValidity {
-    /// The validity of a finished case.
-    pub fn of(case: &CaseOutcome) -> ModelValidity {
-        match case.outside_validity() {
-            None => ModelValidity::Within,
-            Some(b) => ModelValidity::Outside {
-                label: validity_label(b),
-                breaches: b.to_vec(),
-            },
-        }
     }
 }
 

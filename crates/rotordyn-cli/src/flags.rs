@@ -71,6 +71,24 @@ pub fn positive(s: &str) -> Result<f64, String> {
     }
 }
 
+/// The certificate level of `--verify-dt` and `--certify LEVEL`:
+/// `--verify-dt` alone is `dt`; both together must agree on at least `dt`
+/// (`--verify-dt --certify none` is a contradiction).
+pub fn certify_level(
+    verify_dt: bool,
+    certify: Option<crate::certify::Certify>,
+) -> crate::error::CliResult<crate::certify::Certify> {
+    use crate::certify::Certify;
+    match (verify_dt, certify) {
+        (true, Some(Certify::None)) => Err(crate::error::CliError::input(
+            "--verify-dt with --certify none: drop one of the two (--verify-dt is --certify dt)",
+        )),
+        (true, None) => Ok(Certify::Dt),
+        (_, Some(c)) => Ok(c),
+        (false, None) => Ok(Certify::None),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -98,22 +116,21 @@ mod tests {
             max_rpm("0")
         );
     }
-}
 
-/// The certificate level of `--verify-dt` and `--certify LEVEL`:
-/// `--verify-dt` alone is `dt`; both together must agree on at least `dt`
-/// (`--verify-dt --certify none` is a contradiction).
-pub fn certify_level(
-    verify_dt: bool,
-    certify: Option<crate::certify::Certify>,
-) -> crate::error::CliResult<crate::certify::Certify> {
-    use crate::certify::Certify;
-    match (verify_dt, certify) {
-        (true, Some(Certify::None)) => Err(crate::error::CliError::input(
-            "--verify-dt with --certify none: drop one of the two (--verify-dt is --certify dt)",
-        )),
-        (true, None) => Ok(Certify::Dt),
-        (_, Some(c)) => Ok(c),
-        (false, None) => Ok(Certify::None),
+    #[test]
+    fn certify_levels() {
+        use crate::certify::Certify;
+        assert_eq!(certify_level(false, None).unwrap(), Certify::None);
+        assert_eq!(certify_level(true, None).unwrap(), Certify::Dt);
+        assert_eq!(
+            certify_level(true, Some(Certify::Full)).unwrap(),
+            Certify::Full
+        );
+        let e = certify_level(true, Some(Certify::None)).unwrap_err();
+        assert!(
+            e.message.contains("--verify-dt with --certify none"),
+            "{}",
+            e.message
+        );
     }
 }

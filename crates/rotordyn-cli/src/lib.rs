@@ -12,3 +12,4 @@ pub mod report;
 pub mod sanity;
 pub mod stdout;
 pub mod sweep;
+pub mod validity;

@@ -215,7 +215,7 @@ pub fn judge_convergence(levels: &[Features]) -> (Option<Outcome>, Convergence) 
                     100.0 * t.last_change(),
                     100.0 * CONVERGED_CHANGE
                 )));
-            } else if !(limit.abs() > zero_floor) {
+            } else if limit.is_nan() || limit.abs() <= zero_floor {
                 finding = Some(Outcome::Unresolved(format!(
                     "the defining feature {} converges to {limit:.3e}, not distinguishable from zero (≤ {zero_floor:.1e})",
                     t.feature

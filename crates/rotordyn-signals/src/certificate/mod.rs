@@ -255,7 +255,9 @@ impl Certificate {
         }
     }
 
-    /// Which checks ran, e.g. `Δt…Δt/4, persistence, reference integrator`.
+    /// Which checks ran, e.g. `Δt…Δt/4, persistence, independent integrator`
+    /// (the levels are the case integrator's refinements: Δt halvings for
+    /// Newmark, tolerance steps for the reference integrator).
     pub fn scope(&self) -> String {
         let mut parts = Vec::new();
         if let Some(c) = &self.convergence {
@@ -269,7 +271,7 @@ impl Certificate {
             parts.push("persistence".into());
         }
         if self.independence.is_some() {
-            parts.push("reference integrator".into());
+            parts.push("independent integrator".into());
         }
         for s in &self.skipped {
             parts.push(format!("skipped: {s}"));
