@@ -6,24 +6,28 @@
 //! Levels: `dt` is the case at Δt and Δt/2 (one more run at twice the
 //! steps: the old `--verify-dt`); `full` adds Δt/4 (four times the steps),
 //! the persistence continuation (the kept revolutions once more, no
-//! discard) and the reference integrator: from the Newmark run's final
-//! state (the same attractor basin), at rtol [`REFERENCE_RTOL`],
-//! [`REFERENCE_DISCARD`] revolutions to settle onto its own attractor, then
-//! [`REFERENCE_KEPT_PERIODIC`] kept
-//! revolutions for a periodic verdict (enough for any period ≤ 32) or
-//! [`REFERENCE_KEPT_APERIODIC`] otherwise (the 0-1 test needs 200). The
-//! reference integrator is explicit and locates every switching event: on a
-//! force law with a jump (the secant looseness law, an exact friction
-//! sign) the chattering contact makes it cost 65–86 s per run of the
-//! paper's cases (against 9 s for the continuous law), so it is skipped
-//! there and the certificate says so. With the reference integrator as the case's integrator the
-//! levels are its tolerance rtol/100 and rtol/10⁴ on the same grid, and
-//! the independent check is Newmark.
+//! discard) and the reference integrator. The reference run starts from
+//! the Newmark run's final state (the same attractor basin), at rtol
+//! [`REFERENCE_RTOL`], with [`REFERENCE_DISCARD`] revolutions to settle onto
+//! its own attractor, then [`REFERENCE_KEPT_PERIODIC`] kept revolutions for
+//! a periodic verdict (enough for any period ≤ 32) or
+//! [`REFERENCE_KEPT_APERIODIC`] otherwise (the 0-1 test needs 200). It is
+//! explicit and locates every switching event: on a force law with a jump
+//! (the secant looseness law, an exact friction sign) the chattering
+//! contact makes it cost 65–86 s per run of the paper's cases (against 9 s
+//! for the continuous law), so it is skipped there and the certificate
+//! says so. With the reference integrator as the case's integrator the
+//! levels are its tolerance rtol/100 and rtol/10⁴ on the same grid, and the
+//! independent check is Newmark.
+//!
+//! The certificate's runs are independent and run side by side on rayon's
+//! pool; each is deterministic, so the result does not depend on the
+//! thread count.
 
 use crate::case::{analyse, CaseIntegrator, CaseOutcome, Observe};
 use rotordyn_fe::RotorSystem;
 use rotordyn_signals::certificate::{
-    judge_convergence, judge_persistence, Certificate, Features, Independence,
+    judge_convergence, judge_persistence, Certificate, Features, Independence, Outcome, Persistence,
 };
 use rotordyn_signals::classify::{ClassifyOptions, Motion};
 use rotordyn_transient::{
@@ -162,88 +166,153 @@ pub fn certify(
         case.orders.as_ref(),
         &case.section,
     );
-    let depth = if how == Certify::Full { 2 } else { 1 };
-    let mut levels = vec![base];
-    let names = ["Δt/2", "Δt/4"];
-    for i in 1..=depth {
+    let full = how == Certify::Full;
+    // the certificate's runs are independent: run them side by side
+    let level_run = |i: u32| -> Result<Option<Features>, CheckFailure> {
         let (s, integ) = level(ctx, i);
-        let r = ctx
-            .simulate(integ, &s, ctx.start)
-            .map_err(fail(names[i as usize - 1]))?;
-        match ctx.features(&r, &s) {
-            Some(f) => levels.push(f),
-            None => break,
+        let r = ctx.simulate(integ, &s, ctx.start).map_err(fail(if i == 1 {
+            "Δt/2"
+        } else {
+            "Δt/4"
+        }))?;
+        Ok(ctx.features(&r, &s))
+    };
+    let ((l1, l2), (pers, indep)) = rayon::join(
+        || {
+            rayon::join(
+                || level_run(1),
+                || if full { level_run(2) } else { Ok(None) },
+            )
+        },
+        || {
+            rayon::join(
+                || {
+                    if full {
+                        persistence_of(ctx, case)
+                    } else {
+                        Ok(None)
+                    }
+                },
+                || {
+                    if full {
+                        independence_of(ctx, case)
+                    } else {
+                        Ok(Independent::NotRun)
+                    }
+                },
+            )
+        },
+    );
+    let mut levels = vec![base];
+    if let Some(f1) = l1? {
+        levels.push(f1);
+        if let Some(f2) = l2? {
+            levels.push(f2);
         }
     }
     let convergence = Some(judge_convergence(&levels));
-    let (mut persistence, mut independence) = (None, None);
-    let mut skipped = Vec::new();
-    if how == Certify::Full {
-        // persistence: the kept window once more, from the run's final state
-        let fs = &case.response.final_state;
-        let mut s = ctx.settings.clone();
-        let kept = s.periods - s.discard_periods;
-        s.periods = kept;
-        s.discard_periods = 0;
-        let cont = Start::State {
-            t0_s: fs.t_s,
-            q: fs.q.clone(),
-            v: fs.v.clone(),
-        };
-        let cont = &cont;
-        let r = ctx
-            .simulate(ctx.integrator, &s, cont)
-            .map_err(fail("persistence"))?;
-        if let Ok(a) = analyse(&r, ctx.observe, &s, ctx.speed_rpm, None) {
-            if let Some(last) = &a.classification {
-                let mut section = case.section.x.clone();
-                section.extend_from_slice(&a.section.x);
-                let (finding, mut p) = judge_persistence(
-                    c,
-                    last,
-                    (kept, kept),
-                    &section,
-                    c.numbers.span,
-                    ClassifyOptions::default().rel_tol,
-                );
-                let last_f = Features::of(s.steps_per_period, last, a.orders.as_ref(), &a.section);
-                p.order_amplitudes = Some([levels[0].orders, last_f.orders]);
-                persistence = Some((finding, p));
-            }
-        }
-        // independence: the other integrator from the run's final state
-        let other = match ctx.integrator {
-            CaseIntegrator::Newmark => CaseIntegrator::Reference(ReferenceSettings {
-                rtol: REFERENCE_RTOL,
-                ..ReferenceSettings::default()
-            }),
-            CaseIntegrator::Reference(_) => CaseIntegrator::Newmark,
-        };
-        let jump = ctx.elements.iter().find(|e| e.has_force_jump());
-        match (other, jump) {
-            (CaseIntegrator::Reference(_), Some(e)) => skipped.push(format!(
-                "reference integrator (the force of `{}` jumps: the explicit integrator would locate every chatter event)",
-                e.name()
-            )),
-            _ => {
-                let mut s = ctx.settings.clone();
-                let kept = if matches!(c.verdict, Motion::Period(_)) {
-                    REFERENCE_KEPT_PERIODIC
-                } else {
-                    REFERENCE_KEPT_APERIODIC
-                };
-                s.discard_periods = REFERENCE_DISCARD;
-                s.periods = REFERENCE_DISCARD + kept;
-                let r = ctx.simulate(other, &s, cont).map_err(fail("reference"))?;
-                let f = ctx.features(&r, &s);
-                independence = Some(Independence::of(
-                    c.verdict,
-                    f.map_or(Motion::Undetermined, |f| f.verdict),
-                ));
-            }
-        }
-    }
+    let persistence = pers?;
+    let (independence, skipped) = match indep? {
+        Independent::Ran(i) => (Some(i), Vec::new()),
+        Independent::Skipped(why) => (None, vec![why]),
+        Independent::NotRun => (None, Vec::new()),
+    };
     let mut cert = Certificate::combine(c.verdict, convergence, persistence, independence);
     cert.skipped = skipped;
     Ok(cert)
+}
+
+/// The start of a continuation from the case run's final state.
+fn continuation(case: &CaseOutcome) -> Start {
+    let fs = &case.response.final_state;
+    Start::State {
+        t0_s: fs.t_s,
+        q: fs.q.clone(),
+        v: fs.v.clone(),
+    }
+}
+
+/// Persistence: the kept window once more, from the run's final state.
+fn persistence_of(
+    ctx: &Context<'_>,
+    case: &CaseOutcome,
+) -> Result<Option<(Option<Outcome>, Persistence)>, CheckFailure> {
+    let Some(c) = case.classification.as_ref() else {
+        return Ok(None);
+    };
+    let mut s = ctx.settings.clone();
+    let kept = s.periods - s.discard_periods;
+    s.periods = kept;
+    s.discard_periods = 0;
+    let r = ctx
+        .simulate(ctx.integrator, &s, &continuation(case))
+        .map_err(fail("persistence"))?;
+    let Ok(a) = analyse(&r, ctx.observe, &s, ctx.speed_rpm, None) else {
+        return Ok(None);
+    };
+    let Some(last) = &a.classification else {
+        return Ok(None);
+    };
+    let mut section = case.section.x.clone();
+    section.extend_from_slice(&a.section.x);
+    let (finding, mut p) = judge_persistence(
+        c,
+        last,
+        (kept, kept),
+        &section,
+        c.numbers.span,
+        ClassifyOptions::default().rel_tol,
+    );
+    let first = Features::of(
+        ctx.settings.steps_per_period,
+        c,
+        case.orders.as_ref(),
+        &case.section,
+    );
+    let last_f = Features::of(s.steps_per_period, last, a.orders.as_ref(), &a.section);
+    p.order_amplitudes = Some([first.orders, last_f.orders]);
+    Ok(Some((finding, p)))
+}
+
+/// What the independence check did.
+enum Independent {
+    Ran(Independence),
+    Skipped(String),
+    NotRun,
+}
+
+/// Independence: the other integrator from the run's final state.
+fn independence_of(ctx: &Context<'_>, case: &CaseOutcome) -> Result<Independent, CheckFailure> {
+    let Some(c) = case.classification.as_ref() else {
+        return Ok(Independent::NotRun);
+    };
+    let other = match ctx.integrator {
+        CaseIntegrator::Newmark => CaseIntegrator::Reference(ReferenceSettings {
+            rtol: REFERENCE_RTOL,
+            ..ReferenceSettings::default()
+        }),
+        CaseIntegrator::Reference(_) => CaseIntegrator::Newmark,
+    };
+    let jump = ctx.elements.iter().find(|e| e.has_force_jump());
+    if let (CaseIntegrator::Reference(_), Some(e)) = (other, jump) {
+        return Ok(Independent::Skipped(format!(
+            "reference integrator (the force of `{}` jumps: the explicit integrator would locate every chatter event)",
+            e.name()
+        )));
+    }
+    let mut s = ctx.settings.clone();
+    let kept = if matches!(c.verdict, Motion::Period(_)) {
+        REFERENCE_KEPT_PERIODIC
+    } else {
+        REFERENCE_KEPT_APERIODIC
+    };
+    s.discard_periods = REFERENCE_DISCARD;
+    s.periods = REFERENCE_DISCARD + kept;
+    let r = ctx
+        .simulate(other, &s, &continuation(case))
+        .map_err(fail("reference"))?;
+    let verdict = ctx
+        .features(&r, &s)
+        .map_or(Motion::Undetermined, |f| f.verdict);
+    Ok(Independent::Ran(Independence::of(c.verdict, verdict)))
 }
