@@ -3,13 +3,16 @@
 //! optional evidence for the verdict (the Δt/2 check, the largest Lyapunov
 //! exponent). Shared by `run`, `sweep` and `paper`.
 
+use crate::certify::Certify;
 use crate::commands::common::rpm_to_rad_s;
 use crate::error::{CliError, CliResult};
+pub use crate::validity::{validity_label, ModelValidity};
 use rotordyn_fe::RotorSystem;
 use rotordyn_model::Model;
+use rotordyn_signals::certificate::Certificate;
 use rotordyn_signals::chaos::LyapunovExponent;
 use rotordyn_signals::classify::{
-    classify, compare_verdicts, Classification, ClassifyInput, ClassifyOptions, VerdictComparison,
+    classify, Classification, ClassifyInput, ClassifyOptions, Motion, Quantity, SectionCoordinate,
 };
 use rotordyn_signals::poincare::PoincareSection;
 use rotordyn_signals::spectrum::{
@@ -19,6 +22,7 @@ use rotordyn_transient::{
     elements_from_faults, lyapunov_with_plan, simulate_reference, simulate_with_plan,
     LyapunovSettings, NewtonSettings, NonlinearElement, Plan, Probe, ProbeQuantity,
     ReferenceSettings, Scheme, Start, TimeResponse, TransientError, TransientSettings,
+    ValidityBreach,
 };
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -229,12 +233,32 @@ pub struct CaseOutcome {
     pub spectrum: Option<Spectrum>,
     /// Order amplitudes (1X, 2X, 3X, ½X, ⅓X, ¼X).
     pub orders: Option<OrderTable>,
-    /// Motion classification at Δt.
+    /// Motion classification at Δt (None outside model validity).
     pub classification: Option<Classification>,
-    /// Classification at Δt/2 (when verified).
-    pub half_dt: Option<Classification>,
-    /// Agreement of the two verdicts.
-    pub dt_check: Option<VerdictComparison>,
+    /// The verdict's certificate (when `VerdictChecks::certify` asks for
+    /// one and the case has a verdict).
+    pub certificate: Option<Certificate>,
+}
+
+impl CaseOutcome {
+    /// The verdict at the second convergence level (Δt/2), when it ran.
+    pub fn half_dt_verdict(&self) -> Option<Motion> {
+        self.certificate
+            .as_ref()?
+            .convergence
+            .as_ref()?
+            .verdicts
+            .get(1)
+            .copied()
+    }
+
+    /// The force laws the run used outside their range over the kept
+    /// window (`TimeResponse::validity`); `None` when within the model's
+    /// validity. Such a case has no motion verdict.
+    pub fn outside_validity(&self) -> Option<&[ValidityBreach]> {
+        let v = &self.response.validity;
+        (!v.is_empty()).then_some(v.as_slice())
+    }
 }
 
 fn series<'a>(r: &'a TimeResponse, name: &str) -> CliResult<&'a [f64]> {
@@ -322,7 +346,8 @@ pub fn analyse(
         .ok()
     });
     // Tolerances are relative to the attractor's size (the whole recorded
-    // waveform), not to the spread of the section itself.
+    // waveforms), per quantity over both axes of the orbit, not to the
+    // spread of the section itself.
     let span = |v: &[f64]| {
         let (lo, hi) = v
             .iter()
@@ -331,6 +356,28 @@ pub fn analyse(
             });
         hi - lo
     };
+    let vx = series(r, &format!("{}.vel", observe.orbit_x))
+        .map(<[f64]>::to_vec)
+        .unwrap_or_default();
+    let (sx, svx) = (take(&x), take(&vx));
+    let extra = [
+        SectionCoordinate {
+            values: &sx,
+            quantity: Quantity::Displacement,
+            span: Some(span(&x)),
+        },
+        SectionCoordinate {
+            values: &svx,
+            quantity: Quantity::Velocity,
+            span: (!vx.is_empty()).then(|| span(&vx)),
+        },
+    ];
+    let extra = if observe.orbit_x == observe.dof {
+        &extra[..0]
+    } else {
+        &extra[..]
+    };
+    let opts = accuracy_floor(settings, &[&y, &x], [span(&y).max(span(&x)), span(&vy)]);
     let classification = Some(classify(
         &ClassifyInput {
             section: &section,
@@ -338,8 +385,9 @@ pub fn analyse(
             lyapunov,
             rev_hz,
             attractor_span: Some([span(&y), span(&vy)]),
+            extra,
         },
-        &ClassifyOptions::default(),
+        &opts,
     ));
     Ok(Analysis {
         y,
@@ -352,6 +400,35 @@ pub fn analyse(
     })
 }
 
+/// The classifier's options with the integrator's absolute accuracy floor:
+/// a section mismatch below what the run resolves is not structure. The
+/// displacement floor is the Newton solve's rounding floor 1e3·ε·max|q|
+/// plus its increment tolerance accumulated over one revolution,
+/// `tol_increment`·(displacement travelled per revolution ≈ 2·span); the
+/// velocity floor is the same fraction of the velocity span
+/// (`spans` = [displacement, velocity] of the observed motion).
+pub fn accuracy_floor(
+    settings: &TransientSettings,
+    displacements: &[&[f64]],
+    spans: [f64; 2],
+) -> ClassifyOptions {
+    let q_max = displacements
+        .iter()
+        .flat_map(|d| d.iter())
+        .fold(0.0f64, |m, a| m.max(a.abs()));
+    let floor = 1e3 * f64::EPSILON * q_max + settings.newton.tol_increment * 2.0 * spans[0];
+    let rel = if spans[0] > 0.0 {
+        floor / spans[0]
+    } else {
+        0.0
+    };
+    ClassifyOptions {
+        abs_tol: floor,
+        abs_tol_velocity: rel * spans[1],
+        ..ClassifyOptions::default()
+    }
+}
+
 /// Which integrator a case runs on.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum CaseIntegrator {
@@ -359,19 +436,18 @@ pub enum CaseIntegrator {
     #[default]
     Newmark,
     /// The adaptive reference integrator (`rotordyn_transient::reference`)
-    /// on the same grid; its "Δt/2" check re-runs at rtol/100.
+    /// on the same grid; its convergence levels are rtol/100 and rtol/10⁴.
     Reference(ReferenceSettings),
 }
 
 /// Optional evidence for a case's motion verdict, each costing runs.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct VerdictChecks {
-    /// Re-run at Δt/2 and compare the verdicts (one more run at twice the
-    /// steps).
-    pub half_dt: bool,
+    /// How much of the verdict's certificate runs ([`crate::certify`]).
+    pub certify: Certify,
     /// Estimate the largest Lyapunov exponent over the kept revolutions
     /// (two trajectories, see [`lyapunov_of`]) and give it to the
-    /// classifier (one more pair of runs; at Δt/2 too with `half_dt`).
+    /// classifier (one more pair of runs, at Δt).
     pub lyapunov: bool,
     /// The integrator of the case's runs.
     pub integrator: CaseIntegrator,
@@ -414,7 +490,8 @@ pub fn lyapunov_of(
 /// step matrix): what failed, and what to change.
 #[derive(Clone, Debug, Serialize)]
 pub struct SolverFailure {
-    /// Which run failed: `Δt` (the case's run) or `Δt/2` (the verdict check).
+    /// Which run failed: `Δt` (the case's run) or a certificate run (`Δt/2`,
+    /// `Δt/4`, `persistence`, `reference`).
     pub run: &'static str,
     /// The solver's message.
     pub message: String,
@@ -547,29 +624,23 @@ pub fn run_case(
         .validate()
         .and_then(|()| Plan::new(sys, omega, &elements, settings.reduction))
         .map_err(|e| failed("Δt", &e, None))?;
-    let run = |s: &TransientSettings, tighter: bool| match checks.integrator {
-        CaseIntegrator::Newmark => simulate_with_plan(&plan, sys, &elements, s, &start),
+    let response = match checks.integrator {
+        CaseIntegrator::Newmark => simulate_with_plan(&plan, sys, &elements, &settings, &start),
         CaseIntegrator::Reference(r) => {
-            let r = ReferenceSettings {
-                rtol: if tighter {
-                    (r.rtol / 100.0).max(1e-13)
-                } else {
-                    r.rtol
-                },
-                ..r
-            };
-            simulate_reference(&plan, sys, &elements, s, &start, &r)
+            simulate_reference(&plan, sys, &elements, &settings, &start, &r)
         }
-    };
-    let response = run(&settings, false).map_err(|e| failed("Δt", &e, None))?;
+    }
+    .map_err(|e| failed("Δt", &e, None))?;
+    // a run outside the model's validity gets no verdict: no evidence for one
+    let valid = response.validity.is_empty();
     // the exponent only of a run that stayed bounded
-    let lyapunov = |s: &TransientSettings, r: &TimeResponse| {
-        (checks.lyapunov && r.diverged.is_none())
-            .then(|| lyapunov_of(&plan, &elements, s, &start))
-            .flatten()
-    };
-    let lam = lyapunov(&settings, &response);
-    let a = analyse(&response, observe, &settings, speed_rpm, lam.as_ref())?;
+    let lam = (checks.lyapunov && valid && response.diverged.is_none())
+        .then(|| lyapunov_of(&plan, &elements, &settings, &start))
+        .flatten();
+    let mut a = analyse(&response, observe, &settings, speed_rpm, lam.as_ref())?;
+    if !valid {
+        a.classification = None;
+    }
     let mut outcome = CaseOutcome {
         speed_rpm,
         observe: observe.clone(),
@@ -581,24 +652,23 @@ pub fn run_case(
         spectrum: a.spectrum,
         orders: a.orders,
         classification: a.classification,
-        half_dt: None,
-        dt_check: None,
+        certificate: None,
     };
-    if let (Some(c), true) = (&outcome.classification, checks.half_dt) {
-        let mut half = settings.clone();
-        half.steps_per_period *= 2;
-        half.decimation = settings.decimation.max(1) * 2;
-        // the reference integrator's check is a tighter tolerance on the same grid
-        let reference = matches!(checks.integrator, CaseIntegrator::Reference(_));
-        let half = if reference { settings.clone() } else { half };
-        let r2 = match run(&half, reference) {
-            Ok(r2) => r2,
-            Err(e) => return Err(failed("Δt/2", &e, Some(Box::new(outcome)))),
+    if outcome.classification.is_some() && checks.certify != Certify::None {
+        let ctx = crate::certify::Context {
+            plan: &plan,
+            sys,
+            elements: &elements,
+            settings: &settings,
+            start: &start,
+            observe,
+            speed_rpm,
+            integrator: checks.integrator,
         };
-        let lam2 = lyapunov(&half, &r2);
-        let c2 = analyse(&r2, observe, &half, speed_rpm, lam2.as_ref())?.classification;
-        outcome.dt_check = c2.as_ref().map(|c2| compare_verdicts(c, c2));
-        outcome.half_dt = c2;
+        match crate::certify::certify(&ctx, &outcome, checks.certify) {
+            Ok(c) => outcome.certificate = Some(c),
+            Err(f) => return Err(failed(f.run, &f.error, Some(Box::new(outcome)))),
+        }
     }
     Ok(outcome)
 }

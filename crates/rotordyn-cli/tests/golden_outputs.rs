@@ -10,7 +10,9 @@
 //! located: the data and summaries of the three commands changed then,
 //! the figures' SVG and the sweep's JSON did not; g2/summary.json once
 //! more when the summary began to count the secant law's jump-surface
-//! crossings. A change of results that
+//! crossings; the summaries, the sweep journal and sweep.parquet once
+//! more when the verdict certificate and model validity joined them (issue
+//! 15; no data file changed). A change of results that
 //! an issue asks for re-pins them, and its commit says which outputs
 //! changed and why. Set `ROTORDYN_GOLDEN_PRINT=1` to print the current
 //! digests.
@@ -24,16 +26,16 @@ mod common;
 const PINNED: &[(&str, &str)] = &[
     ("g1/poincare.parquet", "cd0f45ecf4ff9219"),
     ("g1/probes.parquet", "01b95320abf197b0"),
-    ("g1/summary.json", "58e3c687da5b888e"),
+    ("g1/summary.json", "a9c8626148317fa4"),
     ("g2/poincare.parquet", "61947fc4c79d54da"),
     ("g2/probes.parquet", "9ee6b187b5e0ff3c"),
-    ("g2/summary.json", "ae5a5181df33c4a7"),
+    ("g2/summary.json", "77190c28d62e852a"),
     ("g3/bifurcation.png", "f669ea539d920e02"),
     ("g3/bifurcation.svg", "ee6c4a3cd479b168"),
-    ("g3/journal.jsonl", "bc107f966e26806b"),
+    ("g3/journal.jsonl", "64abbb40903e5db1"),
     ("g3/poincare.parquet", "dc54b44e96b20635"),
     ("g3/sweep.json", "a11c97a5ba990263"),
-    ("g3/sweep.parquet", "6f0a147301ef6d2e"),
+    ("g3/sweep.parquet", "bfe6645c77810c0a"),
     ("g3/waterfall.png", "a34c0b7940500bff"),
     ("g3/waterfall.svg", "5349215cb7910936"),
 ];

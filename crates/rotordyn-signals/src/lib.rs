@@ -64,10 +64,12 @@
 //!   or [`chaos::lyapunov_from_renormalisations`]); Rosenstein is then skipped.
 
 pub mod analyze;
+pub mod certificate;
 pub mod chaos;
 pub mod classify;
 pub mod csv_signal;
 pub mod error;
+pub mod invariant_curve;
 pub mod orbit;
 pub mod poincare;
 pub mod rng;

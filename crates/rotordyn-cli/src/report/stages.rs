@@ -1,10 +1,12 @@
 //! The report's stages: plan the nonlinear jobs, run them in parallel, then
 //! turn results into report blocks, figures and data files.
 
-use super::cases::{case_model, paper_cases, PaperMotion, Study, Variant};
+use super::cases::{case_model, paper_cases, Study, Variant};
 use super::doc::{Block, Doc};
+use super::verdicts::{comparison_section, Results, Standing};
 use super::{PaperOptions, Resolution, Stage};
 use crate::case::{run_case, settings_from_model, CaseOutcome, Observe};
+use crate::certify::Certify;
 use crate::commands::common::rpm_to_rad_s;
 use crate::commands::figures;
 use crate::error::{CliError, CliResult};
@@ -14,7 +16,6 @@ use rotordyn_linear::Whirl;
 use rotordyn_model::{presets, Model};
 use rotordyn_plot as plot;
 use rotordyn_signals::classify::Motion;
-use std::collections::BTreeMap;
 use std::path::Path;
 use std::time::Instant;
 
@@ -23,14 +24,13 @@ struct Job {
     key: String,
     model: Model,
     node: usize,
-    verify: bool,
+    /// How much of the verdict's certificate runs.
+    certify: Certify,
     /// Give the classifier the largest Lyapunov exponent (at Δt/2 too
     /// with `verify`).
     lyapunov: bool,
     keep_series: bool,
 }
-
-type Results = BTreeMap<String, Result<CaseOutcome, String>>;
 
 fn rt<E: std::fmt::Display>(e: E) -> CliError {
     CliError::runtime(e.to_string())
@@ -77,7 +77,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                     key: format!("{}/{}", case.id, v.tag()),
                     model: case_model(base, &case, v),
                     node: case.node,
-                    verify: true,
+                    certify: res.certify,
                     lyapunov: res.lyapunov,
                     keep_series: in_study && v == Variant::Base,
                 });
@@ -89,7 +89,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                     key: format!("{}/{}", case.id, v.tag()),
                     model: case_model(base, &case, v),
                     node: case.node,
-                    verify: false,
+                    certify: Certify::None,
                     lyapunov: false,
                     keep_series: false,
                 });
@@ -108,7 +108,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                 key: format!("speed/{s}"),
                 model: m,
                 node: 4,
-                verify: false,
+                certify: Certify::None,
                 lyapunov: false,
                 keep_series: false,
             });
@@ -122,7 +122,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                 key: format!("kr/{i:03}"),
                 model: m,
                 node: 4,
-                verify: false,
+                certify: Certify::None,
                 lyapunov: false,
                 keep_series: false,
             });
@@ -136,7 +136,7 @@ fn plan(full: &Model, res: &Resolution, stages: &[Stage]) -> Vec<Job> {
                 key: format!("bands/{s}"),
                 model: m,
                 node: 4,
-                verify: false,
+                certify: Certify::None,
                 lyapunov: false,
                 keep_series: true,
             });
@@ -164,7 +164,7 @@ fn run_job(job: &Job) -> Result<CaseOutcome, String> {
         &observe,
         None,
         crate::case::VerdictChecks {
-            half_dt: job.verify,
+            certify: job.certify,
             lyapunov: job.lyapunov,
             ..Default::default()
         },
@@ -496,29 +496,6 @@ fn linear_section(doc: &mut Doc, m: &Model, res: &Resolution, out: &Path) -> Cli
     Ok(())
 }
 
-fn verdict_of(r: &Result<CaseOutcome, String>) -> (String, String, bool) {
-    match r {
-        Err(e) => (format!("failed: {e}"), String::new(), false),
-        Ok(c) => {
-            if let Some(d) = &c.response.diverged {
-                return (format!("diverged ({})", d.cause), String::new(), false);
-            }
-            let a = c
-                .classification
-                .as_ref()
-                .map(|c| c.verdict.to_string())
-                .unwrap_or_else(|| "—".into());
-            let b = c
-                .half_dt
-                .as_ref()
-                .map(|c| c.verdict.to_string())
-                .unwrap_or_else(|| "—".into());
-            let agree = c.dt_check.as_ref().map(|k| k.agree).unwrap_or(false);
-            (a, b, agree)
-        }
-    }
-}
-
 fn amp(c: &CaseOutcome, label: &str) -> String {
     c.orders
         .as_ref()
@@ -557,10 +534,12 @@ fn study_section(
     };
     doc.push(Block::H2(title.into()));
     doc.push(Block::P(format!(
-        "{intro} Newmark average acceleration with Newton and event location, {} steps/rev, {} revolutions of which {} discarded; every verdict re-checked at Δt/2.{}",
+        "{intro} Newmark average acceleration with Newton and event location, {} steps/rev, {} revolutions of which {} discarded. {} Spectrum panels: log amplitude axis (20 dB a decade) floored {:.0} dB below the peak.{}",
         res.steps_per_rev,
         res.revs,
         res.discard,
+        certificate_note(res),
+        figures::SPECTRUM_FLOOR_DB,
         if res.lyapunov && study != Study::RubStiffness {
             " λ: the largest Lyapunov exponent per revolution, as in 3.1."
         } else if res.lyapunov {
@@ -588,7 +567,7 @@ fn study_section(
         for v in [Variant::Base, Variant::Secant] {
             let r = results.get(&format!("{}/{}", case.id, v.tag()));
             let Some(r) = r else { continue };
-            let (a, b, agree) = verdict_of(r);
+            let standing = Standing::of(r);
             let (k, lam, amps, cont, gap) = match r {
                 Ok(c) => (
                     c.classification
@@ -617,13 +596,8 @@ fn study_section(
             rows.push(vec![
                 case.label.to_string(),
                 v.label().to_string(),
-                a,
-                b,
-                if agree {
-                    "stable".into()
-                } else {
-                    "**changes**".into()
-                },
+                standing.verdict_cell(),
+                standing.certificate_cell(),
                 k,
                 lam,
                 amps,
@@ -636,9 +610,8 @@ fn study_section(
         headers: [
             "case",
             "looseness law",
-            "verdict at Δt",
-            "at Δt/2",
-            "Δt check",
+            "verdict (Δt)",
+            "certificate",
             "0-1 K",
             "λ per rev",
             "1X / 2X / ½X / ⅓X / ¼X [µm]",
@@ -651,6 +624,15 @@ fn study_section(
         rows,
     });
     Ok(())
+}
+
+/// What the verdict tables' certificate column rests on.
+fn certificate_note(res: &Resolution) -> String {
+    match res.certify {
+        Certify::Full => format!("Every verdict carries its certificate: the features it rests on (½X, ⅓X, ¼X and harmonic amplitudes, Poincaré clusters, 0-1 K) at Δt, Δt/2 and Δt/4 ({}, {} and {} steps/rev) — a component shrinking toward zero at the scheme's order (2) is an **artefact**, named with its observed rates; the kept {} revolutions continued for {} more — a verdict that changes is a **transient**, with its contraction rate; and the reference integrator (Dormand–Prince 5(4), rtol 1e-8) from the run's final state, 30 revolutions to settle and 64 (200 for an aperiodic verdict) kept — skipped for the `secant` law, whose force jump makes the explicit integrator locate every chatter event (65–86 s a run), as the certificate then says. **certified** means every check that ran supports the verdict; **unresolved** that they do not decide. A run whose force law leaves its range (rub penetration > ½ clearance, pedestal travel > δ beyond its gap band) is **outside model validity** and has no verdict.", res.steps_per_rev, 2 * res.steps_per_rev, 4 * res.steps_per_rev, res.revs - res.discard, res.revs - res.discard),
+        Certify::Dt => format!("Quick mode: the certificate is its cheap part only — convergence at Δt and Δt/2 ({} and {} steps/rev); the Δt/4 level, the persistence run and the reference integrator are skipped, so no verdict here is more than a two-step check (run the full report for certified verdicts). A run outside model validity has no verdict.", res.steps_per_rev, 2 * res.steps_per_rev),
+        Certify::None => "No certificate (verdicts at Δt only).".into(),
+    }
 }
 
 fn write_series(c: &CaseOutcome, path: &Path) -> CliResult<()> {
@@ -682,6 +664,7 @@ fn waterfall_section(
                         speed_rpm: s,
                         freq_hz: sp.freq_hz.clone(),
                         amplitude_um: sp.amplitude.iter().map(|a| a * 1e6).collect(),
+                        outside_validity: c.outside_validity().is_some(),
                     });
                 }
             }
@@ -806,6 +789,9 @@ fn bands_section(doc: &mut Doc, results: &Results, res: &Resolution, out: &Path)
 
 fn motion_category(c: &Result<CaseOutcome, String>) -> (usize, String) {
     match c {
+        Ok(c) if c.response.diverged.is_none() && c.outside_validity().is_some() => {
+            (7, "outside model validity".into())
+        }
         Ok(c) if c.response.diverged.is_none() => {
             match c.classification.as_ref().map(|k| k.verdict) {
                 Some(Motion::Period(1)) => (0, "period-1".into()),
@@ -835,11 +821,13 @@ fn bifurcation_section(
         "chaos",
         "undetermined",
         "diverged / failed",
+        "outside model validity",
     ]
     .iter()
     .map(|l| plot::Category {
         label: l.to_string(),
-        rgb: None,
+        // greyed: no verdict is claimed there
+        rgb: (*l == "outside model validity").then_some([150, 150, 150]),
     })
     .collect();
     type Sweep<'a> = (String, Vec<(f64, String)>, plot::AxisScale, &'a str);
@@ -868,10 +856,33 @@ fn bifurcation_section(
         for dof in ["node4.y", "node6.y"] {
             let (mut p, mut q, mut cat) = (Vec::new(), Vec::new(), Vec::new());
             let mut rows = Vec::new();
+            let section = |c: &CaseOutcome| -> Vec<f64> {
+                c.response
+                    .poincare
+                    .dofs
+                    .iter()
+                    .position(|d| d == dof)
+                    .map(|k| c.response.poincare.q[k].iter().map(|v| v * 1e6).collect())
+                    .unwrap_or_default()
+            };
+            let valid_range = crate::sweep::figures::finite_range(
+                points
+                    .iter()
+                    .filter_map(|(_, key)| results.get(key)?.as_ref().ok())
+                    .filter(|c| c.outside_validity().is_none())
+                    .flat_map(section),
+            );
             for (x, key) in &points {
                 let Some(r) = results.get(key) else { continue };
                 let (ci, label) = motion_category(r);
-                if let Ok(c) = r {
+                let outside = matches!(r, Ok(c) if c.outside_validity().is_some());
+                if outside {
+                    for v in crate::sweep::figures::hatch_column(valid_range) {
+                        p.push(*x);
+                        q.push(v);
+                        cat.push(ci);
+                    }
+                } else if let Ok(c) = r {
                     if let Some(k) = c.response.poincare.dofs.iter().position(|d| d == dof) {
                         for v in &c.response.poincare.q[k] {
                             p.push(*x);
@@ -912,7 +923,7 @@ fn bifurcation_section(
                 plot::Format::Both,
             )
             .map_err(rt)?;
-            fig(doc, &stem, format!("Poincaré points of {short} against {xlabel}, coloured by the motion verdict at node 4 (cold start at every point)."));
+            fig(doc, &stem, format!("Poincaré points of {short} against {xlabel}, coloured by the motion verdict at node 4 (cold start at every point, Δt only: these points are not certified). A grey column marks a value outside model validity (no verdict; its own orbit, in millimetres, is not drawn)."));
             Table::new("bifurcation")
                 .with(xlabel, ColumnData::F64(p))
                 .with(format!("{short} [um]"), ColumnData::F64(q))
@@ -955,124 +966,6 @@ fn fmt_param(x: f64) -> String {
     }
 }
 
-fn agrees(paper: PaperMotion, ours: &Result<CaseOutcome, String>) -> bool {
-    let Ok(c) = ours else { return false };
-    if c.response.diverged.is_some() {
-        return false;
-    }
-    match (paper, c.classification.as_ref().map(|k| k.verdict)) {
-        (PaperMotion::Period(n), Some(Motion::Period(m))) => n == m,
-        (PaperMotion::Chaos, Some(Motion::Chaos)) => true,
-        (PaperMotion::Many, Some(Motion::Period(m))) => m > 4,
-        (PaperMotion::Many, Some(Motion::QuasiPeriodic | Motion::Chaos)) => true,
-        _ => false,
-    }
-}
-
-/// True unless a Δt/2 check was made and changed the verdict.
-fn not_refuted_by_half_dt(r: &Result<CaseOutcome, String>) -> bool {
-    match r {
-        Ok(c) => c.dt_check.as_ref().is_none_or(|k| k.agree),
-        Err(_) => false,
-    }
-}
-
-fn comparison_section(doc: &mut Doc, results: &Results, out: &Path) -> CliResult<()> {
-    doc.push(Block::H2("7. Comparison with the paper".into()));
-    doc.push(Block::P("Each row of MODEL.md §7: the paper's finding, this implementation's verdict with the `continuous` and the paper-literal `secant` looseness law (each at Δt and Δt/2), and the verdict under each variant that tests an unstated choice (variants at Δt only, to keep the report fast; re-run any of them with `rotordyn run --verify-dt`). A verdict that changes when the step is halved is a numerical artefact, flagged as such; **agree** requires the Δt verdict to match the paper and to survive Δt/2.".into()));
-    let mut rows = Vec::new();
-    let mut csv_rows: Vec<[String; 4]> = Vec::new();
-    for case in paper_cases() {
-        let base = results.get(&format!("{}/base", case.id));
-        let Some(base) = base else { continue };
-        let cell = |v: Variant| -> String {
-            match results.get(&format!("{}/{}", case.id, v.tag())) {
-                Some(r) => {
-                    let (a, b, stable) = verdict_of(r);
-                    if b.is_empty() || b == "—" || stable {
-                        a
-                    } else {
-                        format!("{a} (Δt/2: {b})")
-                    }
-                }
-                None => "—".into(),
-            }
-        };
-        let (_, _, stable) = verdict_of(base);
-        let ok = agrees(case.motion, base) && stable;
-        let movers: Vec<&str> = Variant::TESTS
-            .iter()
-            .chain([Variant::Secant].iter())
-            .filter(|v| {
-                results
-                    .get(&format!("{}/{}", case.id, v.tag()))
-                    .is_some_and(|r| agrees(case.motion, r) && not_refuted_by_half_dt(r))
-            })
-            .map(|v| v.label())
-            .collect();
-        let note = if ok {
-            String::new()
-        } else if movers.is_empty() {
-            "no tested variant reproduces the paper's verdict".into()
-        } else {
-            format!("moved to the paper's verdict by: {}", movers.join(", "))
-        };
-        let mut row = vec![
-            format!("{} (node {})", case.label, case.node),
-            case.paper.to_string(),
-            cell(Variant::Base),
-            cell(Variant::Secant),
-            if ok { "agree".into() } else { "differ".into() },
-        ];
-        for v in Variant::TESTS {
-            row.push(cell(v));
-        }
-        row.push(note);
-        csv_rows.push([
-            case.id.to_string(),
-            case.paper.to_string(),
-            cell(Variant::Base),
-            cell(Variant::Secant),
-        ]);
-        rows.push(row);
-    }
-    let mut headers: Vec<String> = [
-        "case",
-        "paper",
-        "ours: continuous",
-        "ours: secant",
-        "agree / differ",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    for v in Variant::TESTS {
-        headers.push(v.label().to_string());
-    }
-    headers.push("what moves it".into());
-    doc.push(Block::Table { headers, rows });
-    Table::new("comparison")
-        .with(
-            "case",
-            ColumnData::Str(csv_rows.iter().map(|r| r[0].clone()).collect()),
-        )
-        .with(
-            "paper",
-            ColumnData::Str(csv_rows.iter().map(|r| r[1].clone()).collect()),
-        )
-        .with(
-            "continuous",
-            ColumnData::Str(csv_rows.iter().map(|r| r[2].clone()).collect()),
-        )
-        .with(
-            "secant",
-            ColumnData::Str(csv_rows.iter().map(|r| r[3].clone()).collect()),
-        )
-        .write_csv(&out.join("data/comparison.csv"))?;
-    doc.push(Block::P("The band-energy row (Table 1) is compared in section 5: the paper's shares are rig measurements, ours come from the simulated rotor, so only the band that holds 2X is expected to agree.".into()));
-    Ok(())
-}
-
 fn provenance(
     doc: &mut Doc,
     base: &Model,
@@ -1086,8 +979,13 @@ fn provenance(
     doc.push(Block::List(vec![
         format!("rotordyn {} — `rotordyn paper{}`", env!("CARGO_PKG_VERSION"), if res.quick { " --quick" } else { "" }),
         format!("model: preset `paper`, hash `{}`", base.model_hash().unwrap_or_default()),
-        format!("integrator: {:?}, γ = {}, β = {}, {} steps/rev (Δt/2 check at {}), {} revolutions, {} discarded, Newton tolerances {:.0e} (residual) / {:.0e} (increment), event location {}", i.scheme, i.gamma(), i.beta(), res.steps_per_rev, 2 * res.steps_per_rev, res.revs, res.discard, i.tol_residual, i.tol_increment, if i.event_location { "on" } else { "off" }),
-        format!("{jobs} nonlinear runs (+ their Δt/2 twins{}) in {run_secs:.1} s; report written in {total_secs:.1} s on {} threads", if res.lyapunov { " and the Lyapunov pairs of the main cases" } else { "" }, rayon::current_num_threads()),
+        format!("integrator: {:?}, γ = {}, β = {}, {} steps/rev, {} revolutions, {} discarded, Newton tolerances {:.0e} (residual) / {:.0e} (increment), event location {}", i.scheme, i.gamma(), i.beta(), res.steps_per_rev, res.revs, res.discard, i.tol_residual, i.tol_increment, if i.event_location { "on" } else { "off" }),
+        format!("certificate of the nine cases' verdicts (both looseness laws): {}", match res.certify {
+            Certify::Full => format!("full — Δt, Δt/2, Δt/4 ({}, {}, {} steps/rev), persistence over {} more revolutions, reference integrator", res.steps_per_rev, 2 * res.steps_per_rev, 4 * res.steps_per_rev, res.revs - res.discard),
+            Certify::Dt => "quick mode: Δt and Δt/2 only (Δt/4, persistence and the reference integrator skipped)".into(),
+            Certify::None => "none".into(),
+        }),
+        format!("{jobs} nonlinear runs (+ their certificate runs{}) in {run_secs:.1} s; report written in {total_secs:.1} s on {} threads", if res.lyapunov { " and the Lyapunov pairs of the main cases" } else { "" }, rayon::current_num_threads()),
         "data behind every figure: `data/` (CSV, Parquet)".into(),
     ]));
 }
