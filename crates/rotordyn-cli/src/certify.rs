@@ -12,11 +12,11 @@
 //! its own attractor, then [`REFERENCE_KEPT_PERIODIC`] kept revolutions for
 //! a periodic verdict (enough for any period ≤ 32) or
 //! [`REFERENCE_KEPT_APERIODIC`] otherwise (the 0-1 test needs 200). It is
-//! explicit and locates every switching event: on a force law with a jump
-//! (the secant looseness law, an exact friction sign) the chattering
-//! contact makes it cost 65–86 s per run of the paper's cases (against 9 s
-//! for the continuous law), so it is skipped there and the certificate
-//! says so. With the reference integrator as the case's integrator the
+//! explicit and locates every switching event; on a force jump it can rest
+//! on (the secant looseness law's stop) the dying bounces come to rest
+//! there, so it runs; on one it cannot rest on (an exact friction sign:
+//! a velocity-level jump) the chattering contact would make it follow
+//! every event, so it is skipped there and the certificate says so. With the reference integrator as the case's integrator the
 //! levels are its tolerance rtol/100 and rtol/10⁴ on the same grid, and the
 //! independent check is Newmark.
 //!
@@ -293,10 +293,16 @@ fn independence_of(ctx: &Context<'_>, case: &CaseOutcome) -> Result<Independent,
         }),
         CaseIntegrator::Reference(_) => CaseIntegrator::Newmark,
     };
-    let jump = ctx.elements.iter().find(|e| e.has_force_jump());
-    if let (CaseIntegrator::Reference(_), Some(e)) = (other, jump) {
+    // a jump the reference integrator cannot rest on (a velocity-level one,
+    // the exact friction sign) makes it follow every chatter event
+    let unrestable = ctx.elements.iter().find(|e| {
+        let zero = vec![0.0; e.dofs().len()];
+        e.has_force_jump()
+            && (0..e.n_switching()).all(|j| e.force_jump(j, 0.0, &zero, &zero).is_none())
+    });
+    if let (CaseIntegrator::Reference(_), Some(e)) = (other, unrestable) {
         return Ok(Independent::Skipped(format!(
-            "reference integrator (the force of `{}` jumps: the explicit integrator would locate every chatter event)",
+            "reference integrator (the force of `{}` jumps where it cannot rest: it would locate every chatter event)",
             e.name()
         )));
     }

@@ -163,8 +163,8 @@ mod settings;
 mod simulate;
 
 pub use elements::{
-    elements_from_faults, ElementWindow, ForceJump, LoosenessElement, NonlinearElement,
-    OutputSpec, RubElement, ValidityBreach,
+    elements_from_faults, ElementWindow, ForceJump, LoosenessElement, NonlinearElement, OutputSpec,
+    RubElement, ValidityBreach,
 };
 pub use error::TransientError;
 pub use integrator::{Checkpoint, Integrator, LocatedEvent, Plan, StepOutcome};

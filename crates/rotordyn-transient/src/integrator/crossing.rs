@@ -101,8 +101,13 @@ impl Integrator<'_> {
     /// Earliest switching crossing fraction on the explicit Taylor trajectory
     /// `q + q̇τ + ½q̈τ²`, `q̇ + q̈τ`, τ = θ·len: where a sub-step whose
     /// Newton failed would cross, and where a drift inside a lattice cell
-    /// meets the surface; grazing dips as in [`Self::earliest_crossing`].
-    pub(super) fn predicted_crossing(&mut self, len: f64) -> Option<f64> {
+    /// meets the surface; with `grazing`, also dips through zero and back
+    /// as in [`Self::earliest_crossing`] (the drifts; not after a Newton
+    /// failure, whose cause is the crossing into the other side: a dip
+    /// split there leaves sub-steps whose implicit equation on a force jump
+    /// has no root — the paper's secant case with kf2 = 5e5 at 512
+    /// steps/rev failed so).
+    pub(super) fn predicted_crossing(&mut self, len: f64, grazing: bool) -> Option<f64> {
         let n = self.model.n;
         let ev_tol = self.event_tol * self.h;
         let omega = self.model.omega;
@@ -130,7 +135,7 @@ impl Integrator<'_> {
                 at(1.0, eq, ev);
                 e.switching(omega, &eq[..k], &ev[..k], &mut sl[..ns]);
                 let s1 = sl[j];
-                if s0 * s1 > 0.0 && !rates_ready {
+                if grazing && s0 * s1 > 0.0 && !rates_ready {
                     for (th, r) in [(0.0, &mut *r0), (1.0, &mut *r1)] {
                         at(th, eq, ev);
                         e.switching_rate(omega, &eq[..k], &ev[..k], &mut r[..ns]);
@@ -144,7 +149,7 @@ impl Integrator<'_> {
                 };
                 let theta = if s0 * s1 < 0.0 {
                     illinois(&mut g, s0, s1)
-                } else if s0 * s1 > 0.0 {
+                } else if grazing && s0 * s1 > 0.0 {
                     let Some(te) = graze_extremum(s0, s1, r0[j] * len, r1[j] * len) else {
                         continue;
                     };

@@ -52,7 +52,7 @@ impl Integrator<'_> {
                 let t_next = lattice_t(i_next);
                 let len = t_next - self.t;
                 if self.event_location && events_here < self.max_events && len > ev_tol {
-                    if let Some(theta) = self.predicted_crossing(len) {
+                    if let Some(theta) = self.predicted_crossing(len, true) {
                         let split = theta * len;
                         if split > ev_tol {
                             let t_event = self.t + split;
@@ -107,7 +107,7 @@ impl Integrator<'_> {
                     // equation without a root: predict the crossing on the
                     // old-side Taylor trajectory and stop short of it.
                     if self.event_location && events_here < self.max_events {
-                        if let Some(theta) = self.predicted_crossing(len) {
+                        if let Some(theta) = self.predicted_crossing(len, false) {
                             let split = theta * len;
                             if split > ev_tol {
                                 (target, cell_next, in_cell) =
@@ -246,7 +246,7 @@ impl Integrator<'_> {
                 let window = (2.0 * (t_c - self.t)).min(rem);
                 if window > ev_tol {
                     self.ensure_nl_acceleration();
-                    if let Some(theta) = self.predicted_crossing(window) {
+                    if let Some(theta) = self.predicted_crossing(window, true) {
                         let tau = theta * window - 0.5 * ev_tol;
                         if tau > 0.5 * ev_tol {
                             let t1 = self.t + tau;
@@ -318,7 +318,7 @@ impl Integrator<'_> {
                     aim = None;
                     if self.event_location && events_here < self.max_events {
                         self.ensure_nl_acceleration();
-                        if let Some(theta) = self.predicted_crossing(try_len) {
+                        if let Some(theta) = self.predicted_crossing(try_len, false) {
                             let split = theta * try_len;
                             if split > ev_tol {
                                 events_here += 1;
