@@ -42,6 +42,29 @@ fn table_rows(md: &str, header: &str) -> usize {
         .count()
 }
 
+/// The fraction of dark pixels (luma < 96) of a PNG and its luma variance.
+fn ink(path: &Path) -> (f64, f64) {
+    let decoder = png::Decoder::new(std::fs::File::open(path).expect("screenshot opens"));
+    let mut reader = decoder.read_info().expect("screenshot is a PNG");
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).expect("screenshot decodes");
+    let channels = info.color_type.samples();
+    assert!(
+        channels >= 3 && info.bit_depth == png::BitDepth::Eight,
+        "{info:?}"
+    );
+    let px = &buf[..info.buffer_size()];
+    let lumas: Vec<f64> = px
+        .chunks_exact(channels)
+        .map(|p| 0.299 * p[0] as f64 + 0.587 * p[1] as f64 + 0.114 * p[2] as f64)
+        .collect();
+    let n = lumas.len() as f64;
+    let mean = lumas.iter().sum::<f64>() / n;
+    let var = lumas.iter().map(|l| (l - mean) * (l - mean)).sum::<f64>() / n;
+    let dark = lumas.iter().filter(|&&l| l < 96.0).count() as f64 / n;
+    (dark, var)
+}
+
 fn screenshot(index: &Path, png: &Path) {
     let chromium = ["chromium", "chromium-browser", "google-chrome"]
         .iter()
@@ -51,7 +74,12 @@ fn screenshot(index: &Path, png: &Path) {
                 .output()
                 .is_ok_and(|o| o.status.success())
         });
+    let required = std::env::var_os("ROTORDYN_REQUIRE_REFERENCE").is_some();
     let Some(chromium) = chromium else {
+        assert!(
+            !required,
+            "no chromium on this machine, and ROTORDYN_REQUIRE_REFERENCE is set (CI installs Debian's `chromium`)"
+        );
         eprintln!("SKIP screenshot: no chromium on this machine (the CI script installs Debian's `chromium`)");
         return;
     };
@@ -75,21 +103,37 @@ fn screenshot(index: &Path, png: &Path) {
         .output();
     match status {
         Ok(o) if o.status.success() && png.exists() => {
-            let bytes = std::fs::read(png).unwrap();
-            assert!(
-                bytes.starts_with(b"\x89PNG\r\n\x1a\n"),
-                "screenshot is not a PNG"
+            let (dark, variance) = ink(png);
+            eprintln!(
+                "screenshot of the report: {} ({:.2} % dark pixels, luma variance {variance:.0})",
+                png.display(),
+                100.0 * dark
             );
-            eprintln!("screenshot of the report: {}", png.display());
+            // a blank or one-colour page has neither; the report's text,
+            // tables and figures cover a few per cent with dark ink
+            assert!(
+                dark > 0.005,
+                "screenshot nearly blank: {:.3} % dark",
+                100.0 * dark
+            );
+            assert!(
+                variance > 100.0,
+                "screenshot nearly uniform: variance {variance}"
+            );
         }
-        Ok(o) => eprintln!(
-            "SKIP screenshot: chromium failed: {}",
-            String::from_utf8_lossy(&o.stderr)
+        Ok(o) => {
+            let why = String::from_utf8_lossy(&o.stderr)
                 .lines()
                 .last()
                 .unwrap_or("")
-        ),
-        Err(e) => eprintln!("SKIP screenshot: cannot start chromium: {e}"),
+                .to_string();
+            assert!(!required, "chromium failed: {why}");
+            eprintln!("SKIP screenshot: chromium failed: {why}");
+        }
+        Err(e) => {
+            assert!(!required, "cannot start chromium: {e}");
+            eprintln!("SKIP screenshot: cannot start chromium: {e}");
+        }
     }
     let _ = std::fs::remove_dir_all(&profile);
 }

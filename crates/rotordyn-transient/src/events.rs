@@ -119,6 +119,32 @@ pub(crate) fn graze_extremum(s0: f64, s1: f64, m0: f64, m1: f64) -> Option<f64> 
     })
 }
 
+/// The crossing fraction of a grazing dip of `g` (the switching function
+/// along a step's dense path, θ ∈ [0, 1], with end values `s0`, `s1` of
+/// one sign and end slopes `m0`, `m1`, see [`graze_extremum`]): the first
+/// crossing, between the start and the dip, or the return crossing, between
+/// the dip and the end, when the first lies within `start_tol` of the start
+/// (the crossing an event just handled). `None` when the true `g` does not
+/// cross at the cubic's dip.
+pub(crate) fn graze_crossing(
+    mut g: impl FnMut(f64) -> f64,
+    (s0, s1): (f64, f64),
+    (m0, m1): (f64, f64),
+    start_tol: f64,
+) -> Option<f64> {
+    let te = graze_extremum(s0, s1, m0, m1)?;
+    let se = g(te);
+    if se * s0 >= 0.0 || se.is_nan() {
+        return None;
+    }
+    let first = te * illinois(|u| g(u * te), s0, se);
+    Some(if first > start_tol {
+        first
+    } else {
+        te + (1.0 - te) * illinois(|u| g(te + u * (1.0 - te)), se, s1)
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

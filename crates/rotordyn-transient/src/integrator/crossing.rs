@@ -70,21 +70,10 @@ impl Integrator<'_> {
                 let theta = if s0 * s1 < 0.0 {
                     illinois(|th| g(th, j), s0, s1)
                 } else if rates {
-                    let Some(te) = graze_extremum(s0, s1, self.rate0[j] * len, self.rate1[j] * len)
-                    else {
-                        continue;
-                    };
-                    let se = g(te, j);
-                    if se * s0 >= 0.0 || se.is_nan() {
-                        continue;
-                    }
-                    let first = te * illinois(|u| g(u * te, j), s0, se);
-                    if first * len > ev_tol {
-                        first
-                    } else {
-                        // the first crossing is the start's (an event just
-                        // switched the force): the return crossing
-                        te + (1.0 - te) * illinois(|u| g(te + u * (1.0 - te), j), se, s1)
+                    let (m0, m1) = (self.rate0[j] * len, self.rate1[j] * len);
+                    match graze_crossing(|th| g(th, j), (s0, s1), (m0, m1), ev_tol / len) {
+                        Some(theta) => theta,
+                        None => continue,
                     }
                 } else {
                     continue;
@@ -150,18 +139,10 @@ impl Integrator<'_> {
                 let theta = if s0 * s1 < 0.0 {
                     illinois(&mut g, s0, s1)
                 } else if grazing && s0 * s1 > 0.0 {
-                    let Some(te) = graze_extremum(s0, s1, r0[j] * len, r1[j] * len) else {
-                        continue;
-                    };
-                    let se = g(te);
-                    if se * s0 >= 0.0 || se.is_nan() {
-                        continue;
-                    }
-                    let first = te * illinois(|u| g(u * te), s0, se);
-                    if first * len > ev_tol {
-                        first
-                    } else {
-                        te + (1.0 - te) * illinois(|u| g(te + u * (1.0 - te)), se, s1)
+                    let (m0, m1) = (r0[j] * len, r1[j] * len);
+                    match graze_crossing(&mut g, (s0, s1), (m0, m1), ev_tol / len) {
+                        Some(theta) => theta,
+                        None => continue,
                     }
                 } else {
                     continue;
