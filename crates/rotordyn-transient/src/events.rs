@@ -119,6 +119,23 @@ pub(crate) fn graze_extremum(s0: f64, s1: f64, m0: f64, m1: f64) -> Option<f64> 
     })
 }
 
+/// The crossing fraction θ of `g` (a switching function along a step's
+/// dense path, end values `s0`, `s1`) over the step: the Illinois zero for
+/// a sign change, else, given the end slopes `slopes`, the crossing of a
+/// grazing dip ([`graze_crossing`]); `None` when neither.
+pub(crate) fn switching_crossing(
+    mut g: impl FnMut(f64) -> f64,
+    (s0, s1): (f64, f64),
+    slopes: Option<(f64, f64)>,
+    start_tol: f64,
+) -> Option<f64> {
+    if s0 * s1 < 0.0 {
+        Some(illinois(g, s0, s1))
+    } else {
+        graze_crossing(&mut g, (s0, s1), slopes?, start_tol)
+    }
+}
+
 /// The crossing fraction of a grazing dip of `g` (the switching function
 /// along a step's dense path, θ ∈ [0, 1], with end values `s0`, `s1` of
 /// one sign and end slopes `m0`, `m1`, see [`graze_extremum`]): the first

@@ -66,16 +66,10 @@ impl Integrator<'_> {
                 sl[j]
             };
             for j in 0..ns {
-                let (s0, s1) = (sw0[j], sw1[j]);
-                let theta = if s0 * s1 < 0.0 {
-                    illinois(|th| g(th, j), s0, s1)
-                } else if rates {
-                    let (m0, m1) = (self.rate0[j] * len, self.rate1[j] * len);
-                    match graze_crossing(|th| g(th, j), (s0, s1), (m0, m1), ev_tol / len) {
-                        Some(theta) => theta,
-                        None => continue,
-                    }
-                } else {
+                let slopes = rates.then(|| (self.rate0[j] * len, self.rate1[j] * len));
+                let ends = (sw0[j], sw1[j]);
+                let Some(theta) = switching_crossing(|th| g(th, j), ends, slopes, ev_tol / len)
+                else {
                     continue;
                 };
                 if best.is_none_or(|b| theta < b) {
@@ -136,15 +130,8 @@ impl Integrator<'_> {
                     e.switching(omega, &eq[..k], &ev[..k], &mut sl[..ns]);
                     sl[j]
                 };
-                let theta = if s0 * s1 < 0.0 {
-                    illinois(&mut g, s0, s1)
-                } else if grazing && s0 * s1 > 0.0 {
-                    let (m0, m1) = (r0[j] * len, r1[j] * len);
-                    match graze_crossing(&mut g, (s0, s1), (m0, m1), ev_tol / len) {
-                        Some(theta) => theta,
-                        None => continue,
-                    }
-                } else {
+                let slopes = (grazing && s0 * s1 > 0.0).then(|| (r0[j] * len, r1[j] * len));
+                let Some(theta) = switching_crossing(&mut g, (s0, s1), slopes, ev_tol / len) else {
                     continue;
                 };
                 if best.is_none_or(|b| theta < b) {

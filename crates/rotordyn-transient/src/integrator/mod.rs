@@ -42,7 +42,7 @@
 use crate::dense::{lu_in_place, lu_solve, matvec_acc};
 use crate::elements::NonlinearElement;
 use crate::error::TransientError;
-use crate::events::{graze_crossing, graze_extremum, hermite, illinois};
+use crate::events::{graze_extremum, hermite, switching_crossing};
 use crate::modal::ModalEngine;
 use crate::model::LinearModel;
 use crate::operator::{Coef, StepOperator};

@@ -263,13 +263,20 @@ impl<'e> ReferenceIntegrator<'e> {
             rest_lambda: f64::NAN,
             rest_capture: reference.rest_capture,
         };
-        let (y, mut dy) = (me.y.clone(), vec![0.0; 2 * n]);
-        me.rhs(t0, &y, &mut dy);
-        me.dy = dy;
-        let mut sw = vec![0.0; nsw];
-        me.switching(&y, &mut sw);
-        me.sw0 = sw;
+        me.refresh_start();
         Ok(me)
+    }
+
+    /// The derivative `dy` and the switching functions `sw0` of the current
+    /// state (at the start, and after a rest's projection or its end).
+    fn refresh_start(&mut self) {
+        let y = self.y.clone();
+        let mut dy = std::mem::take(&mut self.dy);
+        self.rhs(self.t, &y, &mut dy);
+        self.dy = dy;
+        let mut sw = std::mem::take(&mut self.sw0);
+        self.switching(&y, &mut sw);
+        self.sw0 = sw;
     }
 
     /// The counters so far.

@@ -123,16 +123,10 @@ impl ReferenceIntegrator<'_> {
         let s = self.sw0[self.sw_off[ei] + j];
         self.y[d] -= s;
         self.y[n + d] = 0.0;
-        rest.lambda0 = lambda;
         self.rest = Some(rest);
-        let (y, mut dy) = (self.y.clone(), vec![0.0; 2 * n]);
-        self.rhs(self.t, &y, &mut dy);
-        self.dy = dy;
+        self.refresh_start();
         rest.lambda0 = self.rest_lambda;
         self.rest = Some(rest);
-        let mut sw = std::mem::take(&mut self.sw0);
-        self.switching(&y, &mut sw);
-        self.sw0 = sw;
         self.surfaces[self.sw_off[ei] + j].rests += 1;
         true
     }
@@ -164,20 +158,15 @@ impl ReferenceIntegrator<'_> {
         let Some(r) = self.rest.take() else {
             return;
         };
-        let n = self.plan.model().n;
         let l = self.rest_lambda;
         let up = (l - r.above).abs() < (l - r.below).abs();
         if up {
             let c = self.y[r.d];
             self.y[r.d] = c + (4.0 * f64::EPSILON * c.abs()).max(f64::MIN_POSITIVE);
         }
-        let (y, mut dy) = (self.y.clone(), vec![0.0; 2 * n]);
-        self.rhs(self.t, &y, &mut dy);
-        self.dy = dy;
-        let mut sw = std::mem::take(&mut self.sw0);
-        self.switching(&y, &mut sw);
-        self.sw0 = sw;
+        self.refresh_start();
     }
+
     /// Crossings, rests and rest time (s) of switching function `j` of
     /// element `ei`.
     pub(crate) fn surface_count(&self, ei: usize, j: usize) -> (u64, u64, f64) {
