@@ -14,7 +14,10 @@
 //! more when the verdict certificate and model validity joined them (issue
 //! 15; no data file changed); g2's files once more when a Newton failure's
 //! predicted crossing stopped looking for grazing dips (the secant run on
-//! the lattice has such failures). A change of results that
+//! the lattice has such failures); g2's files once more when Newmark began
+//! to rest on a force jump where the bounces accumulate (the secant run
+//! rests there; with `rest_capture = 0` the engine reproduces its previous
+//! results). A change of results that
 //! an issue asks for re-pins them, and its commit says which outputs
 //! changed and why. Set `ROTORDYN_GOLDEN_PRINT=1` to print the current
 //! digests.
@@ -29,9 +32,9 @@ const PINNED: &[(&str, &str)] = &[
     ("g1/poincare.parquet", "cd0f45ecf4ff9219"),
     ("g1/probes.parquet", "01b95320abf197b0"),
     ("g1/summary.json", "a9c8626148317fa4"),
-    ("g2/poincare.parquet", "f27b25b6ecc3ce99"),
-    ("g2/probes.parquet", "457b566bf0649f0b"),
-    ("g2/summary.json", "6330a5e7061e7159"),
+    ("g2/poincare.parquet", "6088a5e397564b17"),
+    ("g2/probes.parquet", "06da59121b0f75be"),
+    ("g2/summary.json", "465b777aa8709f1a"),
     ("g3/bifurcation.png", "f669ea539d920e02"),
     ("g3/bifurcation.svg", "ee6c4a3cd479b168"),
     ("g3/journal.jsonl", "64abbb40903e5db1"),

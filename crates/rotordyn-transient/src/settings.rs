@@ -195,6 +195,26 @@ pub struct TransientSettings {
     /// Linear propagator (default: modal when it applies).
     #[serde(default)]
     pub propagator: Propagator,
+    /// Capture threshold κ of a rest on a force jump (physical propagator
+    /// with event location): at a located crossing of a jump surface that
+    /// holds the motion (both sides push into it), a next bounce whose
+    /// excursions on both sides would last less than κ·Δt ends the bounces
+    /// and the DOF rests on the surface with the force that holds it (see
+    /// `integrator::rest`).
+    /// In [0, 1e6]; 0 never rests; default 1.
+    #[serde(
+        default = "default_rest_capture",
+        skip_serializing_if = "is_default_rest_capture"
+    )]
+    pub rest_capture: f64,
+}
+
+fn default_rest_capture() -> f64 {
+    1.0
+}
+
+fn is_default_rest_capture(k: &f64) -> bool {
+    *k == default_rest_capture()
 }
 
 impl Default for TransientSettings {
@@ -218,6 +238,7 @@ impl Default for TransientSettings {
             energy_check: true,
             reduction: None,
             propagator: Propagator::Auto,
+            rest_capture: default_rest_capture(),
         }
     }
 }
@@ -313,6 +334,13 @@ impl TransientSettings {
                 "event_tolerance",
                 self.event_tolerance,
                 "0 < event_tolerance <= 0.1",
+            ));
+        }
+        if !(self.rest_capture >= 0.0 && self.rest_capture <= 1e6) {
+            return Err(invalid(
+                "rest_capture",
+                self.rest_capture,
+                "0 <= rest_capture <= 1e6",
             ));
         }
         if self.max_step_cuts > 30 {

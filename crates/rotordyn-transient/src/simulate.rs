@@ -86,7 +86,8 @@ pub fn simulate_with_plan(
         energy: integ.energy_balance(),
         reduction: integ.model.physical.as_ref().map(|p| p.basis.summary()),
         surfaces: crate::elements::jump_surface_stats(elements, |ei, j| {
-            (integ.surface_crossing_count(ei, j), 0, 0.0)
+            let (rests, rest_time) = integ.rest_count(ei, j);
+            (integ.surface_crossing_count(ei, j), rests, rest_time)
         }),
     };
     Ok(run.response(plan.omega(), summary, validity, &integ))

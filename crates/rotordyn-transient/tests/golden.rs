@@ -158,12 +158,14 @@ fn cases() -> Vec<(&'static str, usize, &'static str, TransientSettings, bool)> 
 /// only those (`no-events` kept its hash); with the grazing test disabled
 /// all eight reproduced the earlier pins; `secant-jump` again when the
 /// summary began to count the crossings of the secant law's jump surface
-/// (`Summary::surfaces`; its data unchanged).
+/// (`Summary::surfaces`; its data unchanged), and when Newmark began to
+/// rest on a force jump where the bounces accumulate (`integrator::rest`;
+/// with `rest_capture = 0` all eight reproduce the previous pins).
 const PINNED: &[(&str, u64)] = &[
     ("modal-default", 0x9d60161e83f9ca28),
     ("physical-lattice", 0x44682ea5bc9ca581),
     ("physical-free-walk", 0xd4946be3c7393ae7),
-    ("secant-jump", 0x5cd807a23b332e07),
+    ("secant-jump", 0x284fc1a7a042c4a9),
     ("no-events", 0xe154e4bd7a6af00f),
     ("hht", 0xa1f9583651068185),
     ("craig-bampton", 0x148dec92b79aa877),

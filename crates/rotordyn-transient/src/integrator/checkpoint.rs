@@ -40,6 +40,8 @@ pub struct Checkpoint {
     energy: EnergyAcc,
     state_time: Vec<Vec<f64>>,
     surface_crossings: Vec<u64>,
+    rest_counts: Vec<super::rest::RestCount>,
+    rest: Option<super::rest::Rest>,
     extrema: Vec<Vec<(f64, f64)>>,
     trig: [(f64, f64, f64); 2],
     trig_next: usize,
@@ -81,6 +83,8 @@ impl Integrator<'_> {
             energy: self.energy.clone(),
             state_time: self.state_time.clone(),
             surface_crossings: self.surface_crossings.clone(),
+            rest_counts: self.rest_counts.clone(),
+            rest: self.rest,
             extrema: self.extrema.clone(),
             trig: self.trig,
             trig_next: self.trig_next,
@@ -119,6 +123,8 @@ impl Integrator<'_> {
         self.energy.clone_from(&cp.energy);
         self.state_time.clone_from(&cp.state_time);
         self.surface_crossings.clone_from(&cp.surface_crossings);
+        self.rest_counts.clone_from(&cp.rest_counts);
+        self.rest = cp.rest;
         self.extrema.clone_from(&cp.extrema);
         self.trig = cp.trig;
         self.trig_next = cp.trig_next;

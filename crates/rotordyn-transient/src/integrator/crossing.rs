@@ -31,6 +31,8 @@ impl Integrator<'_> {
         let ev_tol = self.event_tol * self.h;
         let omega = self.model.omega;
         let mut best: Option<f64> = None;
+        // the surface the motion rests on is held, not crossed
+        let resting = self.rest.map(|r| (r.ei, r.j));
         for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
             let off = self.sw_off[ei];
             let ns = self.sw_off[ei + 1] - off;
@@ -66,6 +68,9 @@ impl Integrator<'_> {
                 sl[j]
             };
             for j in 0..ns {
+                if resting == Some((ei, j)) {
+                    continue;
+                }
                 let slopes = rates.then(|| (self.rate0[j] * len, self.rate1[j] * len));
                 let ends = (sw0[j], sw1[j]);
                 let Some(theta) = switching_crossing(|th| g(th, j), ends, slopes, ev_tol / len)
@@ -95,6 +100,8 @@ impl Integrator<'_> {
         let ev_tol = self.event_tol * self.h;
         let omega = self.model.omega;
         let mut best: Option<f64> = None;
+        // the surface the motion rests on is held, not crossed
+        let resting = self.rest.map(|r| (r.ei, r.j));
         for (ei, (e, map)) in self.elements.iter().zip(&self.model.elem_map).enumerate() {
             let off = self.sw_off[ei];
             let ns = self.sw_off[ei + 1] - off;
@@ -114,6 +121,9 @@ impl Integrator<'_> {
             };
             let mut rates_ready = false;
             for j in 0..ns {
+                if resting == Some((ei, j)) {
+                    continue;
+                }
                 let s0 = self.sw0[off + j];
                 at(1.0, eq, ev);
                 e.switching(omega, &eq[..k], &ev[..k], &mut sl[..ns]);

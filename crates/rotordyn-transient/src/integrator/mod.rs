@@ -58,6 +58,7 @@ mod crossing;
 mod forces;
 mod newton;
 mod plan;
+mod rest;
 mod setup;
 mod stepper;
 #[cfg(test)]
@@ -249,6 +250,12 @@ pub struct Integrator<'e> {
     pub(crate) state_time: Vec<Vec<f64>>,
     /// Located crossings per switching function (at `sw_off`).
     surface_crossings: Vec<u64>,
+    /// Rests and rest time per switching function (at `sw_off`).
+    rest_counts: Vec<rest::RestCount>,
+    /// The rest on a force jump, if resting (module `rest`).
+    rest: Option<rest::Rest>,
+    /// Capture threshold κ of a rest (fraction of Δt; 0: never).
+    rest_capture: f64,
     /// Per element, per output: (min, max).
     pub(crate) extrema: Vec<Vec<(f64, f64)>>,
     pub(crate) length_scale: f64,
@@ -452,6 +459,9 @@ impl<'e> Integrator<'e> {
             energy,
             state_time: crate::elements::state_time_slots(elements),
             surface_crossings: vec![0; acc],
+            rest_counts: vec![rest::RestCount::default(); acc],
+            rest: None,
+            rest_capture: settings.rest_capture,
             extrema: crate::elements::extrema_slots(elements),
             length_scale,
             trace: Vec::with_capacity(settings.newton.max_iterations + 2),
@@ -543,7 +553,9 @@ impl<'e> Integrator<'e> {
             self.trig[slot] = (t_end, s0 * ch + c0 * sh, c0 * ch - s0 * sh);
             self.trig_next = slot ^ 1;
         }
-        if self.lattice {
+        if self.rest.is_some() {
+            self.walk_resting(t_end, 0)?;
+        } else if self.lattice {
             self.walk_lattice(t_end)?;
         } else if !(self.affine_grid && self.affine_grid_step(t_end)) {
             self.walk(t_end, self.h, 0, true, 0)?;

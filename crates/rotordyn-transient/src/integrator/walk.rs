@@ -61,8 +61,12 @@ impl Integrator<'_> {
                             self.explicit_drift(tau, t1);
                             self.end_switching();
                             self.accept(tau, t1);
-                            self.reinit_after_event(10.0 * ev_tol);
                             events_here += 1;
+                            if self.try_rest() {
+                                self.located(t_event);
+                                return self.walk_resting(t_end, events_here);
+                            }
+                            self.reinit_after_event(10.0 * ev_tol);
                             self.located(t_event);
                             self.stats.substeps += 1;
                             on_lattice = false;
@@ -389,6 +393,9 @@ impl Integrator<'_> {
                     start_reinit = false;
                     approach = aim.take();
                     if at_event {
+                        if self.try_rest() {
+                            return self.walk_resting(t_end, events_here);
+                        }
                         self.reinit_after_event(10.0 * ev_tol);
                         at_event = false;
                         start_reinit = true;
