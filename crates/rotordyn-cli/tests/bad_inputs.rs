@@ -450,3 +450,56 @@ fn bands_flag_values_are_bad_input() {
         .collect();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// The band energies `bands FILE --json` reports for one column.
+fn band_energies(file: &str, args: &[&str]) -> (f64, Vec<f64>) {
+    let path = tests_dir().join("bad_signals").join(file);
+    let p = path.to_string_lossy().into_owned();
+    let mut all = vec!["bands", p.as_str(), "--json"];
+    all.extend_from_slice(args);
+    let out = rotordyn(&all);
+    assert_eq!(out.status.code(), Some(0), "{file}: {out:?}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let a = &v["analysis"];
+    let bands = a["energies"]["bands"]
+        .as_array()
+        .expect("bands")
+        .iter()
+        .map(|b| b["energy"].as_f64().expect("energy"))
+        .collect();
+    (a["fs_in_hz"].as_f64().expect("fs"), bands)
+}
+
+/// The accepted variants read the same numbers as the plain file: with a
+/// byte-order mark, CRLF line ends (alone and together), comment and blank
+/// lines, or spaces around the delimiters, `bands` gives bit-identical band
+/// energies for the same column (the values are the same text); with a
+/// time column instead of `--fs`, the rate read from its 9-digit times
+/// (1/0.000976562 Hz = 1024.0004 Hz, 4e-7 off) shifts the band edges by
+/// that much, so the energies agree to 1e-5 of the largest band.
+#[test]
+fn accepted_signal_variants_parse_to_the_plain_file_s_numbers() {
+    for column in ["x", "y"] {
+        let (fs, plain) = band_energies("ok_plain.csv", &["--fs", "1024", "--column", column]);
+        assert_eq!(fs, 1024.0);
+        for file in [
+            "ok_crlf.csv",
+            "ok_bom.csv",
+            "ok_bom_crlf.csv",
+            "ok_comments_blank_lines.csv",
+            "ok_spaces.csv",
+        ] {
+            let (_, e) = band_energies(file, &["--fs", "1024", "--column", column]);
+            assert_eq!(e, plain, "{file}, column {column}");
+        }
+        let (fs_t, e) = band_energies("ok_time_column.csv", &["--column", column]);
+        assert!(
+            (fs_t - 1024.0).abs() < 1e-3,
+            "fs from the time column {fs_t}"
+        );
+        let top = plain.iter().fold(0.0_f64, |m, &x| m.max(x));
+        for (a, b) in e.iter().zip(&plain) {
+            assert!((a - b).abs() <= 1e-5 * top, "time column: {a} vs {b}");
+        }
+    }
+}
