@@ -233,6 +233,57 @@ fn quick_report_has_every_section_figure_and_table() {
         .expect("comparison row for 6000 rpm");
     assert!(row.contains("outside model validity (rub@node4"), "{row}");
     assert!(!row.contains("agree") && !row.contains("differ"), "{row}");
+    // issue 22: numbers in data/. The Campbell diagram's 0 rpm row holds
+    // the damped frequencies `modal` prints at rest (the same eigenproblem
+    // through another command: to 1e-9), and each band-energy column sums
+    // to 1 (ratios of one decomposition: to rounding, 16 terms).
+    let campbell = std::fs::read_to_string(out.join("data/campbell.csv")).unwrap();
+    let row0: Vec<f64> = campbell
+        .lines()
+        .nth(1)
+        .expect("a 0 rpm row")
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(row0[0], 0.0, "first Campbell row is not 0 rpm");
+    let modal = Command::new(bin())
+        .args(["modal", "paper", "--speed", "0", "--json"])
+        .output()
+        .unwrap();
+    assert!(modal.status.success());
+    let modal: serde_json::Value = serde_json::from_slice(&modal.stdout).unwrap();
+    let mut f_modal: Vec<f64> = modal["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["wd_hz"].as_f64().unwrap())
+        .collect();
+    f_modal.sort_by(f64::total_cmp);
+    let mut f_camp = row0[1..].to_vec();
+    f_camp.sort_by(f64::total_cmp);
+    for (i, f) in f_camp.iter().enumerate() {
+        let rel = (f - f_modal[i]).abs() / f_modal[i];
+        assert!(
+            rel < 1e-9,
+            "mode {i}: Campbell {f} Hz vs modal {} Hz",
+            f_modal[i]
+        );
+    }
+    let bands = std::fs::read_to_string(out.join("data/bands.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = bands
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').skip(1).map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 16, "16 bands");
+    for col in 0..rows[0].len() {
+        let sum: f64 = rows.iter().map(|r| r[col]).sum();
+        assert!(
+            (sum - 1.0).abs() < 16.0 * f64::EPSILON * 4.0,
+            "band ratios of column {col} sum to {sum}"
+        );
+        assert!(rows.iter().all(|r| r[col] >= 0.0));
+    }
     screenshot(
         &out.join("index.html"),
         &std::env::temp_dir().join("rotordyn-report-screenshot.png"),
