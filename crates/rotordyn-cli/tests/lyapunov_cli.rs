@@ -7,6 +7,9 @@
 //! (Until issue 15 this used 6000 rpm; there the preset is in full annular
 //! rub with a 9 mm orbit, outside the contact law's validity, and gets no
 //! verdict. 5000 rpm is within it.)
+//! The chaos case runs with `--certify dt`: the verdict must be chaos at
+//! Δt and Δt/2 (K ≥ 0.8 at both; measured 0.875 and 0.804, the second
+//! close to the threshold) and the certificate certified.
 //! Without the flag no exponent is computed.
 
 use std::path::PathBuf;
@@ -20,6 +23,11 @@ fn scratch(name: &str) -> PathBuf {
 
 /// The classification in `run`'s summary for `args` (after `run paper`).
 fn classification(name: &str, args: &[&str]) -> serde_json::Value {
+    summary(name, args)["classification"].clone()
+}
+
+/// `run`'s summary for `args` (after `run paper`).
+fn summary(name: &str, args: &[&str]) -> serde_json::Value {
     let out = scratch(name);
     let dir = out.to_string_lossy().to_string();
     let o = rotordyn(&[&["run", "paper", "--out", &dir][..], args].concat());
@@ -27,7 +35,7 @@ fn classification(name: &str, args: &[&str]) -> serde_json::Value {
     let text = std::fs::read_to_string(out.join("summary.json")).expect("summary.json");
     let v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
     let _ = std::fs::remove_dir_all(&out);
-    v["classification"].clone()
+    v
 }
 
 #[test]
@@ -42,8 +50,9 @@ fn run_lyapunov_tells_a_stable_orbit_from_chaos() {
     // averaged over the kept revolutions: 100 of the preset's 200 at 2000 rpm
     let avg = l["averaging_time_s"].as_f64().unwrap();
     assert!((avg - 100.0 * 60.0 / 2000.0).abs() < 1e-9, "{avg}");
-    // chaos at the pedestal: the 0-1 test and λ agree
-    let c = classification(
+    // chaos at the pedestal: the 0-1 test and λ agree, and the verdict is
+    // the same at Δt/2 (the certificate's convergence levels, issue 22)
+    let s = summary(
         "chaos",
         &[
             "--speed",
@@ -55,9 +64,25 @@ fn run_lyapunov_tells_a_stable_orbit_from_chaos() {
             "--discard",
             "100",
             "--lyapunov",
+            "--certify",
+            "dt",
         ],
     );
+    let c = &s["classification"];
     assert_eq!(c["verdict"], "chaos", "{c}");
+    let cert = &s["certificate"];
+    assert_eq!(cert["verdict"], "chaos", "{cert}");
+    assert_eq!(cert["outcome"], "certified", "{cert}");
+    let levels = cert["convergence"]["levels"].as_array().expect("levels");
+    assert_eq!(levels.len(), 2);
+    assert_eq!(
+        levels[1]["steps_per_rev"],
+        2 * levels[0]["steps_per_rev"].as_u64().unwrap()
+    );
+    for l in levels {
+        assert_eq!(l["verdict"], "chaos", "{l}");
+        assert!(l["zero_one_k"].as_f64().unwrap() >= 0.8, "{l}");
+    }
     let per_rev = c["numbers"]["lyapunov_per_rev"].as_f64().expect("λ given");
     assert!(per_rev > 0.01, "λ = {per_rev} per revolution");
     assert!(c["reason"].as_str().unwrap().contains("λ = "), "{c}");
