@@ -262,6 +262,28 @@ enum Command {
     Paper(commands::paper::PaperArgs),
     /// Merge sweep shards into the file an unsharded run writes.
     Merge(commands::sweep::MergeArgs),
+    /// Convert a ROSS 2.x rotor file (`Rotor.save`) into a model file; what
+    /// cannot be converted is an error naming the element and field,
+    /// approximations are warnings (docs/ross.md).
+    ImportRoss {
+        /// ROSS rotor file (.toml).
+        file: PathBuf,
+        /// Model file to write.
+        #[arg(long)]
+        out: PathBuf,
+        /// Operating speed written to the model (rpm; ROSS rotors have none), default 0.
+        #[arg(long, allow_negative_numbers = true, value_parser = flags::speed_rpm)]
+        speed: Option<f64>,
+    },
+    /// Write a model (file or preset) as a ROSS 2.x rotor file for
+    /// `Rotor.load`: the exact subset only (docs/ross.md).
+    ExportRoss {
+        /// Model file or preset name.
+        model: String,
+        /// ROSS rotor file to write (.toml).
+        #[arg(long)]
+        out: PathBuf,
+    },
 }
 
 fn run(cli: Cli) -> CliResult<()> {
@@ -382,6 +404,8 @@ fn run(cli: Cli) -> CliResult<()> {
         Command::Paper(args) => commands::paper::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
         Command::Merge(args) => commands::sweep::merge(&args),
+        Command::ImportRoss { file, out, speed } => commands::ross::import(&file, &out, speed),
+        Command::ExportRoss { model, out } => commands::ross::export(&model, &out),
     }
 }
 

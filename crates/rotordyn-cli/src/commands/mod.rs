@@ -8,5 +8,6 @@ pub mod linear;
 pub mod matrices;
 pub mod paper;
 pub mod preset;
+pub mod ross;
 pub mod run;
 pub mod sweep;
