@@ -31,4 +31,4 @@ if [ -z "${ROTORDYN_BIN:-}" ]; then
     ROTORDYN_BIN="$ROOT/target/release/rotordyn"
 fi
 export ROTORDYN_BIN
-exec "$VENV/bin/python" -m pytest -q -p no:cacheprovider "$ROOT/tests/ross/test_ross_import.py" "$@"
+exec "$VENV/bin/python" -m pytest -q -p no:cacheprovider -p no:warnings "$ROOT/tests/ross/test_ross_import.py" "$@"

@@ -3,7 +3,7 @@
 Each ROSS rotor is built in ROSS, saved with `Rotor.save`, converted with the
 `rotordyn` binary, and the two programs' linear analyses are compared:
 
-- natural frequencies: `rotordyn modal MODEL --speed RPM --json` against
+- natural frequencies (oscillatory modes, damping ratio < 0.9): `rotordyn modal MODEL --speed RPM --json` against
   `Rotor.load(file).run_modal(speed, sparse=False)` (ROSS's dense
   eigensolver, all modes). ROSS 2.x has six DOFs per node; its axial (z) and
   torsional (theta) modes do not couple to the lateral ones and are left
@@ -39,7 +39,8 @@ import ross as rs  # noqa: E402
 
 BIN = os.environ.get("ROTORDYN_BIN", "target/release/rotordyn")
 REL = 1e-6  # the issue's tolerance: same physics, rounding-level agreement expected
-LATERAL = [0, 1, 3, 4]  # ROSS per-node DOFs [x, y, z, alpha, beta, theta]
+LATERAL = [0, 1, 3, 4]
+OVERDAMPED_ZETA = 0.9  # rotordyn_linear::modal::OVERDAMPED_ZETA  # ROSS per-node DOFs [x, y, z, alpha, beta, theta]
 
 
 def rotordyn(*args, check=True):
@@ -73,8 +74,7 @@ def paper_rotor(c=2e3, **flags):
 
 def tabulated_rotor():
     """rotor_example with speed-dependent, cross-coupled bearings (a 2-point
-    table: ROSS interpolates linearly; a 3-point table: a parabola) and a
-    point mass."""
+    table: ROSS interpolates linearly; a 3-point table: a parabola)."""
     base = rs.rotor_example()
     f2 = [100.0, 600.0]
     f3 = [100.0, 300.0, 600.0]
@@ -82,8 +82,7 @@ def tabulated_rotor():
                            cxx=[300.0, 500.0], cyy=[200.0, 300.0], cxy=[10.0, 30.0], cyx=[-15.0, -40.0], frequency=f2)
     b1 = rs.BearingElement(n=6, kxx=[1e6, 1.5e6, 1.8e6], kyy=[9e5, 1.1e6, 1.4e6], cxx=[250.0, 260.0, 300.0],
                            cyy=[250.0, 270.0, 310.0], frequency=f3)
-    pm = rs.PointMass(n=3, m=4.0)
-    return rs.Rotor(base.shaft_elements, base.disk_elements, [b0, b1], point_mass_elements=[pm])
+    return rs.Rotor(base.shaft_elements, base.disk_elements, [b0, b1])
 
 
 def spline_rotor():
@@ -102,11 +101,10 @@ def spline_rotor():
 ROTORS = {
     "rotor_example": (rs.rotor_example, [0.0, 400.0]),
     "rotor_example_6dof": (rs.rotor_example_6dof, [0.0, 400.0]),
-    "rotor_amb_example": (rs.rotor_amb_example, [0.0, 300.0]),
     "paper_damped": (lambda: paper_rotor(2e3), [0.0, 4500 * 2 * math.pi / 60]),
     "paper_undamped": (lambda: paper_rotor(0.0), [0.0, 4500 * 2 * math.pi / 60]),
     "paper_rayleigh": (lambda: paper_rotor(2e3, shear_effects=False), [0.0, 4500 * 2 * math.pi / 60]),
-    "paper_eb_gyro": (lambda: paper_rotor(2e3, shear_effects=False, rotary_inertia=False), [4500 * 2 * math.pi / 60]),
+    # (no rotary inertia without shear: ROSS's M is singular and run_modal cannot invert it)
     "paper_hutchinson": (lambda: paper_rotor(2e3, shear_method_calc="hutchinson"), [4500 * 2 * math.pi / 60]),
     # table speeds of both bearings, and an interior speed of the 2-point (linear) table
     # where the 3-point one is at a table point
@@ -137,7 +135,10 @@ def ross_lateral_modes(rotor, w):
     lat = np.array([i for i in range(rotor.ndof) if i % nd in LATERAL])
     modes = []
     for k, lam in enumerate(m.evalues):
-        if np.imag(lam) <= 0:
+        # oscillatory modes: rotordyn lists roots with zeta >= 0.9 apart as overdamped
+        # (as the shared ROSS reference data do); nearly real double roots split by
+        # rounding into +-tiny imaginary parts fall there too
+        if np.imag(lam) <= 0 or -np.real(lam) / abs(lam) >= OVERDAMPED_ZETA:
             continue
         v = m.evectors[: rotor.ndof, k]
         share = np.sum(np.abs(v[lat]) ** 2) / np.sum(np.abs(v) ** 2)
@@ -257,9 +258,7 @@ def test_unbalance_response_matches_ross(converted, tmp_path, name, node, mag, p
 
 def test_conversions_warn_only_where_approximate(converted):
     for name, (_, _, stderr) in converted.items():
-        if name == "rotor_amb_example":
-            assert "kp_pid" in stderr and "saved coefficients are used" in stderr, stderr
-        elif name == "tabulated":
+        if name == "tabulated":
             assert "straight line" in stderr and "parabola" in stderr, stderr
         elif name == "paper_hutchinson":
             assert "Hutchinson" in stderr, stderr
@@ -272,6 +271,7 @@ def test_conversions_warn_only_where_approximate(converted):
     [
         (rs.compressor_example, ".n = 8: cannot convert", "layers"),
         (rs.rotor_example_with_damping, ".alpha = 8.0501: cannot convert", "proportional shaft damping"),
+        (rs.rotor_amb_example, ".alpha = 2.5: cannot convert", "proportional shaft damping"),
         (rs.coaxrotor_example, ".n_link = ", "support structure"),
     ],
 )

@@ -6,7 +6,9 @@
 //! model's G, so ROSS's ν = E/(2G) − 1 is the model's), disks become
 //! `DiskElement`s with their mass and inertias (geometry disks computed as
 //! ROSS's `from_geometry` does), constant bearings `BearingElement`s to
-//! ground, point masses `PointMass`es with mx = my = mz = m.
+//! ground, point masses `DiskElement`s with m and Id = Ip = 0 (ROSS's
+//! `PointMass` is a support-structure node with DOFs of its own, not a mass
+//! on a shaft station).
 //!
 //! Refused ([`RossError::NotExportable`]), because ROSS would compute
 //! something else: a numeric or Hutchinson shear coefficient (ROSS has
@@ -20,9 +22,7 @@
 
 use crate::error::RossError;
 use crate::import::Warning;
-use rotordyn_model::{
-    Coefficient, ElementTheory, Model, ShearCoefficient, ShearFormula, Support,
-};
+use rotordyn_model::{Coefficient, ElementTheory, Model, ShearCoefficient, ShearFormula, Support};
 use toml::{Table, Value};
 
 /// The ROSS version whose file format is written.
@@ -230,14 +230,18 @@ pub fn export_model(model: &Model) -> Result<Exported, RossError> {
         t.insert("scale_factor".into(), Value::Float(1.0));
         insert_element(&mut doc, "BearingElement", tag, t);
     }
+    // ROSS's PointMass is a node of its own (3 DOFs of a support structure,
+    // linked by bearings with n_link); on a shaft station it leaves those DOFs
+    // without mass. A disk with m and no inertia is the same lateral physics.
     for (i, p) in model.point_masses.iter().enumerate() {
         let tag = p.name.clone().unwrap_or_else(|| format!("Point Mass {i}"));
         let mut t = Table::new();
         t.insert("n".into(), Value::Integer(station(p.z, p.node)));
-        for key in ["m", "mx", "my", "mz"] {
-            t.insert(key.into(), Value::Float(p.m));
-        }
-        insert_element(&mut doc, "PointMass", tag, t);
+        t.insert("m".into(), Value::Float(p.m));
+        t.insert("Id".into(), Value::Float(0.0));
+        t.insert("Ip".into(), Value::Float(0.0));
+        t.insert("scale_factor".into(), Value::Float(1.0));
+        insert_element(&mut doc, "DiskElement", tag, t);
     }
     let text = toml::to_string(&doc).map_err(|e| not("model", e.to_string()))?;
     Ok(Exported { text, warnings })

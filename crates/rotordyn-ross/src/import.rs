@@ -13,7 +13,7 @@
 //! | `DiskElement` n, m, Id, Ip | `[[disks]]` node n+1, inertia form `m`, `Id`, `Ip` |
 //! | `BearingElement` (and seals…) kxx…cyx | `[[bearings]]` node n+1 to ground, `kxx`…`cyx` |
 //! | `frequency` (rad/s) with varying coefficients | `speeds_rpm` = 60·ω/(2π), coefficient lists |
-//! | `PointMass` n, mx = my | `[[point_masses]]` node n+1, `m` |
+//! | `PointMass` n (a shaft station), mx = my | `[[point_masses]]` node n+1, `m` (warned: in ROSS a point mass is a node of its own) |
 //!
 //! Both programs use the DOF order `[x, y, α, β]` per node with α = −dy/dz,
 //! β = +dx/dz, spin from x to y, M q̈ + (C + ΩG) q̇ + K q = F, and force on
@@ -101,10 +101,13 @@ pub fn ross_kappa(s: &RossShaft) -> Option<f64> {
     let r12 = (1.0 + r2).powi(2);
     let nu = s.material.e / (2.0 * s.material.g_s) - 1.0;
     match s.shear_method_calc.as_str() {
-        "cowper" => Some(6.0 * r12 * (1.0 + nu) / (r12 * (7.0 + 6.0 * nu) + r2 * (20.0 + 12.0 * nu))),
+        "cowper" => {
+            Some(6.0 * r12 * (1.0 + nu) / (r12 * (7.0 + 6.0 * nu) + r2 * (20.0 + 12.0 * nu)))
+        }
         "hutchinson" => Some(
             6.0 * r12 * (1.0 + nu)
-                / (r12 * (7.0 + 12.0 * nu + 4.0 * nu * nu) + 4.0 * r2 * (5.0 + 6.0 * nu + 2.0 * nu * nu)),
+                / (r12 * (7.0 + 12.0 * nu + 4.0 * nu * nu)
+                    + 4.0 * r2 * (5.0 + 6.0 * nu + 2.0 * nu * nu)),
         ),
         _ => None,
     }
@@ -290,6 +293,17 @@ pub fn import_rotor(
                 ),
             ));
         }
+        cx.warn(
+            &p.table,
+            "n",
+            format!(
+                "ROSS gives each PointMass 3 DOFs of its own (a support-structure node linked by \
+                 bearings with n_link); on shaft station {} those stay without mass and ROSS's \
+                 M is singular. Converted as m on node {node}'s x and y (what a DiskElement with \
+                 Id = Ip = 0 is in ROSS)",
+                p.n
+            ),
+        );
         point_masses.push(PointMass {
             name: p.tag.clone(),
             z: None,
@@ -433,7 +447,10 @@ fn shaft_checks<'a>(
         }
         if !materials.iter().any(|(m, _)| same_material(m, s)) {
             let base = s.material.name.clone();
-            let taken = materials.iter().filter(|(m, _)| m.material.name == base).count();
+            let taken = materials
+                .iter()
+                .filter(|(m, _)| m.material.name == base)
+                .count();
             let name = if taken == 0 {
                 base
             } else {
@@ -506,7 +523,11 @@ fn bearing(cx: &mut Ctx<'_>, b: &RossBearing, node: usize) -> Result<Bearing, Ro
     }
     let n_freq = b.frequency.as_ref().map(|f| f.len());
     let coef = |name: &str| -> Result<Vec<f64>, RossError> {
-        let v = b.coefficients.get(name).cloned().unwrap_or_else(|| vec![0.0]);
+        let v = b
+            .coefficients
+            .get(name)
+            .cloned()
+            .unwrap_or_else(|| vec![0.0]);
         match n_freq {
             Some(n) if v.len() != n && v.len() != 1 => Err(RossError::Field {
                 path: cx.path.to_string(),
@@ -565,7 +586,10 @@ fn bearing(cx: &mut Ctx<'_>, b: &RossBearing, node: usize) -> Result<Bearing, Ro
         *slot = c;
     }
     if tabulated {
-        let f = b.frequency.as_ref().expect("a table needs frequencies (checked above)");
+        let f = b
+            .frequency
+            .as_ref()
+            .expect("a table needs frequencies (checked above)");
         for j in 0..f.len() {
             if f[j] < 0.0 || (j > 0 && f[j] <= f[j - 1]) {
                 return Err(RossError::Field {
@@ -595,7 +619,11 @@ fn bearing(cx: &mut Ctx<'_>, b: &RossBearing, node: usize) -> Result<Bearing, Ro
                 speeds[0],
                 speeds[speeds.len() - 1],
                 speeds.len(),
-                if f.len() >= 4 { " (to ROSS's smoothing residual)" } else { "" }
+                if f.len() >= 4 {
+                    " (to ROSS's smoothing residual)"
+                } else {
+                    ""
+                }
             ),
         );
         out.speeds_rpm = Some(speeds);

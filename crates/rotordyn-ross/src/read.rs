@@ -303,10 +303,12 @@ impl<'a> Elem<'a> {
 
 /// Parses the text of a saved ROSS rotor; `path` names it in errors.
 pub fn read_str(text: &str, path: &str) -> Result<RossRotor, RossError> {
-    let doc: Table = text.parse().map_err(|e: toml::de::Error| RossError::Syntax {
-        path: path.to_string(),
-        message: e.to_string().trim().replace('\n', " "),
-    })?;
+    let doc: Table = text
+        .parse()
+        .map_err(|e: toml::de::Error| RossError::Syntax {
+            path: path.to_string(),
+            message: e.to_string().trim().replace('\n', " "),
+        })?;
     let mut rotor = RossRotor::default();
     for (name, value) in &doc {
         match name.as_str() {
@@ -467,20 +469,14 @@ fn bearing(e: &Elem<'_>, class: &str) -> Result<RossBearing, RossError> {
         None => None,
         Some(Value::Integer(i)) => Some(*i),
         Some(Value::String(s)) if s == "None" => None,
-        Some(other) => {
-            return Err(e.err(
-                "n_link",
-                format!("= {other}: expected a node number"),
-            ))
-        }
+        Some(other) => return Err(e.err("n_link", format!("= {other}: expected a node number"))),
     };
     let known = ["n", "n_link", "frequency", "tag", "color", "scale_factor"];
-    let extra_fields = e
-        .t
-        .keys()
-        .filter(|k| !known.contains(&k.as_str()) && !COEFFICIENTS.contains(&k.as_str()))
-        .cloned()
-        .collect();
+    let extra_fields =
+        e.t.keys()
+            .filter(|k| !known.contains(&k.as_str()) && !COEFFICIENTS.contains(&k.as_str()))
+            .cloned()
+            .collect();
     Ok(RossBearing {
         table: e.name.to_string(),
         class: class.to_string(),

@@ -85,7 +85,9 @@ fn quad(a: &faer::Mat<f64>, u: &[f64], v: &[f64]) -> f64 {
 #[test]
 fn total_mass_is_rho_a_l_plus_disk_plus_point_mass() {
     let imported = import(&rotor()).unwrap();
-    assert!(imported.warnings.is_empty(), "{:?}", imported.warnings);
+    // the one approximation: a ROSS point mass is meant as a node of its own
+    assert_eq!(imported.warnings.len(), 1, "{:?}", imported.warnings);
+    assert_eq!(imported.warnings[0].element, "\"PointMass_p0\"");
     let sys = assemble(&imported.model).unwrap();
     let rho = 7810.0;
     let a0 = PI * 0.05f64.powi(2) / 4.0;
@@ -116,8 +118,8 @@ fn bearing_coefficients_keep_their_signs_and_indices() {
     let cases = [
         (&sys.k, &x, &x, 2e6),
         (&sys.k, &y, &y, 1.8e6),
-        (&sys.k, &x, &y, 2e4),   // row x, column y: kxy
-        (&sys.k, &y, &x, -3e4),  // row y, column x: kyx
+        (&sys.k, &x, &y, 2e4),  // row x, column y: kxy
+        (&sys.k, &y, &x, -3e4), // row y, column x: kyx
         (&sys.c, &x, &x, 100.0),
         (&sys.c, &y, &y, 200.0),
         (&sys.c, &x, &y, 5.0),
@@ -125,7 +127,10 @@ fn bearing_coefficients_keep_their_signs_and_indices() {
     ];
     for (i, (a, u, v, want)) in cases.iter().enumerate() {
         let got = quad(a, u, v);
-        assert!((got - want).abs() <= 1e-9 * 2e6, "case {i}: {got} vs {want}");
+        assert!(
+            (got - want).abs() <= 1e-9 * 2e6,
+            "case {i}: {got} vs {want}"
+        );
     }
 }
 
@@ -137,7 +142,10 @@ fn bearing_coefficients_keep_their_signs_and_indices() {
 #[test]
 fn disk_sits_on_node_n_plus_one_with_its_inertias() {
     let with = assemble(&import(&rotor()).unwrap().model).unwrap();
-    let text = rotor().replace("m = 32.5\nId = 0.178\nIp = 0.329", "m = 1e-6\nId = 0.0\nIp = 0.0");
+    let text = rotor().replace(
+        "m = 32.5\nId = 0.178\nIp = 0.329",
+        "m = 1e-6\nId = 0.0\nIp = 0.0",
+    );
     let without = assemble(&import(&text).unwrap().model).unwrap();
     let x = with.dofs.index(2, Direction::X).unwrap();
     let y = with.dofs.index(2, Direction::Y).unwrap();
@@ -155,9 +163,19 @@ fn disk_sits_on_node_n_plus_one_with_its_inertias() {
             } else {
                 0.0
             };
-            let want_g = if (i, j) == (r, s) || (i, j) == (s, r) { 0.329 } else { 0.0 };
-            assert!(close(dm, want_m), "M[{i},{j}] changed by {dm}, expected {want_m}");
-            assert!(close(dg.abs(), want_g), "G[{i},{j}] changed by {dg}, expected ±{want_g}");
+            let want_g = if (i, j) == (r, s) || (i, j) == (s, r) {
+                0.329
+            } else {
+                0.0
+            };
+            assert!(
+                close(dm, want_m),
+                "M[{i},{j}] changed by {dm}, expected {want_m}"
+            );
+            assert!(
+                close(dg.abs(), want_g),
+                "G[{i},{j}] changed by {dg}, expected ±{want_g}"
+            );
         }
     }
 }
@@ -246,7 +264,11 @@ fn speed_dependent_bearing_becomes_a_table_in_rpm() {
     assert!(imported.warnings[0].message.contains("straight line"));
     let sys = assemble(&imported.model).unwrap();
     let t = &sys.tabulated[0];
-    for (w, kxx, kxy, cxx) in [(100.0, 1e6, 0.0, 10.0), (300.0, 2e6, 5e4, 30.0), (200.0, 1.5e6, 2.5e4, 20.0)] {
+    for (w, kxx, kxy, cxx) in [
+        (100.0, 1e6, 0.0, 10.0),
+        (300.0, 2e6, 5e4, 30.0),
+        (200.0, 1.5e6, 2.5e4, 20.0),
+    ] {
         let k = t.k_at(w);
         let c = t.c_at(w);
         assert!((k[0] - kxx).abs() < 1e-12 * kxx, "{w}: {k:?}");
@@ -284,7 +306,12 @@ fn export_then_import_assembles_the_same_matrices() {
     assert_eq!(exported.warnings.len(), 1, "{:?}", exported.warnings); // the disks' unbalance
     let back = import(&exported.text).unwrap();
     let (a, b) = (assemble(&model).unwrap(), assemble(&back.model).unwrap());
-    for (name, x, y) in [("M", &a.m, &b.m), ("K", &a.k, &b.k), ("C", &a.c, &b.c), ("G", &a.g, &b.g)] {
+    for (name, x, y) in [
+        ("M", &a.m, &b.m),
+        ("K", &a.k, &b.k),
+        ("C", &a.c, &b.c),
+        ("G", &a.g, &b.g),
+    ] {
         let scale = (0..x.nrows())
             .flat_map(|i| (0..x.ncols()).map(move |j| (i, j)))
             .map(|(i, j)| x[(i, j)].abs())
@@ -308,13 +335,20 @@ fn export_then_import_assembles_the_same_matrices() {
 fn tapered_element_is_refused() {
     let text = rotor().replace("odr = 0.06", "odr = 0.07");
     let e = err(&text);
-    assert!(e.starts_with("rotor.toml: \"ShaftElement_s1\".odr = 0.07: cannot convert"), "{e}");
+    assert!(
+        e.starts_with("rotor.toml: \"ShaftElement_s1\".odr = 0.07: cannot convert"),
+        "{e}"
+    );
     assert!(e.contains("tapered"), "{e}");
 }
 
 #[test]
 fn two_elements_on_one_station_are_refused() {
-    let text = format!("{}{}", rotor(), shaft(1, 0.2, 0.06, 0.08, "").replace("s1", "sleeve"));
+    let text = format!(
+        "{}{}",
+        rotor(),
+        shaft(1, 0.2, 0.06, 0.08, "").replace("s1", "sleeve")
+    );
     let e = err(&text);
     assert!(e.contains(".n = 1: cannot convert"), "{e}");
     assert!(e.contains("layers"), "{e}");
@@ -325,35 +359,61 @@ fn proportional_damping_axial_force_and_torque_are_refused() {
     for (from, to, field) in [
         ("alpha = 0.0", "alpha = 8.05", "alpha = 8.05"),
         ("beta = 0.0", "beta = 1e-5", "beta = 0.00001"),
-        ("axial_force = 0", "axial_force = 1000", "axial_force = 1000"),
+        (
+            "axial_force = 0",
+            "axial_force = 1000",
+            "axial_force = 1000",
+        ),
         ("torque = 0", "torque = 50", "torque = 50"),
     ] {
         let e = err(&rotor().replacen(from, to, 1));
-        assert!(e.contains(&format!("\"ShaftElement_s0\".{field}: cannot convert")), "{e}");
+        assert!(
+            e.contains(&format!("\"ShaftElement_s0\".{field}: cannot convert")),
+            "{e}"
+        );
     }
 }
 
 #[test]
 fn differing_element_flags_are_refused() {
-    let text = format!("ross_version = \"2.3.0\"\n{}{}", shaft(0, 0.3, 0.0, 0.05, ""), shaft(1, 0.3, 0.0, 0.05, "").replace("gyroscopic = true", "gyroscopic = false"));
+    let text = format!(
+        "ross_version = \"2.3.0\"\n{}{}",
+        shaft(0, 0.3, 0.0, 0.05, ""),
+        shaft(1, 0.3, 0.0, 0.05, "").replace("gyroscopic = true", "gyroscopic = false")
+    );
     let e = err(&text);
-    assert!(e.contains("\"ShaftElement_s1\".gyroscopic = false: cannot convert"), "{e}");
+    assert!(
+        e.contains("\"ShaftElement_s1\".gyroscopic = false: cannot convert"),
+        "{e}"
+    );
     assert!(e.contains("one beam theory"), "{e}");
 }
 
 #[test]
 fn bearing_mass_coefficients_and_links_are_refused() {
     let e = err(&rotor().replace("mxy = [0]", "mxy = [1.5]"));
-    assert!(e.contains("\"BearingElement_b0\".mxy = 1.5: cannot convert"), "{e}");
+    assert!(
+        e.contains("\"BearingElement_b0\".mxy = 1.5: cannot convert"),
+        "{e}"
+    );
     assert!(e.contains("added-mass"), "{e}");
-    let e = err(&rotor().replace("[\"BearingElement_b1\"]\nn = 2", "[\"BearingElement_b1\"]\nn = 2\nn_link = 3"));
-    assert!(e.contains("\"BearingElement_b1\".n_link = 3: cannot convert"), "{e}");
+    let e = err(&rotor().replace(
+        "[\"BearingElement_b1\"]\nn = 2",
+        "[\"BearingElement_b1\"]\nn = 2\nn_link = 3",
+    ));
+    assert!(
+        e.contains("\"BearingElement_b1\".n_link = 3: cannot convert"),
+        "{e}"
+    );
 }
 
 #[test]
 fn off_shaft_items_and_anisotropic_point_masses_are_refused() {
     let e = err(&rotor().replace("[\"DiskElement_d0\"]\nn = 1", "[\"DiskElement_d0\"]\nn = 7"));
-    assert!(e.contains("\"DiskElement_d0\".n = 7: cannot convert: not a shaft station (0..=2)"), "{e}");
+    assert!(
+        e.contains("\"DiskElement_d0\".n = 7: cannot convert: not a shaft station (0..=2)"),
+        "{e}"
+    );
     let e = err(&rotor().replace("my = 2.5", "my = 3.0"));
     assert!(e.contains("\"PointMass_p0\".my = 3: cannot convert"), "{e}");
 }
@@ -361,26 +421,48 @@ fn off_shaft_items_and_anisotropic_point_masses_are_refused() {
 #[test]
 fn unknown_classes_fields_and_bad_values_are_named() {
     let e = err(&format!("{}[\"CouplingElement_c\"]\nn = 1\n", rotor()));
-    assert!(e.contains("\"CouplingElement_c\": cannot convert element class `CouplingElement`"), "{e}");
+    assert!(
+        e.contains("\"CouplingElement_c\": cannot convert element class `CouplingElement`"),
+        "{e}"
+    );
     let e = err(&rotor().replace("L = 0.3\n", ""));
     assert_eq!(e, "rotor.toml: \"ShaftElement_s0\".L: missing (a number)");
     let e = err(&rotor().replace("L = 0.3\n", "L = \"long\"\n"));
-    assert_eq!(e, "rotor.toml: \"ShaftElement_s0\".L: expected a number, found string");
+    assert_eq!(
+        e,
+        "rotor.toml: \"ShaftElement_s0\".L: expected a number, found string"
+    );
     let e = err(&rotor().replace("L = 0.3\n", "L = 0.3\nwobble = 1\n"));
-    assert!(e.starts_with("rotor.toml: \"ShaftElement_s0\".wobble: unknown field"), "{e}");
-    let e = err(&rotor().replace("[\"DiskElement_d0\"]\nn = 1", "[\"DiskElement_d0\"]\nn = 1.5"));
-    assert!(e.contains("\"DiskElement_d0\".n: = 1.5: expected a station number"), "{e}");
+    assert!(
+        e.starts_with("rotor.toml: \"ShaftElement_s0\".wobble: unknown field"),
+        "{e}"
+    );
+    let e = err(&rotor().replace(
+        "[\"DiskElement_d0\"]\nn = 1",
+        "[\"DiskElement_d0\"]\nn = 1.5",
+    ));
+    assert!(
+        e.contains("\"DiskElement_d0\".n: = 1.5: expected a station number"),
+        "{e}"
+    );
     let e = err("ross_version = \"2.3.0\"\n[\"ShaftElement_s0\"\n");
     assert!(e.starts_with("rotor.toml: TOML syntax error"), "{e}");
     let e = err(&rotor().replace("kxx = [1e6]\nkyy = [1e6]", "kxx = [1e6, 2e6]\nkyy = [1e6]"));
-    assert!(e.contains("\"BearingElement_b1\".kxx: has 2 values but the bearing has no frequency"), "{e}");
+    assert!(
+        e.contains("\"BearingElement_b1\".kxx: has 2 values but the bearing has no frequency"),
+        "{e}"
+    );
 }
 
 #[test]
 fn decreasing_frequencies_are_refused() {
     let mut text = String::from("ross_version = \"2.3.0\"\n");
     text += &shaft(0, 0.5, 0.0, 0.05, "");
-    text += &bearing("s", 0, "frequency = [300.0, 100.0]\nkxx = [1e6, 2e6]\nkyy = [1e6, 1e6]");
+    text += &bearing(
+        "s",
+        0,
+        "frequency = [300.0, 100.0]\nkxx = [1e6, 2e6]\nkyy = [1e6, 1e6]",
+    );
     let e = err(&text);
     assert!(e.contains("\"BearingElement_s\".frequency[1]: = 100: frequencies must be >= 0 and strictly increasing"), "{e}");
 }
