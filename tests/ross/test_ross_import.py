@@ -272,7 +272,7 @@ def test_conversions_warn_only_where_approximate(converted):
         (rs.compressor_example, ".n = 8: cannot convert", "layers"),
         (rs.rotor_example_with_damping, ".alpha = 8.0501: cannot convert", "proportional shaft damping"),
         (rs.rotor_amb_example, ".alpha = 2.5: cannot convert", "proportional shaft damping"),
-        (rs.coaxrotor_example, ".n_link = ", "support structure"),
+        (rs.coaxrotor_example, ".n = 11: cannot convert", "second shaft"),
     ],
 )
 def test_ross_examples_rotordyn_cannot_express_are_refused(tmp_path, build, field, why):

@@ -26,7 +26,7 @@
 //! # Refused (an error naming element and field): the result would differ
 //!
 //! tapered elements (idl ≠ idr or odl ≠ odr), two shaft elements on one
-//! station (layers), an axial force or torque (geometric stiffness),
+//! station (layers), a second (coaxial) shaft, an axial force or torque (geometric stiffness),
 //! proportional damping α, β ≠ 0, element flags or shear formulas that differ
 //! between elements (rotordyn has one beam theory per shaft), a Hutchinson
 //! κ that differs between elements, bearing added-mass coefficients
@@ -198,11 +198,24 @@ pub fn import_rotor(
                     ),
                 ));
             }
+            if i > 0 && s.n > shafts[i - 1].n + 1 {
+                return Err(cx.unsupported(
+                    &s.table,
+                    "n",
+                    s.n,
+                    format!(
+                        "starts a second shaft (the stations jump from {} to {}): ROSS numbers \
+                         a coaxial or second shaft after the first; rotordyn models one shaft",
+                        shafts[i - 1].n + 1,
+                        s.n
+                    ),
+                ));
+            }
             return Err(RossError::Rotor {
                 path: path.to_string(),
                 message: format!(
-                    "shaft element numbers must be 0, 1, 2, … without gaps: \"{}\" has n = {} where {} was expected",
-                    s.table, s.n, i
+                    "shaft element numbers must start at 0: \"{}\" has n = {}",
+                    s.table, s.n
                 ),
             });
         }

@@ -375,6 +375,20 @@ fn proportional_damping_axial_force_and_torque_are_refused() {
 }
 
 #[test]
+fn a_second_shaft_is_refused() {
+    let text = format!(
+        "ross_version = \"2.3.0\"\n{}{}",
+        shaft(0, 0.3, 0.0, 0.05, ""),
+        shaft(2, 0.3, 0.0, 0.05, "")
+    );
+    let e = err(&text);
+    assert!(
+        e.contains("\"ShaftElement_s2\".n = 2: cannot convert: starts a second shaft"),
+        "{e}"
+    );
+}
+
+#[test]
 fn differing_element_flags_are_refused() {
     let text = format!(
         "ross_version = \"2.3.0\"\n{}{}",
