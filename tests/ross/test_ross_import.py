@@ -226,6 +226,7 @@ def compare_unbalance(rotor, model_path, tmp_path, node, mag, phase, speeds):
         rows = list(csv.DictReader(f))
     ref = rotor.run_unbalance_response(node, mag, phase, frequency=np.array(speeds)).forced_resp
     nd = rotor.number_dof
+    worst = 0.0
     for n in range(len(rotor.nodes)):
         for d, name in ((0, "x"), (1, "y")):
             z_ross = ref[n * nd + d, :]
@@ -236,7 +237,9 @@ def compare_unbalance(rotor, model_path, tmp_path, node, mag, phase, speeds):
             z_rd = amp * np.exp(-1j * lag) * (1 if d == 0 else -1j)
             scale = np.max(np.abs(z_ross))
             err = np.max(np.abs(z_rd - z_ross)) / scale
+            worst = max(worst, err)
             assert err <= REL, f"node {n + 1}.{name}: relative error {err:.2e} (scale {scale:.3e} m)"
+    return worst
 
 
 @pytest.mark.parametrize(
