@@ -79,7 +79,7 @@ pub enum RossError {
         path: String,
         /// The validation error.
         #[source]
-        source: rotordyn_model::ModelError,
+        source: Box<rotordyn_model::ModelError>,
     },
     /// A rotordyn model feature that has no ROSS equivalent (export).
     #[error("{field}: cannot export to ROSS: {reason}")]

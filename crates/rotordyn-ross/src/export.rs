@@ -65,7 +65,7 @@ fn list(v: f64) -> Value {
 pub fn export_model(model: &Model) -> Result<Exported, RossError> {
     model.validate().map_err(|source| RossError::Model {
         path: "model".to_string(),
-        source,
+        source: Box::new(source),
     })?;
     let mut warnings = Vec::new();
     let mut warn = |field: &str, message: &str| {

@@ -368,7 +368,7 @@ pub fn import_rotor(
     };
     model.validate().map_err(|source| RossError::Model {
         path: path.to_string(),
-        source,
+        source: Box::new(source),
     })?;
     Ok(Imported {
         model,

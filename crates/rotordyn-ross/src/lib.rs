@@ -89,7 +89,7 @@ pub fn model_file_text(imported: &Imported, source: &str) -> Result<String, Ross
         .to_toml_string()
         .map_err(|source_err| RossError::Model {
             path: source.to_string(),
-            source: source_err,
+            source: Box::new(source_err),
         })?;
     let mut text = format!(
         "# Converted from the ROSS rotor {source} by `rotordyn import-ross`.\n\
