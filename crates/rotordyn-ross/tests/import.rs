@@ -487,3 +487,55 @@ fn a_negative_direct_stiffness_fails_rotordyn_validation_with_the_field() {
     assert!(e.contains("the converted model is invalid"), "{e}");
     assert!(e.contains("bearings[0].kxx"), "{e}");
 }
+
+/// Source: rotordyn's own Cowper formula (`rotordyn_model::derived`,
+/// written from Cowper 1966) against ROSS's (`shaft_element.py`, as
+/// transcribed in `rotordyn_ross::import::ross_kappa`): mapping
+/// `"cowper"` to `"cowper"` is exact for hollow sections too. Swept over
+/// d_i/d_o in [0, 0.95] and ν in {0.1, 0.3, 0.45}; tolerance 1e-15 relative
+/// (the two group the same terms differently: a few ulps).
+#[test]
+fn ross_cowper_equals_rotordyn_cowper_for_hollow_sections() {
+    for nu in [0.1, 0.3, 0.45] {
+        for k in 0..20 {
+            let (d_o, d_i) = (0.08, 0.08 * 0.05 * k as f64);
+            let g = 2e11 / (2.0 * (1.0 + nu));
+            let s = rotordyn_ross::read::RossShaft {
+                table: "s".into(),
+                n: 0,
+                l: 0.1,
+                idl: d_i,
+                odl: d_o,
+                idr: d_i,
+                odr: d_o,
+                axial_force: 0.0,
+                torque: 0.0,
+                shear_effects: true,
+                rotary_inertia: true,
+                gyroscopic: true,
+                shear_method_calc: "cowper".into(),
+                alpha: 0.0,
+                beta: 0.0,
+                material: rotordyn_ross::read::RossMaterial {
+                    name: "m".into(),
+                    rho: 7800.0,
+                    e: 2e11,
+                    g_s: g,
+                },
+            };
+            let ross = rotordyn_ross::import::ross_kappa(&s).unwrap();
+            let nu_ross = 2e11 / (2.0 * g) - 1.0;
+            let ours = rotordyn_model::derived::shear_coefficient(
+                rotordyn_model::ShearCoefficient::Formula(rotordyn_model::ShearFormula::Cowper),
+                nu_ross,
+                d_o,
+                d_i,
+            );
+            assert!(
+                ((ross - ours) / ours).abs() < 1e-15,
+                "nu {nu}, m {}: {ross} vs {ours}",
+                d_i / d_o
+            );
+        }
+    }
+}
