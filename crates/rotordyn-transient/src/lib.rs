@@ -160,6 +160,7 @@ pub mod reduction;
 pub mod reference;
 mod response;
 mod settings;
+pub mod shooting;
 mod simulate;
 
 pub use elements::{
@@ -177,5 +178,9 @@ pub use response::{
 };
 pub use settings::{
     NewtonSettings, Probe, ProbeQuantity, Propagator, Scheme, Start, TransientSettings,
+};
+pub use shooting::{
+    linear_steady_state, shoot, CriticalType, Floquet, Jacobian, PeriodMap, PeriodicOrbit,
+    ShootingError, ShootingSettings,
 };
 pub use simulate::{simulate, simulate_reference, simulate_with_elements, simulate_with_plan};
