@@ -146,6 +146,7 @@
 //! `node4.x.vel`, `rub@node4.normal_force`, `rub@node4.state`.
 
 pub(crate) mod band;
+pub mod continuation;
 pub(crate) mod dense;
 pub mod elements;
 mod error;
@@ -163,6 +164,10 @@ mod settings;
 pub mod shooting;
 mod simulate;
 
+pub use continuation::{
+    continue_branch, BifurcationKind, BifurcationPoint, Branch, BranchPoint, ContinuationSettings,
+    ForcedProblem,
+};
 pub use elements::{
     elements_from_faults, ElementWindow, ForceJump, LoosenessElement, NonlinearElement, OutputSpec,
     RubElement, ValidityBreach,
