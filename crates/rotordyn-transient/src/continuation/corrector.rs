@@ -3,7 +3,7 @@
 
 use super::locate::crossed;
 use super::*;
-use crate::shooting::{dense_solve, wnorm, MapValue};
+use crate::shooting::{dense_solve, eval_with_jacobian, wnorm, MapValue};
 use faer::Mat;
 
 /// Relative finite-difference step of ∂P/∂p (of the parameter range).
@@ -76,7 +76,12 @@ impl Context<'_, '_> {
             )));
         }
         let prob = (self.family)(p)?;
-        let value = self.map_at(&prob, periods)?.eval(&z, true)?;
+        let value = eval_with_jacobian(
+            &self.map_at(&prob, periods)?,
+            &z,
+            self.settings.shooting.jacobian,
+            &self.w,
+        )?;
         let dp = FD_STEP * self.range;
         let prob2 = (self.family)(p + dp)?;
         let shifted = self.map_at(&prob2, periods)?.eval(&z, false)?;
@@ -216,7 +221,13 @@ impl Context<'_, '_> {
         );
         let mut points = vec![first];
         let mut bifs = Vec::new();
-        let mut ds = st.ds_initial;
+        // a switched branch starts at its bifurcation, where the new branch
+        // is close to the old one: a short first step
+        let mut ds = if skip_first.is_some() {
+            0.1 * st.ds_initial
+        } else {
+            st.ds_initial
+        };
         let stop;
         let mut skip = skip_first.is_some();
         loop {

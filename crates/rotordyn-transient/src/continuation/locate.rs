@@ -38,9 +38,18 @@ pub(super) fn crossed(a: &Floquet, b: &Floquet) -> Vec<BifurcationKind> {
     .into_iter()
     .filter(|&k| {
         let (x, y) = (a.test_functions[index(k)], b.test_functions[index(k)]);
-        x * y < 0.0
+        // a complex pair meeting on the real axis changes ψ_ns without
+        // crossing the circle: a Neimark–Sacker crossing needs a pair at both ends
+        let pairs = k != BifurcationKind::NeimarkSacker || (has_pair(a) && has_pair(b));
+        x * y < 0.0 && pairs
     })
     .collect()
+}
+
+fn has_pair(f: &Floquet) -> bool {
+    f.multipliers
+        .iter()
+        .any(|m| m.im > 1e-10 * m.modulus().max(1.0))
 }
 
 /// The critical factor of `kind` and its multiplier (see the module docs).

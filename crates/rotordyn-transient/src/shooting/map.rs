@@ -86,6 +86,12 @@ impl<'e> PeriodMap<'e> {
         })
     }
 
+    /// Whether the integrator splits steps at located switching crossings
+    /// (event location on and some element has switching functions).
+    pub fn splits_steps(&self) -> bool {
+        self.settings.event_location && self.elements.iter().any(|e| e.n_switching() > 0)
+    }
+
     /// Number of state entries 2n.
     pub fn dim(&self) -> usize {
         2 * self.plan.coordinates()

@@ -28,17 +28,19 @@
 //! checks exactly that. Its eigenvalues are the Floquet multipliers
 //! ([`Floquet`]).
 //!
-//! Steps split at a located switching crossing (`event_location = true`)
-//! are differentiated as plain trapezoidal steps with the end state's
-//! tangent: for a continuous force law (a kink, no jump) the flow's
-//! saltation matrix is the identity and the error of that tangent is
-//! confined to the split steps; a test compares Φ with central differences
-//! of the map on a bilinear spring, with and without event location. For
-//! force laws that jump ([`crate::NonlinearElement::has_force_jump`]) the
-//! saltation is not identity and the exact tangent is not available:
-//! [`ShootingSettings::jacobian`] = [`Jacobian::FiniteDifference`] then
-//! differentiates the map numerically (4n map evaluations per Newton
-//! iteration).
+//! Steps split at a located switching crossing (`event_location = true`,
+//! elements with switching functions) are not covered: the sub-steps, the
+//! explicit drift onto the surface and the event-time sensitivity (the
+//! discrete saltation) are not differentiated. That combination is refused
+//! with `Jacobian::Exact`; [`Jacobian::FiniteDifference`] differentiates the
+//! map numerically instead (central differences, 4n map evaluations per
+//! Newton iteration). Without event location the kink lies inside a step
+//! and the propagated tangent is exact for that (piecewise-smooth) map: a
+//! test checks it against central differences on the bilinear spring.
+//! Which one to use: event location keeps the map second order and smooth
+//! in z (needed for impact-like stiff contacts, where the map without it is
+//! too rough for Newton); the exact tangent is ~10× cheaper per iteration
+//! at 21 DOF and exact to the step tolerance.
 //!
 //! ## Start
 //!
@@ -200,6 +202,12 @@ pub(crate) fn eval_with_jacobian(
     w: &[f64],
 ) -> Result<MapValue, ShootingError> {
     match how {
+        Jacobian::Exact if map.splits_steps() => Err(ShootingError::Unsupported(
+            "jacobian = exact with event location on switching elements: the propagated tangent \
+             does not cover steps split at a located crossing; use jacobian = finite-difference \
+             or event_location = false"
+                .into(),
+        )),
         Jacobian::Exact => map.eval(z, true),
         Jacobian::FiniteDifference => {
             let mut v = map.eval(z, false)?;
