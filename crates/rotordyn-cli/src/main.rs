@@ -262,6 +262,8 @@ enum Command {
     Paper(commands::paper::PaperArgs),
     /// Merge sweep shards into the file an unsharded run writes.
     Merge(commands::sweep::MergeArgs),
+    /// Periodic branch in a parameter by shooting and pseudo-arclength continuation: stability, folds, period doublings.
+    Continue(commands::continue_cmd::ContinueArgs),
 }
 
 fn run(cli: Cli) -> CliResult<()> {
@@ -382,6 +384,7 @@ fn run(cli: Cli) -> CliResult<()> {
         Command::Paper(args) => commands::paper::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
         Command::Merge(args) => commands::sweep::merge(&args),
+        Command::Continue(args) => commands::continue_cmd::run(&args),
     }
 }
 

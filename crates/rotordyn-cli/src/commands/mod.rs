@@ -3,6 +3,7 @@
 pub mod analyze;
 pub mod bands;
 pub mod common;
+pub mod continue_cmd;
 pub mod figures;
 pub mod linear;
 pub mod matrices;

@@ -191,15 +191,15 @@ impl Context<'_, '_> {
     }
 
     /// Follows a branch from the solved `first` point (with initial
-    /// tangent `tau0`, else the one towards `p_end`). `skip_first`: no
-    /// detection on the first step (a switched branch starts at its
-    /// bifurcation).
+    /// tangent `tau0`, else the one towards `p_end`). `switched`: a branch
+    /// switched onto at a bifurcation (a short first step, no detection on
+    /// it: the branch starts on the bifurcation).
     pub fn follow(
         &self,
         first: BranchPoint,
         periods: usize,
         tau0: Option<Vec<f64>>,
-        skip_first: Option<()>,
+        switched: bool,
     ) -> Result<Branch, ShootingError> {
         let st = self.settings;
         let mut evals: u64 = 0;
@@ -223,13 +223,13 @@ impl Context<'_, '_> {
         let mut bifs = Vec::new();
         // a switched branch starts at its bifurcation, where the new branch
         // is close to the old one: a short first step
-        let mut ds = if skip_first.is_some() {
+        let mut ds = if switched {
             0.1 * st.ds_initial
         } else {
             st.ds_initial
         };
         let stop;
-        let mut skip = skip_first.is_some();
+        let mut skip = switched;
         loop {
             if points.len() >= st.max_points {
                 stop = format!("{} points (max_points)", st.max_points);
@@ -313,7 +313,7 @@ impl Context<'_, '_> {
             iterations: 0,
             ds: 0.0,
         };
-        self.follow(first, 2 * periods, Some(tau), Some(()))
+        self.follow(first, 2 * periods, Some(tau), true)
     }
 }
 

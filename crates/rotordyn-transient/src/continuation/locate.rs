@@ -103,7 +103,7 @@ pub(super) fn locate(
     let (mut f_lo, mut f_hi) = (value(&a.floquet), value(&b.floquet));
     let (mut p_lo, mut p_hi) = (a.p, b.p);
     let secant_ok = f_lo * f_hi < 0.0;
-    let (mut g_lo, mut g_hi) = (a.floquet.test_functions[k], b.floquet.test_functions[k]);
+    let mut g_lo = a.floquet.test_functions[k];
     let mut best: Option<BranchPoint> = None;
     let mut evals = 0u64;
     let mut side = 0i32;
@@ -143,7 +143,7 @@ pub(super) fn locate(
             }
             side = -1;
         } else {
-            (s_hi, f_hi, g_hi, p_hi) = (s, f, g, pt.p);
+            (s_hi, f_hi, p_hi) = (s, f, pt.p);
             if side == 1 {
                 f_lo *= 0.5;
             }
@@ -151,7 +151,6 @@ pub(super) fn locate(
         }
         best = Some(pt);
     }
-    let _ = (g_hi, f_hi);
     let Some(point) = best else {
         return (None, evals);
     };

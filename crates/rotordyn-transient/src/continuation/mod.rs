@@ -224,7 +224,7 @@ pub fn continue_branch(
         iterations: orbit.iterations,
         ds: 0.0,
     };
-    let main = ctx.follow(first, sh.periods, None, None)?;
+    let main = ctx.follow(first, sh.periods, None, false)?;
     let mut branches = vec![main];
     if settings.switch_at_period_doubling {
         let pds: Vec<usize> = branches[0]

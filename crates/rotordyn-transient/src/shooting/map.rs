@@ -151,9 +151,12 @@ impl<'e> PeriodMap<'e> {
             }
             if let (Some(tg), Some(phi), Some(t0)) = (&mut tangent, &mut phi, &mut tan0) {
                 let t1 = NlTangents::at(&it.model, self.elements, it.t, &it.x);
-                tg.apply(phi, t0, &t1);
+                tg.step(phi, t0, &t1);
                 *t0 = t1;
             }
+        }
+        if let (Some(tg), Some(phi)) = (&mut tangent, &mut phi) {
+            tg.flush(phi);
         }
         let z_end = it.x[..2 * n].to_vec();
         if z_end.iter().any(|x| !x.is_finite()) {

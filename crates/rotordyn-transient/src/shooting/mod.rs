@@ -72,6 +72,10 @@ pub enum ShootingError {
     /// The integrator failed (set-up or a step).
     #[error(transparent)]
     Transient(#[from] TransientError),
+    /// The problem could not be built at a parameter value (the caller's
+    /// message, e.g. a model override out of range).
+    #[error("{0}")]
+    Problem(String),
     /// Something shooting does not support, and what to change.
     #[error("not supported by shooting: {0}")]
     Unsupported(String),

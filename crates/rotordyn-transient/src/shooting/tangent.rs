@@ -28,6 +28,11 @@
 //! tolerance of the step solves. The effective matrix is factorised again
 //! only when the element tangents at the end state change (never on an
 //! affine branch).
+//!
+//! Runs of steps with the same tangents at both ends (a linear system, an
+//! affine branch: a free rub, a looseness piece) share one step matrix J:
+//! it is formed once and the run's power J^k applied by binary powering
+//! (⌈log₂ k⌉ squarings instead of k products) when the run ends.
 
 use crate::elements::NonlinearElement;
 use crate::model::LinearModel;
@@ -95,6 +100,8 @@ pub(crate) struct StepTangent {
     lu: Option<(NlTangents, faer::linalg::solvers::PartialPivLu<f64>)>,
     /// Effective-matrix factorisations done (cost accounting).
     pub factorisations: u64,
+    /// A run of steps with one step matrix: its tangents, J, the count.
+    pending: Option<(NlTangents, Mat<f64>, u64)>,
 }
 
 impl StepTangent {
@@ -110,6 +117,7 @@ impl StepTangent {
             nl: model.nl_dofs.clone(),
             lu: None,
             factorisations: 0,
+            pending: None,
         }
     }
 
@@ -126,8 +134,47 @@ impl StepTangent {
     }
 
     /// Φ ← (dz₁/dz₀) Φ for a step with start tangents `t0` and end
-    /// tangents `t1`. Φ is 2n × c: rows 0..n the q part, n..2n the v part.
-    pub fn apply(&mut self, phi: &mut Mat<f64>, t0: &NlTangents, t1: &NlTangents) {
+    /// tangents `t1` (possibly deferred: call [`Self::flush`] before
+    /// reading Φ).
+    pub fn step(&mut self, phi: &mut Mat<f64>, t0: &NlTangents, t1: &NlTangents) {
+        if t0 == t1 {
+            if let Some((key, _, count)) = &mut self.pending {
+                if key == t1 {
+                    *count += 1;
+                    return;
+                }
+            }
+            self.flush(phi);
+            let d = 2 * self.n;
+            let mut j = Mat::<f64>::identity(d, d);
+            self.apply(&mut j, t0, t1);
+            self.pending = Some((t1.clone(), j, 1));
+        } else {
+            self.flush(phi);
+            self.apply(phi, t0, t1);
+        }
+    }
+
+    /// Applies a deferred run J^k to Φ.
+    pub fn flush(&mut self, phi: &mut Mat<f64>) {
+        let Some((_, j, mut k)) = self.pending.take() else {
+            return;
+        };
+        let mut base = j;
+        while k > 0 {
+            if k & 1 == 1 {
+                *phi = &base * &*phi;
+            }
+            k >>= 1;
+            if k > 0 {
+                base = &base * &base;
+            }
+        }
+    }
+
+    /// Φ ← (dz₁/dz₀) Φ now. Φ is 2n × c: rows 0..n the q part, n..2n the v
+    /// part.
+    fn apply(&mut self, phi: &mut Mat<f64>, t0: &NlTangents, t1: &NlTangents) {
         let (n, hh) = (self.n, 0.5 * self.h);
         let k0 = self.with_tangent(&self.stiff, &t0.fq);
         let c0 = self.with_tangent(&self.damp, &t0.fv);
