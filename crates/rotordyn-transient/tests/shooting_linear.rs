@@ -279,7 +279,33 @@ fn monodromy_cost_relative_to_one_period() {
     }
     let with = t.elapsed().as_secs_f64() / reps as f64;
     println!("BENCH linear paper {} DOF, 1024 steps: period {plain:.4e} s, with monodromy {with:.4e} s, ratio {:.1}", sys.dofs.len(), with / plain);
-    // the monodromy of the linear map is the same whichever way it is computed
-    let v = map.eval(&z, true).expect("period").monodromy.expect("Φ");
-    assert_eq!(v.nrows(), 2 * sys.dofs.len());
+    // the monodromy of the linear map is the same whichever way it is
+    // computed: propagated (binary powering of the constant step matrix)
+    // and by central differences of the map (exact for a linear map up to
+    // rounding/ε: 1e-6 of ‖Φ‖ at ε = 1e-6 of the state scale)
+    let phi = map.eval(&z, true).expect("period").monodromy.expect("Φ");
+    let scale: Vec<f64> = z.iter().map(|x| x.abs().max(1e-9)).collect();
+    let fd = map.fd_monodromy(&z, &scale, 1e-3).expect("fd");
+    let rel = (&phi - &fd).norm_l2() / phi.norm_l2();
+    println!("linear: ‖Φ − Φ_fd‖/‖Φ‖ = {rel:.2e}");
+    assert!(rel < 1e-6, "{rel:e}");
+
+    // the paper model with its faults, without event location (the exact
+    // tangent's domain), from the linear steady state: cost only
+    let model = rotordyn_model::presets::get("paper").expect("paper preset");
+    let sys = rotordyn_fe::assemble(&model).expect("assembles");
+    let elements =
+        rotordyn_transient::elements_from_faults(&sys.faults, &sys.dofs).expect("elements");
+    let map = PeriodMap::new(&sys, omega, &elements, &s.transient, 1, 0.0).expect("map");
+    let t = Instant::now();
+    for _ in 0..reps {
+        map.eval(&z, false).expect("period");
+    }
+    let plain = t.elapsed().as_secs_f64() / reps as f64;
+    let t = Instant::now();
+    for _ in 0..reps {
+        map.eval(&z, true).expect("period");
+    }
+    let with = t.elapsed().as_secs_f64() / reps as f64;
+    println!("BENCH paper with faults, no event location, 1024 steps: period {plain:.4e} s, with monodromy {with:.4e} s, ratio {:.1}", with / plain);
 }
