@@ -290,7 +290,8 @@ fn write_outputs(
     obs: usize,
     path: &str,
 ) -> CliResult<()> {
-    let mut cols: (Vec<i64>, Vec<i64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) = Default::default();
+    let (mut branch_ix, mut periods) = (Vec::new(), Vec::new());
+    let (mut param, mut qmin, mut qmax, mut amp) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut stable = Vec::new();
     let mut lead = Vec::new();
     let mut critical = Vec::new();
@@ -300,12 +301,12 @@ fn write_outputs(
     for (bi, b) in branches.iter().enumerate() {
         for (k, p) in b.points.iter().enumerate() {
             let r = p.q_range.get(obs).copied().unwrap_or((f64::NAN, f64::NAN));
-            cols.0.push(bi as i64);
-            cols.1.push(b.periods as i64);
-            cols.2.push(p.p);
-            cols.3.push(r.0);
-            cols.4.push(r.1);
-            cols.5.push(amplitude(r));
+            branch_ix.push(bi as i64);
+            periods.push(b.periods as i64);
+            param.push(p.p);
+            qmin.push(r.0);
+            qmax.push(r.1);
+            amp.push(amplitude(r));
             stable.push(p.floquet.stable);
             lead.push(p.floquet.leading_modulus());
             critical.push(
@@ -328,13 +329,13 @@ fn write_outputs(
         }
     }
     let table = Table::new("branch")
-        .with("branch", ColumnData::I64(cols.0))
-        .with("periods", ColumnData::I64(cols.1))
-        .with(path.to_string(), ColumnData::F64(cols.2.clone()))
-        .with("q_min [m]", ColumnData::F64(cols.3))
-        .with("q_max [m]", ColumnData::F64(cols.4))
-        .with("amplitude [m]", ColumnData::F64(cols.5.clone()))
-        .with("stable", ColumnData::Bool(stable.clone()))
+        .with("branch", ColumnData::I64(branch_ix))
+        .with("periods", ColumnData::I64(periods))
+        .with(path.to_string(), ColumnData::F64(param))
+        .with("q_min [m]", ColumnData::F64(qmin))
+        .with("q_max [m]", ColumnData::F64(qmax))
+        .with("amplitude [m]", ColumnData::F64(amp))
+        .with("stable", ColumnData::Bool(stable))
         .with("leading_modulus", ColumnData::F64(lead))
         .with("critical", ColumnData::Str(critical))
         .with("multipliers_re", ColumnData::ListF64(mre))

@@ -36,13 +36,13 @@ pub(super) struct Solved {
 }
 
 impl Context<'_, '_> {
-    pub fn to_y(&self, z: &[f64], p: f64) -> Vec<f64> {
+    pub fn scale(&self, z: &[f64], p: f64) -> Vec<f64> {
         let mut y: Vec<f64> = z.iter().zip(&self.w).map(|(z, w)| z * w).collect();
         y.push((p - self.settings.p_start) / self.range);
         y
     }
 
-    pub fn from_y(&self, y: &[f64]) -> (Vec<f64>, f64) {
+    pub fn unscale(&self, y: &[f64]) -> (Vec<f64>, f64) {
         let d = self.w.len();
         let z = y[..d].iter().zip(&self.w).map(|(y, w)| y / w).collect();
         (z, self.settings.p_start + y[d] * self.range)
@@ -67,7 +67,7 @@ impl Context<'_, '_> {
     /// R(y), R_y and the map value at y (2 map evaluations: one with Φ, one
     /// at p + δp for ∂P/∂p).
     pub fn eval(&self, y: &[f64], periods: usize) -> Result<Eval, ShootingError> {
-        let (z, p) = self.from_y(y);
+        let (z, p) = self.unscale(y);
         let d = z.len();
         if d != self.w.len() {
             return Err(ShootingError::Unsupported(format!(
@@ -179,7 +179,7 @@ impl Context<'_, '_> {
 
     /// The branch point of a solved y.
     pub fn point(&self, s: &Solved, ds: f64) -> Result<BranchPoint, ShootingError> {
-        let (z, p) = self.from_y(&s.y);
+        let (z, p) = self.unscale(&s.y);
         Ok(BranchPoint {
             p,
             z,
@@ -203,7 +203,7 @@ impl Context<'_, '_> {
     ) -> Result<Branch, ShootingError> {
         let st = self.settings;
         let mut evals: u64 = 0;
-        let mut y = self.to_y(&first.z, first.p);
+        let mut y = self.scale(&first.z, first.p);
         let d1 = y.len();
         let ev0 = self.eval(&y, periods)?;
         evals += 2;
@@ -295,7 +295,7 @@ impl Context<'_, '_> {
         bif: &BifurcationPoint,
         periods: usize,
     ) -> Result<Branch, ShootingError> {
-        let y_star = self.to_y(&bif.point.z, bif.p);
+        let y_star = self.scale(&bif.point.z, bif.p);
         let ev = self.eval(&y_star, periods)?;
         let e = flip_eigenvector(&ev.monodromy).ok_or(ShootingError::Eigen)?;
         // scaled direction (e, 0)

@@ -140,7 +140,7 @@ impl Floquet {
                 (m.re + 1.0).hypot(m.im)
             })
         });
-        let ns = prod(&|m| (!is_real(m) && m.im > 0.0).then(|| m.re * m.re + m.im * m.im - 1.0));
+        let ns = prod(&|m| (!is_real(m) && m.im > 0.0).then_some(m.re * m.re + m.im * m.im - 1.0));
         Self {
             multipliers: mu,
             stable,
