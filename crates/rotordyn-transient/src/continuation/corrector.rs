@@ -298,9 +298,16 @@ impl Context<'_, '_> {
         let y_star = self.scale(&bif.point.z, bif.p);
         let ev = self.eval(&y_star, periods)?;
         let e = flip_eigenvector(&ev.monodromy).ok_or(ShootingError::Eigen)?;
-        // scaled direction (e, 0)
+        // scaled direction (e, 0), made orthogonal to the old branch's
+        // tangent so that the corrector's hyperplane does not cut the old
+        // branch near the bifurcation
         let mut tau: Vec<f64> = e.iter().zip(&self.w).map(|(e, w)| e * w).collect();
         tau.push(0.0);
+        let mut along_p = vec![0.0; tau.len()];
+        along_p[tau.len() - 1] = 1.0;
+        let old = self.tangent(&ev.jac, &along_p)?;
+        let dot: f64 = tau.iter().zip(&old).map(|(a, b)| a * b).sum();
+        tau.iter_mut().zip(&old).for_each(|(t, o)| *t -= dot * o);
         let norm = tau.iter().map(|x| x * x).sum::<f64>().sqrt();
         tau.iter_mut().for_each(|x| *x /= norm);
         // the bifurcation point as a solution of P²

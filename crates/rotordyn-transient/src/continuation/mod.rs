@@ -170,7 +170,9 @@ pub struct Branch {
     pub bifurcations: Vec<BifurcationPoint>,
     /// Why the continuation stopped.
     pub stop: String,
-    /// Map evaluations (with the monodromy matrix, and for ∂P/∂p).
+    /// Map evaluations: those with the monodromy matrix and those for
+    /// ∂P/∂p (a finite-difference monodromy adds 4n more to each of the
+    /// former, not counted here).
     pub map_evaluations: u64,
     /// For a branch switched onto: the index of the parent branch and of
     /// the bifurcation on it.
