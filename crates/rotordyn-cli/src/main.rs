@@ -284,6 +284,8 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Periodic branch in a parameter by shooting and pseudo-arclength continuation: stability, folds, period doublings.
+    Continue(commands::continue_cmd::ContinueArgs),
 }
 
 fn run(cli: Cli) -> CliResult<()> {
@@ -406,6 +408,7 @@ fn run(cli: Cli) -> CliResult<()> {
         Command::Merge(args) => commands::sweep::merge(&args),
         Command::ImportRoss { file, out, speed } => commands::ross::import(&file, &out, speed),
         Command::ExportRoss { model, out } => commands::ross::export(&model, &out),
+        Command::Continue(args) => commands::continue_cmd::run(&args),
     }
 }
 

@@ -146,6 +146,7 @@
 //! `node4.x.vel`, `rub@node4.normal_force`, `rub@node4.state`.
 
 pub(crate) mod band;
+pub mod continuation;
 pub(crate) mod dense;
 pub mod elements;
 mod error;
@@ -160,8 +161,13 @@ pub mod reduction;
 pub mod reference;
 mod response;
 mod settings;
+pub mod shooting;
 mod simulate;
 
+pub use continuation::{
+    continue_branch, BifurcationKind, BifurcationPoint, Branch, BranchPoint, ContinuationSettings,
+    ForcedProblem,
+};
 pub use elements::{
     elements_from_faults, ElementWindow, ForceJump, LoosenessElement, NonlinearElement, OutputSpec,
     RubElement, ValidityBreach,
@@ -177,5 +183,9 @@ pub use response::{
 };
 pub use settings::{
     NewtonSettings, Probe, ProbeQuantity, Propagator, Scheme, Start, TransientSettings,
+};
+pub use shooting::{
+    linear_steady_state, shoot, CriticalType, Floquet, Jacobian, PeriodMap, PeriodicOrbit,
+    ShootingError, ShootingSettings,
 };
 pub use simulate::{simulate, simulate_reference, simulate_with_elements, simulate_with_plan};
