@@ -93,5 +93,19 @@ impl From<rotordyn_io::IoError> for CliError {
     }
 }
 
+impl From<rotordyn_study::Error> for CliError {
+    fn from(e: rotordyn_study::Error) -> Self {
+        use rotordyn_study::{Error, ErrorKind};
+        match &e {
+            // a model error shows the offending line of its text
+            Error::Model { error, text } => CliError::model(error, text),
+            _ => match e.kind() {
+                ErrorKind::Input => CliError::input(e.to_string()),
+                ErrorKind::Runtime => CliError::runtime(e.to_string()),
+            },
+        }
+    }
+}
+
 /// Result alias for CLI code.
 pub type CliResult<T> = Result<T, CliError>;

@@ -76,10 +76,10 @@ pub fn positive(s: &str) -> Result<f64, String> {
 /// (`--verify-dt --certify none` is a contradiction).
 pub fn certify_level(
     verify_dt: bool,
-    certify: Option<crate::certify::Certify>,
+    certify: Option<crate::certify::CertifyArg>,
 ) -> crate::error::CliResult<crate::certify::Certify> {
     use crate::certify::Certify;
-    match (verify_dt, certify) {
+    match (verify_dt, certify.map(Certify::from)) {
         (true, Some(Certify::None)) => Err(crate::error::CliError::input(
             "--verify-dt with --certify none: drop one of the two (--verify-dt is --certify dt)",
         )),
@@ -119,14 +119,14 @@ mod tests {
 
     #[test]
     fn certify_levels() {
-        use crate::certify::Certify;
+        use crate::certify::{Certify, CertifyArg};
         assert_eq!(certify_level(false, None).unwrap(), Certify::None);
         assert_eq!(certify_level(true, None).unwrap(), Certify::Dt);
         assert_eq!(
-            certify_level(true, Some(Certify::Full)).unwrap(),
+            certify_level(true, Some(CertifyArg::Full)).unwrap(),
             Certify::Full
         );
-        let e = certify_level(true, Some(Certify::None)).unwrap_err();
+        let e = certify_level(true, Some(CertifyArg::None)).unwrap_err();
         assert!(
             e.message.contains("--verify-dt with --certify none"),
             "{}",

@@ -9,7 +9,5 @@ pub mod flags;
 pub mod limits;
 pub mod range;
 pub mod report;
-pub mod sanity;
 pub mod stdout;
 pub mod sweep;
-pub mod validity;

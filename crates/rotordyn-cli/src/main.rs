@@ -141,7 +141,7 @@ enum Command {
         /// integrator: about eight runs' worth). Outcome: certified,
         /// artefact, transient or unresolved, with its numbers in the summary.
         #[arg(long, value_enum, value_name = "none|dt|full")]
-        certify: Option<rotordyn_cli::certify::Certify>,
+        certify: Option<rotordyn_cli::certify::CertifyArg>,
         /// Estimate the largest Lyapunov exponent (two trajectories from the
         /// run's start, separation 1e-6 of the fault length scale,
         /// renormalised every revolution, averaged over the kept

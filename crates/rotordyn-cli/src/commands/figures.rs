@@ -1,8 +1,8 @@
 //! Adapters from analysis results to the plot crate's plain-data figures.
 
-use crate::case::CaseOutcome;
 use crate::error::{CliError, CliResult};
 use rotordyn_plot as plot;
+use rotordyn_study::CaseOutcome;
 use std::path::Path;
 
 fn short(dof: &str) -> String {

@@ -24,14 +24,11 @@
 //! `solver.reduction` record it (method, DOFs kept, modes, their frequency
 //! range). Everything written stays in physical DOFs.
 
-use super::common::{assemble, load_model, print_json, staged_output};
-use crate::case::{
-    add_probes, run_case, settings_from_model, CaseError, CaseIntegrator, ModelValidity, Observe,
-    SolverFailure, VerdictChecks,
-};
+use super::common::{free_free_warning, load_model, print_json, staged_output};
 use crate::error::{CliError, CliResult};
 use rotordyn_io::{ColumnData, Table};
-use serde::Serialize;
+use rotordyn_study::{validity_label, CaseIntegrator};
+use rotordyn_study::{Case, CaseConfig, CaseOutcome, Error, RunOverrides, VerdictChecks};
 use std::path::Path;
 
 /// Command-line options of `run`.
@@ -54,7 +51,7 @@ pub struct RunOptions {
     /// Draw no 4-panel figure (it is drawn by default, at the observed DOF).
     pub no_figure: bool,
     /// How much of the verdict's certificate runs (`--verify-dt` is `dt`).
-    pub certify: crate::certify::Certify,
+    pub certify: rotordyn_study::Certify,
     /// Estimate the largest Lyapunov exponent for the classifier.
     pub lyapunov: bool,
     /// Craig–Bampton reduction with this many fixed-interface modes (None: full model).
@@ -67,117 +64,50 @@ pub struct RunOptions {
     pub no_faults: bool,
 }
 
-#[derive(Serialize)]
-struct RunSummary<'a> {
-    model: &'a str,
-    model_hash: String,
-    speed_rpm: f64,
-    settings: &'a rotordyn_transient::TransientSettings,
-    solver: &'a rotordyn_transient::Summary,
-    diverged: &'a Option<rotordyn_transient::Divergence>,
-    observe: &'a Observe,
-    /// Whether the force laws stayed within their range over the kept
-    /// window; outside it there is no motion verdict.
-    model_validity: ModelValidity,
-    classification: &'a Option<rotordyn_signals::classify::Classification>,
-    orders: &'a Option<rotordyn_signals::spectrum::OrderTable>,
-    /// The verdict's certificate (`--certify dt|full`): convergence under
-    /// Δt halving, persistence, the reference integrator.
-    certificate: &'a Option<rotordyn_signals::certificate::Certificate>,
-    /// The Δt/2 check that failed (only then present).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    failure: Option<&'a SolverFailure>,
-}
-
-/// The summary of a run whose own transient failed: no probes, no
-/// classification, the failure and what to change.
-#[derive(Serialize)]
-struct FailedRunSummary<'a> {
-    model: &'a str,
-    model_hash: String,
-    speed_rpm: f64,
-    settings: &'a rotordyn_transient::TransientSettings,
-    observe: &'a Observe,
-    failure: &'a SolverFailure,
-}
-
-/// Runs the command.
+/// Runs the command: the case ([`rotordyn_study::Case`]) set up from the
+/// flags, its pre-flight warnings on stderr, the run, then the files and
+/// the report.
 pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
-    let mut lm = load_model(model_arg)?;
-    if o.no_faults {
+    let lm = load_model(model_arg)?;
+    let config = CaseConfig {
+        overrides: RunOverrides {
+            revs: o.revs,
+            discard: o.discard,
+            steps_per_rev: o.steps_per_rev,
+            modes: o.modes,
+            propagator: o.propagator,
+        },
+        observe: o.figure.as_deref(),
+        speed_rpm: o.speed_rpm,
         // The faults are filtered out of the model before assembly: the
         // transient solver sees a system without fault elements.
-        lm.model = lm.model.without_faults();
-    }
-    let sys = assemble(&lm.model, &lm.name)?;
-    let mut settings = settings_from_model(&lm.model);
-    crate::sweep::point::RunOverrides {
-        revs: o.revs,
-        discard: o.discard,
-        steps_per_rev: o.steps_per_rev,
-        modes: o.modes,
-        propagator: o.propagator,
-    }
-    .apply(&mut settings, &lm.name)?;
-    let probes: Vec<String> = lm.model.output.probes.clone();
-    let probe_refs: Vec<&str> = probes.iter().map(String::as_str).collect();
-    add_probes(&mut settings, &sys, &probe_refs)?;
-    let first_y = probes.iter().find(|p| p.ends_with(".y")).or(probes.first());
-    let observe = match (&o.figure, first_y) {
-        (Some(f), _) => Observe::parse(&sys, f)?,
-        (None, Some(p)) => Observe::parse(&sys, p)?,
-        (None, None) => Observe::node(&sys, 1)?,
+        no_faults: o.no_faults,
     };
-    let speed = o.speed_rpm.unwrap_or(lm.model.operating.speed_rpm);
-    crate::case::check_modes(&sys, speed, &settings)?;
-    for w in crate::sanity::check(&lm.model, &sys, speed, settings.steps_per_period) {
+    let case = Case::configure(lm, &config)?;
+    if let Some(w) = free_free_warning(case.model(), &case.loaded().name) {
+        eprintln!("{w}");
+    }
+    let checks = VerdictChecks {
+        certify: o.certify,
+        lyapunov: o.lyapunov,
+        integrator: o.integrator,
+    };
+    check_modes_first(&case)?;
+    let warnings = case.preflight();
+    for w in &warnings {
         eprintln!("warning [{}]: {}", w.code, w.message);
     }
-    let mut with_observe = settings.clone();
-    add_probes(&mut with_observe, &sys, &[&observe.dof, &observe.orbit_x])?;
-    crate::limits::check_record_memory(
-        &sys,
-        &with_observe,
-        o.certify != crate::certify::Certify::None,
-    )?;
+    case.check(&checks)?;
     // every file goes to a staging folder that replaces `out` whole at the end
     let staged = staged_output(out, "run")?;
     let dir = staged.path().to_path_buf();
-    let hash = lm.model.model_hash().unwrap_or_default();
-    let result = run_case(
-        &lm.model,
-        &sys,
-        speed,
-        &settings,
-        &observe,
-        None,
-        VerdictChecks {
-            certify: o.certify,
-            lyapunov: o.lyapunov,
-            integrator: o.integrator,
-        },
-    );
-    let (case, failure) = match result {
-        Ok(case) => (case, None),
-        Err(CaseError::Solver {
-            failure,
-            partial: Some(case),
-            ..
-        }) => (*case, Some(failure)),
-        Err(CaseError::Solver {
-            failure,
-            partial: None,
-            ..
-        }) => {
+    let name = case.loaded().name.clone();
+    let speed = case.speed_rpm();
+    let run = match case.run_with_warnings(&checks, warnings) {
+        Ok(run) => run,
+        Err(Error::Solver { failure, .. }) => {
             // nothing to analyse: the summary records the failure
-            let summary = FailedRunSummary {
-                model: &lm.name,
-                model_hash: hash,
-                speed_rpm: speed,
-                settings: &settings,
-                observe: &observe,
-                failure: &failure,
-            };
+            let summary = case.failed_summary(&failure);
             rotordyn_io::write_json(&dir.join("summary.json"), &summary)?;
             staged.commit()?;
             if o.json {
@@ -189,9 +119,9 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
                 out.join("summary.json").display()
             )));
         }
-        Err(CaseError::Other(e)) => return Err(e),
+        Err(e) => return Err(e.into()),
     };
-    let r = &case.response;
+    let r = &run.outcome.response;
     // Probes table.
     let mut t = Table::new("probes").with("t [s]", ColumnData::F64(r.t.clone()));
     for p in &r.probes {
@@ -202,8 +132,8 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
     }
     t = t
         .meta("program", concat!("rotordyn ", env!("CARGO_PKG_VERSION")))
-        .meta("model", lm.name.clone())
-        .meta("model_hash", hash.clone())
+        .meta("model", name.clone())
+        .meta("model_hash", run.model_hash.clone())
         .meta("speed_rpm", speed.to_string());
     t.write_parquet(&dir.join("probes.parquet"))?;
     if o.csv {
@@ -218,26 +148,15 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
             .with(format!("{name}.vel [m/s]"), ColumnData::F64(v));
     }
     pc.write_parquet(&dir.join("poincare.parquet"))?;
-    let summary = RunSummary {
-        model: &lm.name,
-        model_hash: hash,
-        speed_rpm: speed,
-        settings: &settings,
-        solver: &r.summary,
-        diverged: &r.diverged,
-        observe: &observe,
-        model_validity: ModelValidity::of(&case),
-        classification: &case.classification,
-        orders: &case.orders,
-        certificate: &case.certificate,
-        failure: failure.as_ref(),
-    };
+    let summary = run.summary();
     rotordyn_io::write_json(&dir.join("summary.json"), &summary)?;
+    let observe = &run.outcome.observe;
     if !o.no_figure {
+        let settings = &run.settings;
         let node = observe.dof.split('.').next().unwrap_or("node").to_string();
         super::figures::four_panel(
-            &case,
-            &format!("{} at {speed} rpm, {}", lm.name, observe.dof),
+            &run.outcome,
+            &format!("{name} at {speed} rpm, {}", observe.dof),
             &dir.join(format!("figure-{node}")),
             settings.steps_per_period / settings.decimation.max(1),
             10,
@@ -247,7 +166,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
     if o.json {
         print_json(&summary)?;
     } else {
-        print_report(&lm.name, speed, out, &case, o.no_faults);
+        print_report(&name, speed, out, &run.outcome, o.no_faults);
     }
     if let Some(d) = &r.diverged {
         return Err(CliError::runtime(format!(
@@ -260,7 +179,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
             out.display()
         )));
     }
-    if let Some(f) = &failure {
+    if let Some(f) = &run.failure {
         return Err(CliError::runtime(format!(
             "verdict check failed: {}; the Δt run is in {}",
             f.line(speed),
@@ -268,6 +187,16 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         )));
     }
     Ok(())
+}
+
+/// `--modes N` against the system before the pre-flight warnings, as
+/// before the move (a bad N is refused without them).
+fn check_modes_first(case: &Case) -> CliResult<()> {
+    Ok(rotordyn_study::check_modes(
+        case.system(),
+        case.speed_rpm(),
+        case.settings(),
+    )?)
 }
 
 /// The integrator of `run --integrator NAME [--rtol RTOL]` (bad input:
@@ -310,13 +239,7 @@ pub fn parse_integrator(
 }
 
 /// The human-readable lines of a finished run.
-fn print_report(
-    name: &str,
-    speed: f64,
-    out: &Path,
-    case: &crate::case::CaseOutcome,
-    no_faults: bool,
-) {
+fn print_report(name: &str, speed: f64, out: &Path, case: &CaseOutcome, no_faults: bool) {
     let r = &case.response;
     println!(
         "run of {name} at {speed} rpm: {} steps, {} Newton iterations (max {}), {} events → {}",
@@ -368,7 +291,7 @@ fn print_report(
         println!(
             "  motion at {}: no verdict — {}",
             case.observe.dof,
-            crate::case::validity_label(b)
+            validity_label(b)
         );
     }
     if let Some(c) = &case.classification {

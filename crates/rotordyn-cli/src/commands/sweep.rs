@@ -80,7 +80,7 @@ pub struct SweepArgs {
     /// cheap part) or `full` (Δt…Δt/4, persistence, reference integrator;
     /// see `run --certify`). The `certificate` column holds the outcome.
     #[arg(long, value_enum, value_name = "none|dt|full")]
-    pub certify: Option<crate::certify::Certify>,
+    pub certify: Option<crate::certify::CertifyArg>,
     /// Estimate every point's largest Lyapunov exponent (the `lyapunov`
     /// column; see `run --lyapunov`) and give it to the motion classifier.
     /// Triples the cost of a point.
@@ -149,7 +149,10 @@ pub fn manifest_of(
     });
     // only when given, so the manifests of earlier sweeps are unchanged
     if let (Some(c), Some(obj)) = (args.certify, settings.as_object_mut()) {
-        obj.insert("certify".into(), serde_json::json!(c));
+        obj.insert(
+            "certify".into(),
+            serde_json::json!(crate::certify::Certify::from(c)),
+        );
     }
     // only when on, so the manifests of earlier sweeps are unchanged
     if let (true, Some(obj)) = (args.lyapunov, settings.as_object_mut()) {
@@ -227,7 +230,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         run: run_overrides.clone(),
         observe: args.observe.clone(),
         no_faults: args.no_faults,
-        checks: crate::case::VerdictChecks {
+        checks: rotordyn_study::VerdictChecks {
             certify,
             lyapunov: args.lyapunov,
             ..Default::default()
@@ -242,7 +245,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
     let first_point = setup.prepare(&first)?;
     // the record memory of one point (each worker thread holds one)
     let mut point_settings = first_point.settings.clone();
-    crate::case::add_probes(
+    rotordyn_study::add_probes(
         &mut point_settings,
         &first_point.sys,
         &[&first_point.observe.dof, &first_point.observe.orbit_x],
@@ -252,7 +255,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
         &point_settings,
         certify != crate::certify::Certify::None,
     )?;
-    let mut base_settings = crate::case::settings_from_model(&lm.model);
+    let mut base_settings = rotordyn_study::settings_from_model(&lm.model);
     run_overrides.apply(&mut base_settings, &lm.name)?;
     let hash = lm
         .model

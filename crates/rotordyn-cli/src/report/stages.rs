@@ -5,7 +5,6 @@ use super::cases::{case_model, paper_cases, Study, Variant};
 use super::doc::{Block, Doc};
 use super::verdicts::{comparison_section, Results, Standing};
 use super::{PaperOptions, Resolution, Stage};
-use crate::case::{run_case, settings_from_model, CaseOutcome, Observe};
 use crate::certify::Certify;
 use crate::commands::common::rpm_to_rad_s;
 use crate::commands::figures;
@@ -16,6 +15,7 @@ use rotordyn_linear::Whirl;
 use rotordyn_model::{presets, Model};
 use rotordyn_plot as plot;
 use rotordyn_signals::classify::Motion;
+use rotordyn_study::{run_case, settings_from_model, CaseOutcome, Observe};
 use std::path::Path;
 use std::time::Instant;
 
@@ -150,7 +150,7 @@ fn run_job(job: &Job) -> Result<CaseOutcome, String> {
     let observe = Observe::node(&sys, job.node).map_err(|e| e.to_string())?;
     let mut settings = settings_from_model(&job.model);
     // Both observation points of the paper are recorded in every run.
-    crate::case::add_probes(
+    rotordyn_study::add_probes(
         &mut settings,
         &sys,
         &["node4.y", "node4.x", "node6.y", "node3.x"],
@@ -163,7 +163,7 @@ fn run_job(job: &Job) -> Result<CaseOutcome, String> {
         &settings,
         &observe,
         None,
-        crate::case::VerdictChecks {
+        rotordyn_study::VerdictChecks {
             certify: job.certify,
             lyapunov: job.lyapunov,
             ..Default::default()

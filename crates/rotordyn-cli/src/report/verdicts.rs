@@ -5,11 +5,11 @@
 
 use super::cases::{paper_cases, PaperMotion, Variant};
 use super::doc::{Block, Doc};
-use crate::case::{validity_label, CaseOutcome};
 use crate::error::CliResult;
 use rotordyn_io::{ColumnData, Table};
 use rotordyn_signals::certificate::Outcome;
 use rotordyn_signals::classify::Motion;
+use rotordyn_study::{validity_label, CaseOutcome};
 use std::collections::BTreeMap;
 use std::path::Path;
 

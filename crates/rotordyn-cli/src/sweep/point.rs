@@ -1,5 +1,5 @@
 //! One sweep point: the model with the point's parameter values set →
-//! assembly → transient run ([`crate::case::run_case`]) → [`PointRecord`].
+//! assembly → transient run ([`rotordyn_study::run_case`]) → [`PointRecord`].
 //!
 //! Continuation (`--ic continue`) starts a point from its predecessor's final
 //! state `(q, v)` and rotor angle θ = Ω₁·t_end mod 2π: the new run starts at
@@ -11,86 +11,15 @@
 use super::record::{
     PointRecord, PointStatus, OUTSIDE_VALIDITY, SPECTRUM_MAX_BINS, SPECTRUM_MAX_ORDER,
 };
-use crate::case::{run_case, settings_from_model, CaseOutcome, Observe};
 use crate::commands::common::{assemble, rpm_to_rad_s};
 use crate::error::{CliError, CliResult};
 use rotordyn_fe::RotorSystem;
 use rotordyn_model::Model;
 use rotordyn_signals::classify::Motion;
+use rotordyn_study::{run_case, settings_from_model, CaseOutcome, Observe};
 use rotordyn_transient::{Start, TimeResponse, TransientSettings};
-use serde::{Deserialize, Serialize};
 
-/// Command-line overrides of the model's `[integrator]` (None keeps the model's).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct RunOverrides {
-    /// Revolutions simulated in total.
-    pub revs: Option<usize>,
-    /// Revolutions discarded as transient.
-    pub discard: Option<usize>,
-    /// Time steps per revolution.
-    pub steps_per_rev: Option<usize>,
-    /// Craig–Bampton reduction with this many fixed-interface modes
-    /// (`TransientSettings::reduction`; None: the full model).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub modes: Option<usize>,
-    /// Linear propagator (`TransientSettings::propagator`; None: automatic).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub propagator: Option<rotordyn_transient::Propagator>,
-}
-
-impl RunOverrides {
-    /// Applies the overrides and validates the settings.
-    pub fn apply(&self, settings: &mut TransientSettings, source: &str) -> CliResult<()> {
-        if let Some(r) = self.revs {
-            settings.periods = r;
-        }
-        if let Some(d) = self.discard {
-            settings.discard_periods = d;
-        }
-        if let Some(s) = self.steps_per_rev {
-            if s == 0 {
-                return Err(CliError::input(
-                    "--steps-per-rev 0: must be ≥ 1 (e.g. 1024)",
-                ));
-            }
-            settings.steps_per_period = s;
-        }
-        if let Some(m) = self.modes {
-            if m == 0 {
-                return Err(CliError::input(
-                    "--modes 0: must be ≥ 1 fixed-interface modes (omit --modes for the full model)",
-                ));
-            }
-            settings.reduction = Some(m);
-        }
-        if let Some(p) = self.propagator {
-            if p == rotordyn_transient::Propagator::Modal {
-                if settings.reduction.is_some() {
-                    return Err(CliError::input(
-                        "--propagator modal with --modes: the Craig–Bampton reduced model steps \
-                         with the physical propagator (drop one of the two)",
-                    ));
-                }
-                let (gamma, beta, alpha) = settings.scheme.coefficients();
-                if !(gamma == 0.5 && beta == 0.25 && alpha == 0.0) {
-                    return Err(CliError::input(format!(
-                        "--propagator modal needs average acceleration (γ = ½, β = ¼, α = 0); \
-                         {source} [integrator] has γ = {gamma}, β = {beta}, α = {alpha}"
-                    )));
-                }
-            }
-            settings.propagator = p;
-        }
-        crate::case::check_run_size(
-            settings.steps_per_period,
-            settings.periods,
-            settings.discard_periods,
-        )?;
-        settings
-            .validate()
-            .map_err(|e| CliError::input(format!("{source}: {e}")))
-    }
-}
+pub use rotordyn_study::RunOverrides;
 
 /// Everything needed to evaluate any point of a model-file sweep.
 #[derive(Clone, Debug)]
@@ -106,7 +35,7 @@ pub struct PointSetup {
     /// Observed DOF or node (see [`Observe::parse`]).
     pub observe: String,
     /// Evidence for the verdicts (Δt/2 re-run, Lyapunov exponent).
-    pub checks: crate::case::VerdictChecks,
+    pub checks: rotordyn_study::VerdictChecks,
     /// Every fault switched off ([`Model::without_faults`]) after the
     /// point's values are applied.
     pub no_faults: bool,
@@ -147,7 +76,7 @@ impl PointSetup {
         settings.record_elements = false;
         settings.energy_check = false;
         self.run.apply(&mut settings, &self.source)?;
-        crate::case::check_modes(&sys, model.operating.speed_rpm, &settings)?;
+        rotordyn_study::check_modes(&sys, model.operating.speed_rpm, &settings)?;
         let observe = Observe::parse(&sys, &self.observe)?;
         Ok(Prepared {
             model,
@@ -285,7 +214,7 @@ pub fn record_from_case(index: usize, values: &[f64], case: &CaseOutcome) -> Poi
     let mut rec = PointRecord::failed(index, values.to_vec(), PointStatus::Ok, String::new());
     if let Some(b) = case.outside_validity() {
         rec.verdict = OUTSIDE_VALIDITY.to_string();
-        rec.validity = crate::case::validity_label(b);
+        rec.validity = rotordyn_study::validity_label(b);
     }
     match &case.classification {
         Some(c) => {

@@ -1,9 +1,9 @@
-//! Model validity as the CLI reports it: a case whose force laws left their
+//! Model validity as the studies report it: a case whose force laws left their
 //! range over the kept window (`rotordyn_transient::NonlinearElement::
 //! validity`) has no motion verdict; summaries, sweep records, figures and
 //! the report say `outside model validity (what, how far)`.
 
-use crate::case::CaseOutcome;
+use crate::run::CaseOutcome;
 use rotordyn_transient::ValidityBreach;
 use serde::{Deserialize, Serialize};
 

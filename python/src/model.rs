@@ -1,0 +1,245 @@
+//! `rotordyn.Model`: a validated model (file, preset or TOML text), its
+//! overrides by dotted path, and what can be computed from it.
+
+use crate::result::RunResult;
+use crate::{py_err, to_py, InputError, RotordynError};
+use numpy::ndarray::Array2;
+use numpy::IntoPyArray;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rotordyn_study::{Case, CaseConfig, Certify, LoadedModel, RunOverrides, VerdictChecks};
+use serde::Serialize;
+
+/// A validated rotor model.
+#[pyclass(name = "Model", module = "rotordyn", frozen)]
+pub struct Model {
+    loaded: LoadedModel,
+}
+
+/// A preset model by name (`rotordyn.presets()` lists them).
+#[pyfunction]
+pub fn preset(name: &str) -> PyResult<Model> {
+    Ok(Model {
+        loaded: LoadedModel::preset(name).map_err(py_err)?,
+    })
+}
+
+/// The names of the preset models.
+#[pyfunction]
+pub fn presets() -> Vec<&'static str> {
+    rotordyn_model::presets::names().to_vec()
+}
+
+/// One row of the DOF table (as `rotordyn matrices` writes it).
+#[derive(Serialize)]
+struct DofRow {
+    index: usize,
+    name: String,
+    node: usize,
+    direction: String,
+    kind: rotordyn_fe::NodeKind,
+}
+
+fn assemble(m: &LoadedModel) -> PyResult<rotordyn_fe::RotorSystem> {
+    rotordyn_study::load::assemble(&m.model, &m.name).map_err(py_err)
+}
+
+fn linear_err(name: &str) -> impl Fn(rotordyn_linear::LinearError) -> PyErr + '_ {
+    move |e| RotordynError::new_err(format!("{name}: {e}"))
+}
+
+fn certify_level(name: &str) -> PyResult<Certify> {
+    match name {
+        "none" => Ok(Certify::None),
+        "dt" => Ok(Certify::Dt),
+        "full" => Ok(Certify::Full),
+        other => Err(InputError::new_err(format!(
+            "certify = {other:?}: must be \"none\", \"dt\" or \"full\""
+        ))),
+    }
+}
+
+fn square(py: Python<'_>, m: &faer::Mat<f64>) -> PyResult<Py<PyAny>> {
+    let (r, c) = (m.nrows(), m.ncols());
+    let flat: Vec<f64> = (0..r)
+        .flat_map(|i| (0..c).map(move |j| m[(i, j)]))
+        .collect();
+    let a = Array2::from_shape_vec((r, c), flat)
+        .map_err(|e| RotordynError::new_err(format!("matrix shape: {e}")))?;
+    Ok(a.into_pyarray(py).into_any().unbind())
+}
+
+#[pymethods]
+impl Model {
+    /// A model file (TOML; see docs/model-file.md).
+    #[staticmethod]
+    fn from_file(path: std::path::PathBuf) -> PyResult<Model> {
+        Ok(Model {
+            loaded: LoadedModel::from_file(&path.to_string_lossy()).map_err(py_err)?,
+        })
+    }
+
+    /// A model from TOML text; `name` stands for the file in messages.
+    #[staticmethod]
+    #[pyo3(signature = (text, name = "<string>"))]
+    fn from_toml(text: &str, name: &str) -> PyResult<Model> {
+        Ok(Model {
+            loaded: LoadedModel::from_toml(text, name).map_err(py_err)?,
+        })
+    }
+
+    /// The model with numeric values set by dotted path, e.g.
+    /// `{"faults.rub[0].k_r": 8e7, "operating.speed_rpm": 4000}` (the
+    /// paths of `rotordyn sweep --param`), validated again.
+    fn with_values(&self, values: &Bound<'_, PyDict>) -> PyResult<Model> {
+        let mut pairs: Vec<(String, f64)> = Vec::with_capacity(values.len());
+        for (k, v) in values.iter() {
+            pairs.push((k.extract()?, v.extract()?));
+        }
+        Ok(Model {
+            loaded: self.loaded.with_values(&pairs).map_err(py_err)?,
+        })
+    }
+
+    /// Display name: the file path, `preset:NAME` or the TOML's name.
+    #[getter]
+    fn name(&self) -> &str {
+        &self.loaded.name
+    }
+
+    /// The model's TOML text as given.
+    #[getter]
+    fn toml(&self) -> &str {
+        &self.loaded.text
+    }
+
+    /// The operating speed (rpm).
+    #[getter]
+    fn speed_rpm(&self) -> f64 {
+        self.loaded.model.operating.speed_rpm
+    }
+
+    /// The model's hash (as the summaries record it).
+    #[getter]
+    fn model_hash(&self) -> String {
+        self.loaded.model.model_hash().unwrap_or_default()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("rotordyn.Model({:?})", self.loaded.name)
+    }
+
+    /// One nonlinear transient run, as `rotordyn run` does it: speed (rpm;
+    /// default the model's), revolutions in total and discarded, steps
+    /// per revolution (defaults the model's `[integrator]`), the observed
+    /// node or DOF (default the first `.y` probe's node), the verdict's
+    /// certificate (`"none"`, `"dt"`, `"full"`), the Lyapunov exponent,
+    /// every fault off. Releases the GIL while it runs.
+    #[pyo3(signature = (speed = None, revs = None, discard = None, steps_per_rev = None, observe = None, certify = "none", lyapunov = false, no_faults = false))]
+    fn run(
+        &self,
+        py: Python<'_>,
+        speed: Option<f64>,
+        revs: Option<usize>,
+        discard: Option<usize>,
+        steps_per_rev: Option<usize>,
+        observe: Option<&str>,
+        certify: &str,
+        lyapunov: bool,
+        no_faults: bool,
+    ) -> PyResult<RunResult> {
+        let checks = VerdictChecks {
+            certify: certify_level(certify)?,
+            lyapunov,
+            ..VerdictChecks::default()
+        };
+        let config = CaseConfig {
+            overrides: RunOverrides {
+                revs,
+                discard,
+                steps_per_rev,
+                ..RunOverrides::default()
+            },
+            observe,
+            speed_rpm: speed,
+            no_faults,
+        };
+        let loaded = self.loaded.clone();
+        let run = py
+            .detach(|| Case::configure(loaded, &config).and_then(|case| case.run(&checks)))
+            .map_err(py_err)?;
+        RunResult::new(py, run)
+    }
+
+    /// The assembled matrices at `speed` (rpm; K with the looseness
+    /// tangent of the model's linearisation, K and C at that speed), as
+    /// numpy arrays, with the DOF table: `{"M", "K", "C", "G": n×n arrays,
+    /// "gravity": F_g (N), "dofs": [{index, name, node, direction, kind}],
+    /// "speed_rpm", "linearization"}` — the arrays of `rotordyn matrices`.
+    #[pyo3(signature = (speed = 0.0))]
+    fn matrices(&self, py: Python<'_>, speed: f64) -> PyResult<Py<PyDict>> {
+        let sys = assemble(&self.loaded)?;
+        let lin = rotordyn_fe::linearization_of(&self.loaded.model);
+        let omega = rotordyn_study::rpm_to_rad_s(speed);
+        let k = sys.k_linearized(omega, lin);
+        let c = sys.c_at(omega);
+        let d = PyDict::new(py);
+        d.set_item("M", square(py, &sys.m)?)?;
+        d.set_item("K", square(py, &k)?)?;
+        d.set_item("C", square(py, &c)?)?;
+        d.set_item("G", square(py, &sys.g)?)?;
+        d.set_item("gravity", sys.gravity.clone().into_pyarray(py))?;
+        let dofs: Vec<DofRow> = sys
+            .dofs
+            .dofs()
+            .iter()
+            .enumerate()
+            .map(|(i, d)| DofRow {
+                index: i,
+                name: d.to_string(),
+                node: d.node,
+                direction: d.dir.as_str().into(),
+                kind: d.kind,
+            })
+            .collect();
+        d.set_item("dofs", to_py(py, &dofs)?)?;
+        d.set_item("speed_rpm", speed)?;
+        d.set_item("linearization", to_py(py, &lin)?)?;
+        Ok(d.unbind())
+    }
+
+    /// Modal analysis at `speed` (rpm; default the operating speed): the
+    /// dict `rotordyn modal --json` prints.
+    #[pyo3(signature = (speed = None))]
+    fn modal(&self, py: Python<'_>, speed: Option<f64>) -> PyResult<Py<PyAny>> {
+        let sys = assemble(&self.loaded)?;
+        let lin = rotordyn_fe::linearization_of(&self.loaded.model);
+        let rpm = speed.unwrap_or(self.loaded.model.operating.speed_rpm);
+        let omega = rotordyn_study::rpm_to_rad_s(rpm);
+        let r = py
+            .detach(|| rotordyn_linear::modal(&sys, omega, lin))
+            .map_err(linear_err(&self.loaded.name))?;
+        to_py(py, &r)
+    }
+
+    /// Campbell diagram over `speeds` (rpm, ≥ 0) tracking `modes` modes:
+    /// the dict `rotordyn campbell --json` prints.
+    #[pyo3(signature = (speeds, modes = 8))]
+    fn campbell(&self, py: Python<'_>, speeds: Vec<f64>, modes: usize) -> PyResult<Py<PyAny>> {
+        if speeds.is_empty() || speeds.iter().any(|s| !(s.is_finite() && *s >= 0.0)) {
+            return Err(InputError::new_err(
+                "speeds: give at least one speed, each finite and ≥ 0 rpm",
+            ));
+        }
+        let sys = assemble(&self.loaded)?;
+        let lin = rotordyn_fe::linearization_of(&self.loaded.model);
+        let omegas: Vec<f64> = speeds
+            .iter()
+            .map(|&s| rotordyn_study::rpm_to_rad_s(s))
+            .collect();
+        let r = py
+            .detach(|| rotordyn_linear::campbell(&sys, &omegas, modes, lin))
+            .map_err(linear_err(&self.loaded.name))?;
+        to_py(py, &r)
+    }
+}
