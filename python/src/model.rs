@@ -69,6 +69,17 @@ fn square(py: Python<'_>, m: &faer::Mat<f64>) -> PyResult<Py<PyAny>> {
     Ok(a.into_pyarray(py).into_any().unbind())
 }
 
+/// The case of `loaded` as `config` sets it up, run with `checks` (the
+/// error boxed: it crosses the GIL release by value).
+fn configure_and_run(
+    loaded: LoadedModel,
+    config: &CaseConfig<'_>,
+    checks: &VerdictChecks,
+) -> Result<rotordyn_study::CaseRun, Box<rotordyn_study::Error>> {
+    let case = Case::configure(loaded, config).map_err(Box::new)?;
+    case.run(checks).map_err(Box::new)
+}
+
 #[pymethods]
 impl Model {
     /// A model file (TOML; see docs/model-file.md).
@@ -166,8 +177,8 @@ impl Model {
         };
         let loaded = self.loaded.clone();
         let run = py
-            .detach(|| Case::configure(loaded, &config).and_then(|case| case.run(&checks)))
-            .map_err(py_err)?;
+            .detach(|| configure_and_run(loaded, &config, &checks))
+            .map_err(|e| py_err(*e))?;
         RunResult::new(py, run)
     }
 

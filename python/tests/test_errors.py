@@ -10,7 +10,8 @@ import rotordyn
 
 
 def test_a_model_error_names_file_line_and_key(cli, tmp_path):
-    text = rotordyn.preset("paper").toml.replace("k_r = 5e6", "k_r = -5e6", 1)
+    # the value's line (a comment above it quotes the value too)
+    text = rotordyn.preset("paper").toml.replace("\nk_r = 5e6\n", "\nk_r = -5e6\n", 1)
     path = tmp_path / "bad.toml"
     path.write_text(text)
     with pytest.raises(rotordyn.ModelError) as e:

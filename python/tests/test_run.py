@@ -65,9 +65,10 @@ def test_probes_are_float64_arrays_owning_no_copy(paper_run):
 
 def test_with_values_equals_the_edited_model_file(cli, tmp_path):
     text = rotordyn.preset("paper").toml
-    assert "k_r = 5e6" in text
+    # the value's line (a comment above it quotes the value too)
+    assert "\nk_r = 5e6\n" in text
     path = tmp_path / "stiff.toml"
-    path.write_text(text.replace("k_r = 5e6", "k_r = 8e7", 1))
+    path.write_text(text.replace("\nk_r = 5e6\n", "\nk_r = 8e7\n", 1))
     summary, _ = cli_run(cli, tmp_path, path)
     r = rotordyn.preset("paper").with_values({"faults.rub[0].k_r": 8e7}).run(**CASE)
     # same model (same hash), named differently

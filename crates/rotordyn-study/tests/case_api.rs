@@ -63,7 +63,9 @@ fn a_bad_override_is_a_model_error_in_the_models_text() {
     assert_eq!(text, &paper.text);
     assert!(e.to_string().contains("k_r"), "{e}");
     // a valid override is the same model as the edited text
-    let edited = paper.text.replacen("k_r = 5e6", "k_r = 8e7", 1);
+    // the value's line (a comment above it quotes the value too)
+    assert!(paper.text.contains("\nk_r = 5e6\n"));
+    let edited = paper.text.replacen("\nk_r = 5e6\n", "\nk_r = 8e7\n", 1);
     let a = paper
         .with_values(&[("faults.rub[0].k_r", 8e7)])
         .expect("valid");
