@@ -17,12 +17,13 @@ def circle(rpm, amp, revs, per_rev):
 
 
 def test_analyze_a_sine_is_period_one_with_its_amplitude():
-    # 64 whole revolutions: 1X falls on an exact bin, so the order table's
+    # 96 whole revolutions (the classifier needs ≥ 64 Poincaré points after
+    # the analysis's settling share): 1X falls on an exact bin, so the order table's
     # 1X amplitude is A to rounding (a coherent DFT of a bin-centred tone;
     # 1e-9 relative allows the FFT's O(ε log N) error with a wide margin),
     # and every other order is empty to the same level
     amp = 3.5e-5
-    x, y, fs = circle(3000, amp, 64, 64)
+    x, y, fs = circle(3000, amp, 96, 64)
     r = rotordyn.analyze(x, y, fs=fs, rpm=3000)
     assert r["classification"]["verdict"] == {"period": 1}
     lines = {l["label"]: l["amplitude"] for l in r["y"]["orders"]["lines"]}
@@ -37,7 +38,7 @@ def test_analyze_equals_the_binary(cli_json, tmp_path):
     with open(path, "w") as f:
         f.write("x,y\n")
         for a, b in zip(x, y):
-            f.write(f"{a!r},{b!r}\n")
+            f.write(f"{float(a)!r},{float(b)!r}\n")
     assert rotordyn.analyze(x, y, fs=fs, rpm=4500) == cli_json(
         "analyze", path, "--fs", repr(fs), "--rpm", "4500"
     )
@@ -71,7 +72,7 @@ def test_bands_flags_two_x_and_equals_the_binary(cli, tmp_path):
     with open(path, "w") as f:
         f.write("x\n")
         for a in x:
-            f.write(f"{a!r}\n")
+            f.write(f"{float(a)!r}\n")
     ours = rotordyn.bands(x, fs=fs, rpm=4500)
     # 2X = 150 Hz lies in the 128–160 Hz band of the 1024 Hz analysis
     assert ours["two_x"]["band"]["f_lo_hz"] <= 150.0 <= ours["two_x"]["band"]["f_hi_hz"]
