@@ -47,7 +47,8 @@
 
 use super::*;
 
-/// Crossings, rests and rest time of one switching surface.
+/// Rests and rest time of one switching surface (its crossings are
+/// counted with every other surface's).
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct RestCount {
     pub rests: u64,
@@ -108,7 +109,6 @@ impl Integrator<'_> {
         }
         // the acceleration of d without the element's force on it
         self.set_u_from_state();
-        self.eval_forces(self.t, false);
         let f_elem = self.element_force(ei, jump.dof, self.t);
         let a_free = self.x[2 * n + d] - mu * f_elem;
         let lambda = -a_free / mu;
