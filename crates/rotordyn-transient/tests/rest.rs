@@ -1,5 +1,5 @@
 //! Resting on a force jump (the reference integrator's Filippov sliding
-//! mode, module `reference::rest`): one DOF (m = 1 kg, c = 0.5 N·s/m)
+//! mode, module `reference::rest`): one DOF (m = 1 kg, c = 4 N·s/m)
 //! pressed by P(t) = 3 + A·sin(0.2 t) N onto a stop at δ = 0.1 m whose
 //! secant law jumps from −k_gap·δ = −0.1 N to −k_above·δ = −10 N there.
 //! While resting, the equivalent force is exactly −P(t) (the DOF does not
@@ -8,50 +8,18 @@
 mod common;
 
 use common::*;
-use rotordyn_fe::{LoosenessForm, RotorSystem, UnbalanceLoad};
+use rotordyn_fe::RotorSystem;
 use rotordyn_transient::observe::Stepper;
 use rotordyn_transient::{
     elements_from_faults, Plan, ReferenceIntegrator, ReferenceSettings, Start, TransientSettings,
 };
 use std::sync::Arc;
 
-const OMEGA: f64 = 0.2;
-
-/// x is a dummy linear oscillator carrying the forcing's other component;
-/// y is pressed by P(t) = p0 + amplitude·sin(Ωt + phase).
-fn pressed(p0: f64, amplitude: f64, phase: f64) -> RotorSystem {
-    let mut sys = system(
-        xy_dofs(1),
-        mat(2, &[(0, 0, 1.0), (1, 1, 1.0)]),
-        mat(2, &[(0, 0, 0.5), (1, 1, 4.0)]),
-        mat(2, &[(0, 0, 1.0)]),
-        mat(2, &[]),
-    );
-    sys.gravity = vec![0.0, p0];
-    sys.unbalance.push(UnbalanceLoad {
-        node: 1,
-        dof_x: 0,
-        dof_y: 1,
-        magnitude_kg_m: amplitude / (OMEGA * OMEGA),
-        phase_rad: phase,
-    });
-    sys.faults.push(looseness(
-        1,
-        rotordyn_fe::LoosenessPieces::ThreePiece,
-        LoosenessForm::Secant,
-        0.1,
-        99.0,
-        1.0,
-        1.0,
-    ));
-    sys
-}
-
 /// The grid times with their resting force, over one forcing period
 /// (Δt = 0.01 s).
 fn rests(sys: &RotorSystem, rest_capture: f64) -> (Vec<(f64, Option<f64>)>, Vec<f64>) {
     let elements = elements_from_faults(&sys.faults, &sys.dofs).expect("elements");
-    let plan = Arc::new(Plan::new(sys, OMEGA, &elements, None).expect("plan"));
+    let plan = Arc::new(Plan::new(sys, PRESSED_OMEGA, &elements, None).expect("plan"));
     let settings = TransientSettings {
         steps_per_period: 3142,
         periods: 1,
@@ -73,20 +41,6 @@ fn rests(sys: &RotorSystem, rest_capture: f64) -> (Vec<(f64, Option<f64>)>, Vec<
     (out, integ.q().to_vec())
 }
 
-/// The rest's first grid step and the first one after it.
-fn rest_span(run: &[(f64, Option<f64>)]) -> (usize, usize) {
-    let start = run
-        .iter()
-        .position(|(_, f)| f.is_some())
-        .expect("comes to rest");
-    let end = start
-        + run[start..]
-            .iter()
-            .position(|(_, f)| f.is_none())
-            .expect("leaves");
-    (start, end)
-}
-
 /// max |λ + P(t)| over the rest.
 fn force_error(run: &[(f64, Option<f64>)], p: impl Fn(f64) -> f64) -> f64 {
     let (start, end) = rest_span(run);
@@ -106,14 +60,14 @@ fn a_pressed_mass_rests_on_the_jump_with_the_analytic_force_and_leaves_at_its_en
     let (run, q_end) = rests(&sys, 1.0);
     let (start, end) = rest_span(&run);
     let (t_rest, t_leave) = (run[start].0, run[end].0);
-    let t_exact = (std::f64::consts::PI + (2.9_f64 / 4.0).asin()) / OMEGA;
+    let t_exact = (std::f64::consts::PI + (2.9_f64 / 4.0).asin()) / PRESSED_OMEGA;
     println!("rest from {t_rest:.3} s to {t_leave:.3} s (P = 0.1 N at {t_exact:.4} s)");
     assert!(t_rest < 15.0, "{t_rest}");
     assert!(
         (t_leave - t_exact).abs() <= 0.0101,
         "{t_leave} vs {t_exact}"
     );
-    let worst = force_error(&run, |t| 3.0 + 4.0 * (OMEGA * t).sin());
+    let worst = force_error(&run, |t| 3.0 + 4.0 * (PRESSED_OMEGA * t).sin());
     assert!(worst < 1e-9 * 7.0, "|λ + P| up to {worst:.3e} N");
 
     let (run2, q2) = rests(&sys, 0.01);
@@ -137,7 +91,7 @@ fn a_mass_pressed_ever_harder_leaves_the_rest_onto_the_stop() {
     let sys = pressed(6.0, 4.5, -std::f64::consts::FRAC_PI_2);
     let (run, _) = rests(&sys, 1.0);
     let (start, end) = rest_span(&run);
-    let t_exact = (std::f64::consts::PI - (4.0_f64 / 4.5).acos()) / OMEGA;
+    let t_exact = (std::f64::consts::PI - (4.0_f64 / 4.5).acos()) / PRESSED_OMEGA;
     println!(
         "rest from {:.3} s to {:.3} s (P = 10 N at {t_exact:.4} s)",
         run[start].0, run[end].0
@@ -147,7 +101,7 @@ fn a_mass_pressed_ever_harder_leaves_the_rest_onto_the_stop() {
         "{} vs {t_exact}",
         run[end].0
     );
-    let worst = force_error(&run, |t| 6.0 - 4.5 * (OMEGA * t).cos());
+    let worst = force_error(&run, |t| 6.0 - 4.5 * (PRESSED_OMEGA * t).cos());
     assert!(worst < 1e-9 * 10.0, "|λ + P| up to {worst:.3e} N");
 }
 

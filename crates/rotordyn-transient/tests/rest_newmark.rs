@@ -1,5 +1,5 @@
 //! Resting on a force jump under Newmark (module `integrator::rest`): the
-//! pressed mass of `rest.rs` (one DOF, m = 1 kg, c = 0.5 N·s/m, pressed by
+//! pressed mass of `rest.rs` (one DOF, m = 1 kg, c = 4 N·s/m, pressed by
 //! P(t) onto a stop at δ = 0.1 m whose secant law jumps from −0.1 N to
 //! −10 N there). While resting the DOF does not move, so the holding force
 //! is exactly −P(t) (m·0 = P + λ); the rest ends where P leaves
@@ -9,49 +9,17 @@
 mod common;
 
 use common::*;
-use rotordyn_fe::{LoosenessForm, RotorSystem, UnbalanceLoad};
+use rotordyn_fe::RotorSystem;
 use rotordyn_transient::{
     elements_from_faults, Integrator, Plan, ReferenceSettings, Start, TransientSettings,
 };
 use std::sync::Arc;
 
-const OMEGA: f64 = 0.2;
-
-/// x is a dummy linear oscillator carrying the forcing's other component;
-/// y is pressed by P(t) = p0 + amplitude·sin(Ωt + phase).
-fn pressed(p0: f64, amplitude: f64, phase: f64) -> RotorSystem {
-    let mut sys = system(
-        xy_dofs(1),
-        mat(2, &[(0, 0, 1.0), (1, 1, 1.0)]),
-        mat(2, &[(0, 0, 0.5), (1, 1, 4.0)]),
-        mat(2, &[(0, 0, 1.0)]),
-        mat(2, &[]),
-    );
-    sys.gravity = vec![0.0, p0];
-    sys.unbalance.push(UnbalanceLoad {
-        node: 1,
-        dof_x: 0,
-        dof_y: 1,
-        magnitude_kg_m: amplitude / (OMEGA * OMEGA),
-        phase_rad: phase,
-    });
-    sys.faults.push(looseness(
-        1,
-        rotordyn_fe::LoosenessPieces::ThreePiece,
-        LoosenessForm::Secant,
-        0.1,
-        99.0,
-        1.0,
-        1.0,
-    ));
-    sys
-}
-
 /// Newmark over one forcing period at Δt = 0.01 s: the grid times with
-/// the holding force (while resting), the rests counted, the end state.
+/// the holding force (while resting), and the end state.
 fn newmark(sys: &RotorSystem, rest_capture: f64) -> (Vec<(f64, Option<f64>)>, Vec<f64>) {
     let elements = elements_from_faults(&sys.faults, &sys.dofs).expect("elements");
-    let plan = Arc::new(Plan::new(sys, OMEGA, &elements, None).expect("plan"));
+    let plan = Arc::new(Plan::new(sys, PRESSED_OMEGA, &elements, None).expect("plan"));
     let settings = TransientSettings {
         steps_per_period: 3142,
         periods: 1,
@@ -67,20 +35,6 @@ fn newmark(sys: &RotorSystem, rest_capture: f64) -> (Vec<(f64, Option<f64>)>, Ve
         out.push((o.t, integ.resting_force()));
     }
     (out, integ.q().to_vec())
-}
-
-/// The first rest's first grid step and the first one after it.
-fn rest_span(run: &[(f64, Option<f64>)]) -> (usize, usize) {
-    let start = run
-        .iter()
-        .position(|(_, f)| f.is_some())
-        .expect("comes to rest");
-    let end = start
-        + run[start..]
-            .iter()
-            .position(|(_, f)| f.is_none())
-            .expect("leaves");
-    (start, end)
 }
 
 /// max |λ + P(t)| / max |P| over the rest.
@@ -106,14 +60,14 @@ fn newmark_rests_on_the_jump_with_the_analytic_force_and_leaves_at_its_end() {
     let (run, _) = newmark(&sys, 1.0);
     let (start, end) = rest_span(&run);
     let (t_rest, t_leave) = (run[start].0, run[end].0);
-    let t_exact = (std::f64::consts::PI + (2.9_f64 / 4.0).asin()) / OMEGA;
+    let t_exact = (std::f64::consts::PI + (2.9_f64 / 4.0).asin()) / PRESSED_OMEGA;
     println!("rest from {t_rest:.3} s to {t_leave:.3} s (P = 0.1 N at {t_exact:.4} s)");
     assert!(t_rest < 15.0, "{t_rest}");
     assert!(
         (t_leave - t_exact).abs() <= 0.0101,
         "{t_leave} vs {t_exact}"
     );
-    let worst = force_error(&run, |t| 3.0 + 4.0 * (OMEGA * t).sin());
+    let worst = force_error(&run, |t| 3.0 + 4.0 * (PRESSED_OMEGA * t).sin());
     assert!(worst < 1e-10, "|λ + P| up to {worst:.3e} of P");
 }
 
@@ -124,7 +78,7 @@ fn newmark_rests_on_the_jump_with_the_analytic_force_and_leaves_at_its_end() {
 fn newmark_leaves_the_rest_onto_the_stop_when_pressed_ever_harder() {
     let sys = pressed(6.0, 4.5, -std::f64::consts::FRAC_PI_2);
     let elements = elements_from_faults(&sys.faults, &sys.dofs).expect("elements");
-    let plan = Arc::new(Plan::new(&sys, OMEGA, &elements, None).expect("plan"));
+    let plan = Arc::new(Plan::new(&sys, PRESSED_OMEGA, &elements, None).expect("plan"));
     let settings = TransientSettings {
         steps_per_period: 3142,
         periods: 1,
@@ -133,7 +87,7 @@ fn newmark_leaves_the_rest_onto_the_stop_when_pressed_ever_harder() {
     };
     let mut integ =
         Integrator::with_plan(&plan, &elements, &settings, &Start::Rest).expect("integrator");
-    let t_exact = (std::f64::consts::PI - (4.0_f64 / 4.5).acos()) / OMEGA;
+    let t_exact = (std::f64::consts::PI - (4.0_f64 / 4.5).acos()) / PRESSED_OMEGA;
     let (mut rested, mut left) = (None, None);
     let mut worst: f64 = 0.0;
     for _ in 0..3142 {
@@ -141,7 +95,7 @@ fn newmark_leaves_the_rest_onto_the_stop_when_pressed_ever_harder() {
         match (integ.resting_force(), rested) {
             (Some(f), _) => {
                 rested.get_or_insert(o.t);
-                let p = 6.0 - 4.5 * (OMEGA * o.t).cos();
+                let p = 6.0 - 4.5 * (PRESSED_OMEGA * o.t).cos();
                 worst = worst.max((f + p).abs() / 10.0);
             }
             (None, Some(_)) if left.is_none() => {

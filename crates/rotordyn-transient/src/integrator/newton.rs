@@ -118,21 +118,7 @@ impl Integrator<'_> {
                 }
                 self.u[a] = acc;
             }
-            // Tolerances relative to the step increment of the nonlinear DOFs
-            // (an error R in q₁ is an acceleration error R/(βh²): relative to
-            // the increment it stays scale-free as h shrinks), floored at
-            // 1e3·ε·|u| (rounding of u itself).
-            let mut inc: f64 = 0.0;
-            let mut mag: f64 = 0.0;
-            for (b, &d) in self.model.nl_dofs.iter().enumerate() {
-                inc = inc
-                    .max((self.u[b] - self.x[d]).abs())
-                    .max((self.u_lin[b] - self.x[d]).abs());
-                mag = mag.max(self.u[b].abs()).max(self.x[d].abs());
-            }
-            let floor = 1e3 * f64::EPSILON * mag;
-            let tol_r = (self.newton.tol_residual * inc).max(floor);
-            let tol_i = (self.newton.tol_increment * inc).max(floor);
+            let (tol_r, tol_i) = self.newton_tolerances();
             let mut converged = false;
             let mut last_res = f64::INFINITY;
             let mut worst_idx = 0;
@@ -242,6 +228,28 @@ impl Integrator<'_> {
         self.finish_substep::<M>(op_idx);
         self.xb_tangents = Tangents::Buffers;
         Ok(iters)
+    }
+
+    /// Newton tolerances (residual, increment) of a sub-step from its start
+    /// guess `u` and linear prediction `u_lin`: relative to the step
+    /// increment of the nonlinear DOFs (an error R in q₁ is an acceleration
+    /// error R/(βh²): relative to the increment it stays scale-free as h
+    /// shrinks), floored at 1e3·ε·|u| (rounding of u itself).
+    #[inline]
+    pub(super) fn newton_tolerances(&self) -> (f64, f64) {
+        let mut inc: f64 = 0.0;
+        let mut mag: f64 = 0.0;
+        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
+            inc = inc
+                .max((self.u[b] - self.x[d]).abs())
+                .max((self.u_lin[b] - self.x[d]).abs());
+            mag = mag.max(self.u[b].abs()).max(self.x[d].abs());
+        }
+        let floor = 1e3 * f64::EPSILON * mag;
+        (
+            (self.newton.tol_residual * inc).max(floor),
+            (self.newton.tol_increment * inc).max(floor),
+        )
     }
 
     /// End state of a solved sub-step: `q₁ = q_lin + (1+α) Z f₁` (the

@@ -269,17 +269,7 @@ impl Integrator<'_> {
             self.u[a] = acc;
         }
         let mut lambda = r.lambda0;
-        let mut inc: f64 = 0.0;
-        let mut mag: f64 = 0.0;
-        for (b, &d) in self.model.nl_dofs.iter().enumerate() {
-            inc = inc
-                .max((self.u[b] - self.x[d]).abs())
-                .max((self.u_lin[b] - self.x[d]).abs());
-            mag = mag.max(self.u[b].abs()).max(self.x[d].abs());
-        }
-        let floor = 1e3 * f64::EPSILON * mag;
-        let tol_r = (self.newton.tol_residual * inc).max(floor);
-        let tol_i = (self.newton.tol_increment * inc).max(floor);
+        let (tol_r, tol_i) = self.newton_tolerances();
         // λ's increment is compared in displacement units: S_bb·Δλ
         let s_bb = self.s_cur[r.b + r.b * m].abs();
         let mut last_res = f64::INFINITY;

@@ -186,3 +186,55 @@ pub fn looseness_oscillator(
     ));
     sys
 }
+
+/// Forcing frequency of [`pressed`] (rad/s).
+pub const PRESSED_OMEGA: f64 = 0.2;
+
+/// The pressed mass of the resting tests (`rest.rs`, `rest_newmark.rs`):
+/// DOF y (m = 1 kg, c = 4 N·s/m, no spring) pressed by
+/// P(t) = p0 + amplitude·sin(Ωt + phase) onto a stop at δ = 0.1 m whose
+/// secant law jumps from −0.1 N to −10 N there; x is a dummy linear
+/// oscillator (m = 1 kg, c = 0.5 N·s/m, k = 1 N/m) carrying the
+/// forcing's other component.
+pub fn pressed(p0: f64, amplitude: f64, phase: f64) -> RotorSystem {
+    let mut sys = system(
+        xy_dofs(1),
+        mat(2, &[(0, 0, 1.0), (1, 1, 1.0)]),
+        mat(2, &[(0, 0, 0.5), (1, 1, 4.0)]),
+        mat(2, &[(0, 0, 1.0)]),
+        mat(2, &[]),
+    );
+    sys.gravity = vec![0.0, p0];
+    sys.unbalance.push(UnbalanceLoad {
+        node: 1,
+        dof_x: 0,
+        dof_y: 1,
+        magnitude_kg_m: amplitude / (PRESSED_OMEGA * PRESSED_OMEGA),
+        phase_rad: phase,
+    });
+    sys.faults.push(looseness(
+        1,
+        rotordyn_fe::LoosenessPieces::ThreePiece,
+        LoosenessForm::Secant,
+        0.1,
+        99.0,
+        1.0,
+        1.0,
+    ));
+    sys
+}
+
+/// The first rest's first grid step and the first one after it, in a run
+/// of (grid time, resting force).
+pub fn rest_span(run: &[(f64, Option<f64>)]) -> (usize, usize) {
+    let start = run
+        .iter()
+        .position(|(_, f)| f.is_some())
+        .expect("comes to rest");
+    let end = start
+        + run[start..]
+            .iter()
+            .position(|(_, f)| f.is_none())
+            .expect("leaves");
+    (start, end)
+}
