@@ -8,7 +8,6 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rotordyn_study::{Case, CaseConfig, Certify, LoadedModel, RunOverrides, VerdictChecks};
-use serde::Serialize;
 
 /// A validated rotor model.
 #[pyclass(name = "Model", module = "rotordyn", frozen)]
@@ -28,16 +27,6 @@ pub fn preset(name: &str) -> PyResult<Model> {
 #[pyfunction]
 pub fn presets() -> Vec<&'static str> {
     rotordyn_model::presets::names().to_vec()
-}
-
-/// One row of the DOF table (as `rotordyn matrices` writes it).
-#[derive(Serialize)]
-struct DofRow {
-    index: usize,
-    name: String,
-    node: usize,
-    direction: String,
-    kind: rotordyn_fe::NodeKind,
 }
 
 fn assemble(m: &LoadedModel) -> PyResult<rotordyn_fe::RotorSystem> {
@@ -200,19 +189,7 @@ impl Model {
         d.set_item("C", square(py, &c)?)?;
         d.set_item("G", square(py, &sys.g)?)?;
         d.set_item("gravity", sys.gravity.clone().into_pyarray(py))?;
-        let dofs: Vec<DofRow> = sys
-            .dofs
-            .dofs()
-            .iter()
-            .enumerate()
-            .map(|(i, d)| DofRow {
-                index: i,
-                name: d.to_string(),
-                node: d.node,
-                direction: d.dir.as_str().into(),
-                kind: d.kind,
-            })
-            .collect();
+        let dofs = sys.dofs.table();
         d.set_item("dofs", to_py(py, &dofs)?)?;
         d.set_item("speed_rpm", speed)?;
         d.set_item("linearization", to_py(py, &lin)?)?;

@@ -149,6 +149,40 @@ impl DofMap {
     }
 }
 
+/// One row of the DOF table that goes with exported matrices (`rotordyn
+/// matrices`, the Python package's `Model.matrices()`): global index, name
+/// (`node4.y`), node, direction (`x`, `y`, `rx`, `ry`) and node kind.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DofRow {
+    /// Global DOF index (row and column of the matrices).
+    pub index: usize,
+    /// `node4.y`, as probes and observations name it.
+    pub name: String,
+    /// Node number (from 1).
+    pub node: usize,
+    /// `x`, `y`, `rx` or `ry`.
+    pub direction: String,
+    /// Shaft node or pedestal mass.
+    pub kind: NodeKind,
+}
+
+impl DofMap {
+    /// The DOF table, one row per global index in order.
+    pub fn table(&self) -> Vec<DofRow> {
+        self.dofs()
+            .iter()
+            .enumerate()
+            .map(|(i, d)| DofRow {
+                index: i,
+                name: d.to_string(),
+                node: d.node,
+                direction: d.dir.as_str().into(),
+                kind: d.kind,
+            })
+            .collect()
+    }
+}
+
 /// Parses `node4.y`, `4.y` or `y4` into (4, Y).
 pub fn parse_dof_name(name: &str) -> Option<(usize, Direction)> {
     let s = name.trim().to_ascii_lowercase();

@@ -30,7 +30,7 @@ pub mod speed;
 pub mod system;
 
 pub use assemble::assemble;
-pub use dofs::{Direction, Dof, DofMap, NodeKind};
+pub use dofs::{Direction, Dof, DofMap, DofRow, NodeKind};
 pub use error::FeError;
 pub use speed::linearization_of;
 pub use system::*;

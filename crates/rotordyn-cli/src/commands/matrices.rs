@@ -16,17 +16,9 @@
 use super::common::{assemble, load_model, rpm_to_rad_s};
 use crate::error::CliResult;
 use faer::Mat;
+use rotordyn_fe::DofRow;
 use serde::Serialize;
 use std::path::Path;
-
-#[derive(Serialize)]
-struct DofRow {
-    index: usize,
-    name: String,
-    node: usize,
-    direction: String,
-    kind: rotordyn_fe::NodeKind,
-}
 
 #[derive(Serialize)]
 struct Export {
@@ -81,19 +73,7 @@ pub fn run(model_arg: &str, out: &Path, speed_rpm: Option<f64>) -> CliResult<()>
     rotordyn_io::write_npy(&out.join("U_re.npy"), &u_re, n, None)?;
     rotordyn_io::write_npy(&out.join("U_im.npy"), &u_im, n, None)?;
     let w2 = omega * omega;
-    let dofs = sys
-        .dofs
-        .dofs()
-        .iter()
-        .enumerate()
-        .map(|(i, d)| DofRow {
-            index: i,
-            name: d.to_string(),
-            node: d.node,
-            direction: d.dir.as_str().into(),
-            kind: d.kind,
-        })
-        .collect();
+    let dofs = sys.dofs.table();
     let export = Export {
         model: lm.name.clone(),
         equation: "M q'' + (C + Omega G) q' + K q = F, Omega in rad/s positive from x to y",
