@@ -17,7 +17,10 @@
 //! the lattice has such failures); g2's files once more when Newmark began
 //! to rest on a force jump where the bounces accumulate (the secant run
 //! rests there; with `rest_capture = 0` the engine reproduces its previous
-//! results). A change of results that
+//! results); the Parquet files once more when float columns began to be
+//! written byte-stream split (issue 20: the same values bit for bit, read
+//! back and compared, in 57 % of the bytes; no other file changed). A
+//! change of results that
 //! an issue asks for re-pins them, and its commit says which outputs
 //! changed and why. Set `ROTORDYN_GOLDEN_PRINT=1` to print the current
 //! digests.
@@ -29,18 +32,18 @@ use std::process::Command;
 mod common;
 
 const PINNED: &[(&str, &str)] = &[
-    ("g1/poincare.parquet", "cd0f45ecf4ff9219"),
-    ("g1/probes.parquet", "01b95320abf197b0"),
+    ("g1/poincare.parquet", "76da82e06a287334"),
+    ("g1/probes.parquet", "589f489d484e2911"),
     ("g1/summary.json", "a9c8626148317fa4"),
-    ("g2/poincare.parquet", "6088a5e397564b17"),
-    ("g2/probes.parquet", "06da59121b0f75be"),
+    ("g2/poincare.parquet", "6f88d91827a992e8"),
+    ("g2/probes.parquet", "a041a3d0a0b6e637"),
     ("g2/summary.json", "465b777aa8709f1a"),
     ("g3/bifurcation.png", "f669ea539d920e02"),
     ("g3/bifurcation.svg", "ee6c4a3cd479b168"),
     ("g3/journal.jsonl", "64abbb40903e5db1"),
-    ("g3/poincare.parquet", "dc54b44e96b20635"),
+    ("g3/poincare.parquet", "73ad64637b84d887"),
     ("g3/sweep.json", "a11c97a5ba990263"),
-    ("g3/sweep.parquet", "bfe6645c77810c0a"),
+    ("g3/sweep.parquet", "43924f50bdaa3745"),
     ("g3/waterfall.png", "a34c0b7940500bff"),
     ("g3/waterfall.svg", "5349215cb7910936"),
 ];
