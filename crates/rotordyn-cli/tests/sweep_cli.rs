@@ -343,3 +343,91 @@ fn a_diverging_point_is_recorded_and_the_sweep_goes_on() {
     assert!(out.join("sweep.parquet").exists());
     std::fs::remove_dir_all(&base).ok();
 }
+
+#[test]
+fn verify_dt_agrees_on_a_linear_rotor_and_its_1x_is_the_harmonic_response() {
+    // Without faults the paper rotor is linear: its steady motion is the
+    // synchronous unbalance response, period-1 at every step, so the Δt and
+    // Δt/2 verdicts must agree (and be certified), and the sweep's 1X
+    // amplitude must equal `rotordyn unbalance`'s frequency-domain solve to
+    // the trapezoidal rule's forced-response error, (ΩΔt)²/12 = 5.0e-5
+    // relative at 256 steps/rev (twice that allowed).
+    let base = scratch("verify-linear");
+    let out = base.join("sweep");
+    let mut c = Command::new(BIN);
+    c.args([
+        "sweep",
+        "paper",
+        "--no-faults",
+        "--param",
+        "speed=3000,4500",
+        "--observe",
+        "node4.y",
+        "--revs",
+        "110",
+        "--discard",
+        "40",
+        "--steps-per-rev",
+        "256",
+        "--verify-dt",
+        "--figures",
+        "none",
+        "--quiet",
+        "--out",
+    ])
+    .arg(&out);
+    ok(c);
+    let mut u = Command::new(BIN);
+    u.args([
+        "unbalance",
+        "paper",
+        "--speeds",
+        "3000,4500",
+        "--nodes",
+        "4",
+        "--out",
+    ])
+    .arg(base.join("unbalance"));
+    ok(u);
+    let text = std::fs::read_to_string(base.join("unbalance").join("unbalance.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = header
+        .iter()
+        .position(|h| *h == "node4.y amp [m]")
+        .expect("node4.y amplitude column");
+    let harmonic: Vec<(f64, f64)> = lines
+        .map(|l| {
+            let f: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            (f[0], f[col])
+        })
+        .collect();
+    assert_eq!(harmonic.len(), 2);
+    let journal = std::fs::read_to_string(out.join("journal.jsonl")).unwrap();
+    let recs: Vec<serde_json::Value> = journal
+        .lines()
+        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()["record"].clone())
+        .collect();
+    assert_eq!(recs.len(), 2);
+    for (rpm, amp) in harmonic {
+        let r = recs
+            .iter()
+            .find(|r| r["values"][0].as_f64() == Some(rpm))
+            .unwrap_or_else(|| panic!("no point at {rpm} rpm"));
+        assert_eq!(r["verdict"], "period-1", "{rpm} rpm: {r}");
+        assert_eq!(r["verdict_half_dt"], r["verdict"], "{rpm} rpm: {r}");
+        assert_eq!(r["dt_sensitive"], false);
+        assert!(
+            r["certificate"].as_str().unwrap().starts_with("certified"),
+            "{rpm} rpm: {}",
+            r["certificate"]
+        );
+        let one_x = r["orders"][0].as_f64().unwrap();
+        let err = (one_x / amp - 1.0).abs();
+        assert!(
+            err < 1e-4,
+            "{rpm} rpm: 1X {one_x:e} m against {amp:e} m ({err:.1e})"
+        );
+    }
+    std::fs::remove_dir_all(&base).ok();
+}
