@@ -4,14 +4,19 @@ Python bindings of the rotordyn crates (the ``rotordyn`` program's library
 layer). Models come from a file, a preset or TOML text; ``Model.run`` runs a
 nonlinear transient and classifies the motion exactly as ``rotordyn run``
 does (``RunResult.summary`` is the dict of its ``summary.json``);
-``Model.matrices``, ``Model.modal`` and ``Model.campbell`` are the linear
-analyses; ``analyze`` and ``bands`` work on measured signals.
+``Model.matrices``, ``Model.modal``, ``Model.campbell``, ``Model.unbalance``
+and ``Model.static`` are the linear analyses; ``from_ross`` converts a ROSS
+rotor; ``analyze`` and ``bands`` work on measured signals.
 
     >>> import rotordyn
     >>> m = rotordyn.preset("paper").with_values({"faults.rub[0].k_r": 8e7})
     >>> r = m.run(speed=4500, revs=60, discard=30)
     >>> r.verdict, r.probes["node4.y"].shape
 """
+
+import os as _os
+import tempfile as _tempfile
+import warnings as _warnings
 
 import numpy as _np
 
@@ -50,6 +55,31 @@ def bands(x, *, fs, resample=1024.0, wavelet="db44", level=4, mode="symmetric",
     return _rotordyn.bands(_f64(x), fs=fs, resample=resample, wavelet=wavelet,
                            level=level, mode=mode, order=order, rpm=rpm)
 
+def from_ross(rotor, *, speed=0.0):
+    """A ROSS 2.x rotor as a rotordyn Model: a live ``ross.Rotor`` (saved to
+    a temporary file with its own ``save``) or the path of a file
+    ``Rotor.save`` wrote. The conversion is ``rotordyn import-ross``'s:
+    every number copied where the two models agree, an ``InputError``
+    naming the element and field for what rotordyn cannot represent, and a
+    ``UserWarning`` for each approximation. ``speed`` (rpm) becomes the
+    model's operating speed (ROSS rotors have none)."""
+    if hasattr(rotor, "save"):
+        with _tempfile.TemporaryDirectory() as d:
+            path = _os.path.join(d, "rotor.toml")
+            rotor.save(path)
+            with open(path, encoding="utf-8") as f:
+                text = f.read()
+        name = "<ross.Rotor>"
+    else:
+        name = _os.fspath(rotor)
+        with open(name, encoding="utf-8") as f:
+            text = f.read()
+    model, notes = Model.from_ross_text(text, name, speed)
+    for note in notes:
+        _warnings.warn(f"{name}: {note}", UserWarning, stacklevel=2)
+    return model
+
+
 __all__ = [
     "InputError",
     "Model",
@@ -60,6 +90,7 @@ __all__ = [
     "__version__",
     "analyze",
     "bands",
+    "from_ross",
     "preset",
     "presets",
 ]

@@ -79,7 +79,20 @@ class Model:
         """Modal analysis: the dict `rotordyn modal --json` prints."""
     def campbell(self, speeds: Sequence[float], modes: int = 8) -> dict[str, Any]:
         """Campbell diagram: the dict `rotordyn campbell --json` prints."""
+    def unbalance(
+        self, speeds: Sequence[float], nodes: Optional[Sequence[int]] = None
+    ) -> dict[str, Any]:
+        """Steady unbalance response: the dict `rotordyn unbalance --json` prints."""
+    def static(self) -> dict[str, Any]:
+        """Static deflection and bearing reactions: the dict `rotordyn static --json` prints."""
+    @staticmethod
+    def from_ross_text(
+        text: str, name: str = "<ross rotor>", speed: float = 0.0
+    ) -> tuple[Model, list[str]]:
+        """A saved ROSS rotor's text as a model, with the conversion's warnings."""
 
+def from_ross(rotor: Any, *, speed: float = 0.0) -> Model:
+    """A ROSS rotor (a live ross.Rotor or the path of its saved file) as a Model."""
 def preset(name: str) -> Model: ...
 def presets() -> list[str]: ...
 def analyze(

@@ -58,6 +58,20 @@ fn square(py: Python<'_>, m: &faer::Mat<f64>) -> PyResult<Py<PyAny>> {
     Ok(a.into_pyarray(py).into_any().unbind())
 }
 
+/// `speeds` (rpm) as rad/s, refused unless each is finite and ≥ 0 and
+/// there is at least one.
+fn rad_s_of(speeds: &[f64]) -> PyResult<Vec<f64>> {
+    if speeds.is_empty() || speeds.iter().any(|s| !(s.is_finite() && *s >= 0.0)) {
+        return Err(InputError::new_err(
+            "speeds: give at least one speed, each finite and ≥ 0 rpm",
+        ));
+    }
+    Ok(speeds
+        .iter()
+        .map(|&s| rotordyn_study::rpm_to_rad_s(s))
+        .collect())
+}
+
 /// The case of `loaded` as `config` sets it up, run with `checks` (the
 /// error boxed: it crosses the GIL release by value).
 fn configure_and_run(
@@ -214,20 +228,72 @@ impl Model {
     /// the dict `rotordyn campbell --json` prints.
     #[pyo3(signature = (speeds, modes = 8))]
     fn campbell(&self, py: Python<'_>, speeds: Vec<f64>, modes: usize) -> PyResult<Py<PyAny>> {
-        if speeds.is_empty() || speeds.iter().any(|s| !(s.is_finite() && *s >= 0.0)) {
-            return Err(InputError::new_err(
-                "speeds: give at least one speed, each finite and ≥ 0 rpm",
-            ));
-        }
+        let omegas = rad_s_of(&speeds)?;
         let sys = assemble(&self.loaded)?;
         let lin = rotordyn_fe::linearization_of(&self.loaded.model);
-        let omegas: Vec<f64> = speeds
-            .iter()
-            .map(|&s| rotordyn_study::rpm_to_rad_s(s))
-            .collect();
         let r = py
             .detach(|| rotordyn_linear::campbell(&sys, &omegas, modes, lin))
             .map_err(linear_err(&self.loaded.name))?;
         to_py(py, &r)
+    }
+
+    /// Steady unbalance response over `speeds` (rpm, ≥ 0) at `nodes`
+    /// (node numbers; default every node): the dict `rotordyn unbalance
+    /// --json` prints (per node the x/y amplitudes in m, phase lags in
+    /// degrees, orbit axes and whirl at each speed).
+    #[pyo3(signature = (speeds, nodes = None))]
+    fn unbalance(
+        &self,
+        py: Python<'_>,
+        speeds: Vec<f64>,
+        nodes: Option<Vec<usize>>,
+    ) -> PyResult<Py<PyAny>> {
+        let omegas = rad_s_of(&speeds)?;
+        let sys = assemble(&self.loaded)?;
+        let nodes = nodes.unwrap_or_default();
+        let all = sys.dofs.nodes();
+        if let Some(n) = nodes.iter().find(|n| !all.contains(n)) {
+            return Err(InputError::new_err(format!(
+                "nodes: node {n} does not exist (nodes: {all:?})"
+            )));
+        }
+        let lin = rotordyn_fe::linearization_of(&self.loaded.model);
+        let r = py
+            .detach(|| rotordyn_linear::unbalance_response(&sys, &omegas, &nodes, lin))
+            .map_err(linear_err(&self.loaded.name))?;
+        to_py(py, &r)
+    }
+
+    /// Static deflection under gravity (the model's `[gravity]`) and the
+    /// bearing reactions (N): the dict `rotordyn static --json` prints.
+    #[pyo3(name = "static")]
+    fn static_deflection(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let sys = assemble(&self.loaded)?;
+        let lin = rotordyn_fe::linearization_of(&self.loaded.model);
+        let r =
+            rotordyn_linear::static_deflection(&sys, lin).map_err(linear_err(&self.loaded.name))?;
+        to_py(py, &r)
+    }
+
+    /// A saved ROSS 2.x rotor (the text `Rotor.save(path)` writes; `name`
+    /// stands for its file in messages) as a model: the file `rotordyn
+    /// import-ross` writes, read back, with `speed` (rpm) as its operating
+    /// speed (ROSS rotors have none). Returns the model and the conversion's warnings (what was
+    /// approximated); what cannot be converted is an `InputError`.
+    #[staticmethod]
+    #[pyo3(signature = (text, name = "<ross rotor>", speed = 0.0))]
+    fn from_ross_text(text: &str, name: &str, speed: f64) -> PyResult<(Model, Vec<String>)> {
+        let options = rotordyn_ross::ImportOptions { speed_rpm: speed };
+        let imported = rotordyn_ross::import_str(text, name, &options)
+            .map_err(|e| InputError::new_err(e.to_string()))?;
+        let toml = rotordyn_ross::model_file_text(&imported, name)
+            .map_err(|e| RotordynError::new_err(e.to_string()))?;
+        let warnings = imported.warnings.iter().map(|w| w.to_string()).collect();
+        Ok((
+            Model {
+                loaded: LoadedModel::from_toml(&toml, name).map_err(py_err)?,
+            },
+            warnings,
+        ))
     }
 }
