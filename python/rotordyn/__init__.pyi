@@ -83,6 +83,8 @@ class Model:
         self, speeds: Sequence[float], nodes: Optional[Sequence[int]] = None
     ) -> dict[str, Any]:
         """Steady unbalance response: the dict `rotordyn unbalance --json` prints."""
+    def critical(self, max_rpm: Optional[float] = None) -> dict[str, Any]:
+        """1X critical speeds: the dict `rotordyn critical --json` prints."""
     def static(self) -> dict[str, Any]:
         """Static deflection and bearing reactions: the dict `rotordyn static --json` prints."""
     @staticmethod

@@ -72,6 +72,18 @@ fn rad_s_of(speeds: &[f64]) -> PyResult<Vec<f64>> {
         .collect())
 }
 
+/// The critical speeds over the default or the given range (the error
+/// boxed: it crosses the GIL release by value).
+fn critical_of(
+    sys: &rotordyn_fe::RotorSystem,
+    lin: rotordyn_fe::Linearization,
+    max_rpm: Option<f64>,
+    name: &str,
+) -> Result<rotordyn_linear::CriticalSpeedsResult, Box<rotordyn_study::Error>> {
+    let range = rotordyn_study::critical_range(sys, lin, max_rpm, name).map_err(Box::new)?;
+    rotordyn_study::critical_speeds(sys, lin, &range, name).map_err(Box::new)
+}
+
 /// The case of `loaded` as `config` sets it up, run with `checks` (the
 /// error boxed: it crosses the GIL release by value).
 fn configure_and_run(
@@ -261,6 +273,20 @@ impl Model {
         let r = py
             .detach(|| rotordyn_linear::unbalance_response(&sys, &omegas, &nodes, lin))
             .map_err(linear_err(&self.loaded.name))?;
+        to_py(py, &r)
+    }
+
+    /// The 1X critical speeds from rest to `max_rpm` (rpm; default 1.25 ×
+    /// 60·f of the highest of the 8 followed modes at rest), with damped
+    /// and undamped bearings: the dict `rotordyn critical --json` prints.
+    #[pyo3(signature = (max_rpm = None))]
+    fn critical(&self, py: Python<'_>, max_rpm: Option<f64>) -> PyResult<Py<PyAny>> {
+        let sys = assemble(&self.loaded)?;
+        let lin = rotordyn_fe::linearization_of(&self.loaded.model);
+        let name = &self.loaded.name;
+        let r = py
+            .detach(|| critical_of(&sys, lin, max_rpm, name))
+            .map_err(|e| py_err(*e))?;
         to_py(py, &r)
     }
 

@@ -54,6 +54,10 @@ def test_unbalance_and_static_equal_the_json(cli_json, tmp_path):
     )
     assert ours == theirs
     assert m.static() == cli_json("static", "paper")
+    assert m.critical() == cli_json("critical", "paper")
+    assert m.critical(max_rpm=3000.0) == cli_json("critical", "paper", "--max-rpm", "3000")
+    with pytest.raises(rotordyn.InputError, match="max-rpm"):
+        m.critical(max_rpm=-1.0)
     with pytest.raises(rotordyn.InputError, match="node 99 does not exist"):
         m.unbalance([1000.0], nodes=[99])
     with pytest.raises(rotordyn.InputError, match="speeds"):

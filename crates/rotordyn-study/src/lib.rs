@@ -10,6 +10,8 @@
 //!   their points through it); [`analysis`]: the Poincaré section, spectra,
 //!   orders and classification of a response; [`certify()`]: the runs
 //!   behind a verdict's certificate; [`validity`]: model validity.
+//! - [`critical`]: the critical speeds over the default range (to 1.25 ×
+//!   60·f of the highest followed mode at rest).
 //! - [`sanity`]: pre-flight physics checks (time step against the stiffest
 //!   mode and contact frequencies, conditioning, sag, speed past the mesh).
 //! - [`load`]: models from files, presets, TOML text, dotted-path
@@ -21,6 +23,7 @@
 pub mod analysis;
 pub mod case;
 pub mod certify;
+pub mod critical;
 pub mod error;
 pub mod limits;
 pub mod load;
@@ -33,6 +36,7 @@ pub mod validity;
 pub use analysis::{accuracy_floor, analyse, Analysis};
 pub use case::{Case, CaseConfig, CaseRun, FailedRunSummary, RunSummary};
 pub use certify::{certify, Certify};
+pub use critical::{critical_range, critical_speeds, CriticalRange};
 pub use error::{Error, ErrorKind, Result};
 pub use load::LoadedModel;
 pub use observe::Observe;

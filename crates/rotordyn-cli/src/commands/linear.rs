@@ -166,43 +166,19 @@ pub fn critical(model_arg: &str, max_rpm: Option<f64>, json: bool) -> CliResult<
     let lm = load_model(model_arg)?;
     let sys = assemble(&lm.model, &lm.name)?;
     let l = rotordyn_fe::linearization_of(&lm.model);
-    let opt0 = lin::CriticalOptions::new((0.0, 1.0));
-    let at_rest = lin::modal(&sys, 0.0, l).map_err(lerr(&lm.name))?;
-    let top_hz = at_rest
-        .modes
-        .get(opt0.n_modes.min(at_rest.modes.len()).saturating_sub(1))
-        .map(|m| m.wd_hz);
-    let auto_rpm = top_hz.map(|f| 1.25 * 60.0 * f);
-    let max_rpm = match (max_rpm, auto_rpm) {
-        (Some(m), _) => {
-            if !(m.is_finite() && m > 0.0) {
-                return Err(CliError::input(format!(
-                    "--max-rpm {m}: must be a finite speed > 0 rpm"
-                )));
-            }
-            m
-        }
-        (None, Some(a)) => a,
-        (None, None) => {
-            return Err(CliError::runtime(format!(
-                "{}: no oscillatory mode at rest, nothing to search",
-                lm.name
-            )))
-        }
-    };
-    let r =
-        lin::critical_speeds(&sys, (0.0, rpm_to_rad_s(max_rpm)), l, 1).map_err(lerr(&lm.name))?;
+    let range = rotordyn_study::critical_range(&sys, l, max_rpm, &lm.name)?;
+    let r = rotordyn_study::critical_speeds(&sys, l, &range, &lm.name)?;
     if json {
         return print_json(&r);
     }
     let op = lm.model.operating.speed_rpm;
+    let (max_rpm, n) = (range.max_rpm, range.n_modes);
     println!(
         "critical speeds (1X crossings, root-found) of {} up to {max_rpm:.0} rpm",
         lm.name
     );
-    if let (Some(f), Some(a)) = (top_hz, auto_rpm) {
-        let n = opt0.n_modes.min(at_rest.modes.len());
-        if max_rpm < a {
+    if let (Some(f), Some(a)) = (range.top_hz, range.auto_rpm) {
+        if range.is_cut() {
             println!(
                 "range cut: the {n} tracked modes reach {f:.1} Hz at rest, whose 1X crossing can lie up to ~{a:.0} rpm; raise --max-rpm to search them all"
             );
