@@ -81,6 +81,7 @@ fn summary_speed(dir: &Path) -> f64 {
 }
 
 const WITH_CSV_AND_FIGURE: &[&str] = &[
+    "end_state.json",
     "figure-node4.png",
     "figure-node4.svg",
     "poincare.parquet",
@@ -89,7 +90,13 @@ const WITH_CSV_AND_FIGURE: &[&str] = &[
     MARKER,
     "summary.json",
 ];
-const PLAIN: &[&str] = &["poincare.parquet", "probes.parquet", MARKER, "summary.json"];
+const PLAIN: &[&str] = &[
+    "end_state.json",
+    "poincare.parquet",
+    "probes.parquet",
+    MARKER,
+    "summary.json",
+];
 
 #[test]
 fn rerun_with_other_flags_leaves_no_file_of_the_earlier_run() {

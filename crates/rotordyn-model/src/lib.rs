@@ -38,6 +38,7 @@ pub mod presets;
 pub mod ranges;
 pub mod schema;
 pub mod spans;
+pub mod start;
 pub mod validate;
 
 pub use derived::{
@@ -78,7 +79,11 @@ impl Model {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
-        Model::from_toml_str(&text, &path.display().to_string())
+        let mut model = Model::from_toml_str(&text, &path.display().to_string())?;
+        if let Some(dir) = path.parent() {
+            model.set_base_dir(dir);
+        }
+        Ok(model)
     }
 
     /// Validates a model built in code (errors carry no line numbers).

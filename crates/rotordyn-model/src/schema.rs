@@ -643,6 +643,10 @@ pub enum Start {
     Rest,
     /// The linear steady unbalance response (faults ignored).
     LinearSteady,
+    /// A given state: `start_values` (named DOFs, the others at rest) or
+    /// `start_file` (the `end_state.json` of an earlier run); exactly one
+    /// of the two (see [`crate::start`]).
+    State,
 }
 
 /// Settings of the transient solver (types and validation only).
@@ -682,9 +686,23 @@ pub struct Integrator {
     /// Locate force-law switching events inside a step (default on).
     #[serde(default = "default_true")]
     pub event_location: bool,
-    /// Initial state: `rest` (default) or `linear-steady`.
+    /// Initial state: `rest` (default), `linear-steady` or `state`.
     #[serde(default)]
     pub start: Start,
+    /// Resting-capture threshold κ of the Newmark integrator (in steps,
+    /// `TransientSettings::rest_capture`), in [0, 1e6]; 0 never rests.
+    /// Absent: the library default 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rest_capture: Option<f64>,
+    /// With `start = "state"`: the state file of an earlier run
+    /// (`end_state.json`), relative to the model file's folder.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start_file: Option<crate::start::StateFile>,
+    /// With `start = "state"`: displacement and velocity `[q, v]` (SI: m and
+    /// m/s, or rad and rad/s for `rx`/`ry`) of named DOFs (`"node3.x"`),
+    /// every other DOF at rest; the run starts at t = 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start_values: Option<std::collections::BTreeMap<String, [f64; 2]>>,
 }
 
 fn default_steps() -> usize {
@@ -718,6 +736,9 @@ impl Default for Integrator {
             max_iterations: default_iter(),
             event_location: true,
             start: Start::Rest,
+            rest_capture: None,
+            start_file: None,
+            start_values: None,
         }
     }
 }

@@ -202,6 +202,7 @@ pub(crate) fn validate(model: &Model, ck: &Checker<'_>) -> R {
     }
     rubs(model, ck, &mesh)?;
     integrator(&model.integrator, ck)?;
+    crate::start::validate(model, ck)?;
     probes(model, ck)
 }
 

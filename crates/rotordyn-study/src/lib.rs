@@ -21,6 +21,7 @@
 pub mod analysis;
 pub mod case;
 pub mod certify;
+pub mod end_state;
 pub mod error;
 pub mod limits;
 pub mod load;
@@ -33,6 +34,7 @@ pub mod validity;
 pub use analysis::{accuracy_floor, analyse, Analysis};
 pub use case::{Case, CaseConfig, CaseRun, FailedRunSummary, RunSummary};
 pub use certify::{certify, Certify};
+pub use end_state::EndState;
 pub use error::{Error, ErrorKind, Result};
 pub use load::LoadedModel;
 pub use observe::Observe;

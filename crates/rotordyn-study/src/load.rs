@@ -71,7 +71,11 @@ impl LoadedModel {
             )));
         }
         let text = read_model_file(path)?;
-        LoadedModel::from_toml(&text, path)
+        let mut loaded = LoadedModel::from_toml(&text, path)?;
+        if let Some(dir) = Path::new(path).parent() {
+            loaded.model.set_base_dir(dir);
+        }
+        Ok(loaded)
     }
 
     /// A preset by name (`rotordyn preset --list`); named `preset:NAME`.
@@ -111,13 +115,23 @@ impl LoadedModel {
     /// (`faults.rub[0].k_r`, the sweep's `--param` paths; see
     /// [`rotordyn_model::apply_overrides`]), validated again.
     pub fn with_values<S: AsRef<str>>(&self, values: &[(S, f64)]) -> Result<LoadedModel> {
-        let model =
+        let mut model =
             rotordyn_model::apply_overrides(&self.text, &self.name, values).map_err(|error| {
                 Error::Model {
                     error,
                     text: self.text.clone(),
                 }
             })?;
+        // relative paths keep the folder of the model file
+        if let Some(dir) = self
+            .model
+            .integrator
+            .start_file
+            .as_ref()
+            .and_then(|f| f.base_dir.as_deref())
+        {
+            model.set_base_dir(dir);
+        }
         // the text stays the original: the overrides' errors point into it
         Ok(LoadedModel {
             model,

@@ -31,6 +31,9 @@ pub fn settings_from_model(model: &Model) -> TransientSettings {
             max_iterations: i.max_iterations,
         },
         event_location: i.event_location,
+        rest_capture: i
+            .rest_capture
+            .unwrap_or(TransientSettings::default().rest_capture),
         ..TransientSettings::default()
     }
 }
@@ -104,10 +107,19 @@ pub fn add_probes(
     Ok(())
 }
 
-/// Initial state for a run: rest, or the linear steady state (faults ignored).
+/// Initial state for a run: rest, the linear steady state (faults
+/// ignored), or a given state (`start_values`, or `start_file` read and
+/// checked, see [`crate::end_state`]).
 pub fn start_state(model: &Model, sys: &RotorSystem, omega: f64) -> Result<Start> {
     match model.integrator.start {
         rotordyn_model::Start::Rest => Ok(Start::Rest),
+        rotordyn_model::Start::State => match &model.integrator.start_file {
+            Some(f) => {
+                let path = f.resolved();
+                crate::end_state::EndState::read(&path)?.to_start(model, sys, &path)
+            }
+            None => crate::end_state::start_from_values(model, sys),
+        },
         rotordyn_model::Start::LinearSteady => {
             let lin = rotordyn_fe::linearization_of(model);
             let q = rotordyn_linear::harmonic_response(sys, omega, lin).map_err(|error| {

@@ -150,6 +150,10 @@ pub fn run(args: &ContinueArgs) -> CliResult<()> {
     let build = |p: f64| -> CliResult<(rotordyn_model::Model, rotordyn_fe::RotorSystem)> {
         let mut model = rotordyn_model::apply_overrides(&lm.text, &lm.name, &[(path.as_str(), p)])
             .map_err(|e| CliError::input(e.to_string()))?;
+        // a `start_file` is relative to the model file's folder
+        if let Some(dir) = Path::new(&lm.name).parent() {
+            model.set_base_dir(dir);
+        }
         if args.no_faults {
             model = model.without_faults();
         }
@@ -194,11 +198,24 @@ pub fn run(args: &ContinueArgs) -> CliResult<()> {
     } else {
         Jacobian::Exact
     };
+    // `start = "state"`: the first orbit's guess is the given state (at its
+    // time t0, the section's phase); otherwise the linear steady state
+    let (z0, t0_s) = match model0.integrator.start {
+        rotordyn_model::Start::State => {
+            let omega0 = rpm_to_rad_s(model0.operating.speed_rpm);
+            match rotordyn_study::start_state(&model0, &sys0, omega0)? {
+                rotordyn_transient::Start::State { t0_s, q, v } => (Some([q, v].concat()), t0_s),
+                rotordyn_transient::Start::Rest => (None, 0.0),
+            }
+        }
+        _ => (None, 0.0),
+    };
     let settings = ContinuationSettings {
         shooting: ShootingSettings {
             transient,
             periods: args.period,
             jacobian,
+            t0_s,
             ..Default::default()
         },
         p_start: a,
@@ -217,7 +234,7 @@ pub fn run(args: &ContinueArgs) -> CliResult<()> {
         })
     };
     let started = std::time::Instant::now();
-    let branches = continue_branch(&family, None, &settings)
+    let branches = continue_branch(&family, z0.as_deref(), &settings)
         .map_err(|e| CliError::runtime(format!("{}: continuation failed: {e}", lm.name)))?;
     let points: usize = branches.iter().map(|b| b.points.len()).sum();
     eprintln!(

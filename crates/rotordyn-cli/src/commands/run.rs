@@ -9,6 +9,11 @@
 //! figure `figure-nodeN.svg/png` at the observed DOF (`--figure NODE` moves
 //! the observation, `--no-figure` leaves the figure out).
 //!
+//! `end_state.json` holds the state the run ended in (time, q and q̇ of
+//! every DOF, the system hash; see `rotordyn_study::end_state`): a model
+//! with `start = "state"` and `start_file = "<this folder>/end_state.json"`
+//! continues the run from it.
+//!
 //! `--no-faults` switches every fault off before assembly (each rub and
 //! looseness support `enabled = false`; the summary's model hash is that of
 //! the model without faults).
@@ -150,6 +155,9 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
     pc.write_parquet(&dir.join("poincare.parquet"))?;
     let summary = run.summary();
     rotordyn_io::write_json(&dir.join("summary.json"), &summary)?;
+    // the state the run ended in, for `start = "state"`, `start_file = ...`
+    let end = rotordyn_study::EndState::of(case.model(), case.system(), r, speed);
+    rotordyn_io::write_json(&dir.join("end_state.json"), &end)?;
     let observe = &run.outcome.observe;
     if !o.no_figure {
         let settings = &run.settings;

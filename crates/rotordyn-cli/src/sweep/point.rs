@@ -65,6 +65,10 @@ impl PointSetup {
             .collect();
         let mut model = rotordyn_model::apply_overrides(&self.text, &self.source, &pairs)
             .map_err(|e| CliError::input(e.to_string()))?;
+        // a `start_file` is relative to the model file's folder
+        if let Some(dir) = std::path::Path::new(&self.source).parent() {
+            model.set_base_dir(dir);
+        }
         if self.no_faults {
             model = model.without_faults();
         }
