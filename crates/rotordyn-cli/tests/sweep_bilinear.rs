@@ -72,6 +72,7 @@ fn system() -> RotorSystem {
             magnitude_kg_m: U,
             phase_rad: 0.0,
         }],
+        harmonic: Vec::new(),
         gravity: Vec::new(),
         faults: vec![FaultSpec::Looseness(LoosenessSpec {
             dof: 1,

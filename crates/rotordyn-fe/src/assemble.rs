@@ -250,6 +250,26 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
         });
     }
 
+    let mut harmonic = Vec::new();
+    for (i, h) in model.harmonic_forces.iter().enumerate() {
+        let node = model.locate(&mesh, h.z, h.node).ok_or_else(|| {
+            unresolved(
+                format!("harmonic_forces[{i}]"),
+                "position is not a shaft node",
+            )
+        })?;
+        let dir = match h.direction {
+            rotordyn_model::harmonic::ForceDirection::X => Direction::X,
+            rotordyn_model::harmonic::ForceDirection::Y => Direction::Y,
+        };
+        harmonic.push(HarmonicLoad {
+            node,
+            dof: shaft_dof(node, dir),
+            amplitude_n: h.amplitude,
+            phase_rad: h.phase_deg * PI / 180.0,
+        });
+    }
+
     // point masses
     for (i, p) in model.point_masses.iter().enumerate() {
         let node = model.locate(&mesh, p.z, p.node).ok_or_else(|| {
@@ -545,6 +565,7 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
         g,
         tabulated,
         unbalance,
+        harmonic,
         gravity,
         faults,
     })

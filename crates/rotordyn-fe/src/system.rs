@@ -17,6 +17,21 @@ use crate::dofs::DofMap;
 use faer::Mat;
 use serde::{Deserialize, Serialize};
 
+/// A synchronous harmonic force on one DOF: F(t) = A cos(Ωt + φ) (N), at
+/// the running speed Ω, of an amplitude A that does not depend on Ω (the
+/// model file's `[[harmonic_forces]]`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct HarmonicLoad {
+    /// Shaft node number.
+    pub node: usize,
+    /// Global DOF index (the node's x or y).
+    pub dof: usize,
+    /// Amplitude A (N).
+    pub amplitude_n: f64,
+    /// Phase φ (rad).
+    pub phase_rad: f64,
+}
+
 /// Unbalance at a shaft node: F_x = U Ω² cos(Ωt + φ), F_y = U Ω² sin(Ωt + φ).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct UnbalanceLoad {
@@ -217,6 +232,8 @@ pub struct RotorSystem {
     pub tabulated: Vec<TabulatedBearing>,
     /// Unbalance loads.
     pub unbalance: Vec<UnbalanceLoad>,
+    /// Synchronous harmonic forces of fixed amplitude.
+    pub harmonic: Vec<HarmonicLoad>,
     /// Constant gravity force vector (N); all zeros when gravity is off.
     pub gravity: Vec<f64>,
     /// Nonlinear elements.

@@ -126,7 +126,22 @@ pub fn unbalance_force(sys: &RotorSystem, omega_rad_s: f64) -> Result<Vec<c64>, 
     Ok(f)
 }
 
-/// Steady response phasors q̂ (m, rad per DOF) to the system's unbalance at spin
+/// Complex amplitudes F̂ (N) of all synchronous forcing at spin Ω (rad/s):
+/// the unbalance's U Ω² e^{iφ} ([`unbalance_force`]) plus the harmonic
+/// forces' A e^{iφ} (`[[harmonic_forces]]`, amplitude independent of Ω),
+/// so that F(t) = Re(F̂ e^{iΩt}).
+pub fn synchronous_force(sys: &RotorSystem, omega_rad_s: f64) -> Result<Vec<c64>, LinearError> {
+    let mut f = unbalance_force(sys, omega_rad_s)?;
+    for h in &sys.harmonic {
+        if let Some(fd) = f.get_mut(h.dof) {
+            *fd += c64::from_polar(h.amplitude_n, h.phase_rad);
+        }
+    }
+    Ok(f)
+}
+
+/// Steady response phasors q̂ (m, rad per DOF) to the system's synchronous
+/// forcing (unbalance and harmonic forces, [`synchronous_force`]) at spin
 /// Ω (rad/s): q(t) = Re(q̂ e^{iΩt}). This is the linear steady state used as a
 /// reference by the transient solver.
 pub fn harmonic_response(
@@ -134,7 +149,7 @@ pub fn harmonic_response(
     omega_rad_s: f64,
     lin: Linearization,
 ) -> Result<Vec<c64>, LinearError> {
-    let f = unbalance_force(sys, omega_rad_s)?;
+    let f = synchronous_force(sys, omega_rad_s)?;
     Harmonic::new(sys, lin)?.solve(omega_rad_s, omega_rad_s, &f)
 }
 
@@ -265,7 +280,7 @@ pub fn unbalance_response(
     let zero = c64::new(0.0, 0.0);
     let i = c64::new(0.0, 1.0);
     for &w in speeds_rad_s {
-        let f = unbalance_force(sys, w)?;
+        let f = synchronous_force(sys, w)?;
         let q = h.solve(w, w, &f)?;
         for (r, &(_, ix, iy)) in out.iter_mut().zip(&idx) {
             let x = ix.and_then(|k| q.get(k).copied()).unwrap_or(zero);

@@ -104,8 +104,8 @@ pub use eig_guard::{default_time_limit, RESIDUAL_MAX as EIGEN_RESIDUAL_MAX};
 pub use error::LinearError;
 pub use faer::c64;
 pub use harmonic::{
-    forced_response, harmonic_response, orbit, unbalance_force, unbalance_response, NodeResponse,
-    UnbalanceResult,
+    forced_response, harmonic_response, orbit, synchronous_force, unbalance_force,
+    unbalance_response, NodeResponse, UnbalanceResult,
 };
 pub use modal::{
     log_dec, modal, ModalResult, ModalSolver, Mode, NodeShape, OverdampedRoot, DEGENERATE_REL_TOL,

@@ -76,6 +76,10 @@ pub(crate) fn validate(sys: &RotorSystem) -> Result<usize, LinearError> {
     for u in &sys.unbalance {
         finite("unbalance", [u.magnitude_kg_m, u.phase_rad])?;
     }
+    for h in &sys.harmonic {
+        check("harmonic force", h.dof)?;
+        finite("harmonic force", [h.amplitude_n, h.phase_rad])?;
+    }
     for tb in &sys.tabulated {
         finite(
             "tabulated bearing table",

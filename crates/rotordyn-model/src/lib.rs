@@ -32,6 +32,7 @@
 #![warn(missing_docs)]
 pub mod derived;
 pub mod error;
+pub mod harmonic;
 pub mod number;
 pub mod overrides;
 pub mod presets;

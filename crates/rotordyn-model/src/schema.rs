@@ -69,6 +69,10 @@ pub struct Model {
     /// Unbalances at arbitrary shaft nodes (in addition to the disks' own).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub unbalance: Vec<Unbalance>,
+    /// Synchronous harmonic forces of given amplitude (not U·Ω²) on a shaft
+    /// node's x or y DOF; none by default (see [`crate::harmonic`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub harmonic_forces: Vec<crate::harmonic::HarmonicForce>,
     /// Nonlinear faults (rub contacts). Looseness is a pedestal support law.
     #[serde(default, skip_serializing_if = "Faults::is_empty")]
     pub faults: Faults,

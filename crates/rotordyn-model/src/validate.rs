@@ -200,6 +200,7 @@ pub(crate) fn validate(model: &Model, ck: &Checker<'_>) -> R {
         ck.nonneg(&format!("{path}.magnitude"), u.magnitude, "kg*m")?;
         ck.finite(&format!("{path}.phase_deg"), u.phase_deg, "deg")?;
     }
+    crate::harmonic::validate(model, ck, &mesh)?;
     rubs(model, ck, &mesh)?;
     integrator(&model.integrator, ck)?;
     crate::start::validate(model, ck)?;

@@ -138,6 +138,19 @@ impl LinearModel {
             fs[u.dof_x] -= a * s;
             fs[u.dof_y] += a * co;
         }
+        // synchronous harmonic forces A cos(Ωt + φ) (amplitude fixed)
+        for h in &sys.harmonic {
+            if h.dof >= n {
+                return Err(TransientError::DofOutOfRange {
+                    what: format!("harmonic force at node {}", h.node),
+                    index: h.dof,
+                    n,
+                });
+            }
+            let (s, co) = h.phase_rad.sin_cos();
+            fc[h.dof] += h.amplitude_n * co;
+            fs[h.dof] -= h.amplitude_n * s;
+        }
         let unb_nz = (0..n).filter(|&i| fc[i] != 0.0 || fs[i] != 0.0).collect();
         let fg = if sys.gravity.is_empty() {
             vec![0.0; n]

@@ -30,6 +30,7 @@ pub fn blank(dofs: DofMap) -> RotorSystem {
         g: Mat::zeros(n, n),
         tabulated: Vec::new(),
         unbalance: Vec::new(),
+        harmonic: Vec::new(),
         gravity: vec![0.0; n],
         faults: Vec::new(),
     }

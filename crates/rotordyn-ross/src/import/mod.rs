@@ -365,6 +365,7 @@ pub fn import_rotor(
         bearings,
         pedestals: Vec::new(),
         unbalance: Vec::new(),
+        harmonic_forces: Vec::new(),
         faults: Default::default(),
         integrator: Default::default(),
         output: Default::default(),

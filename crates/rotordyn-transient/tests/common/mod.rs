@@ -52,6 +52,7 @@ pub fn system(dofs: DofMap, m: Mat<f64>, c: Mat<f64>, k: Mat<f64>, g: Mat<f64>) 
         g,
         tabulated: Vec::new(),
         unbalance: Vec::new(),
+        harmonic: Vec::new(),
         gravity: Vec::new(),
         faults: Vec::new(),
     }
