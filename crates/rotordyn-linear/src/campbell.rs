@@ -10,10 +10,24 @@
 //! [`CampbellResult::warnings`]. The eigenproblems of the given speeds are
 //! independent and solved in parallel (rayon); the matching and the refinement
 //! solves are sequential.
+//!
+//! [`campbell_with_criticals`] also returns the critical speeds ω_d(Ω) = kΩ
+//! the diagram's markers show, from the tracked curves themselves: every
+//! sign change of ω_d − kΩ between two given speeds of a track brackets a
+//! crossing, which is refined with Brent exactly as [`critical_speeds`]
+//! does (relative tolerance 1e-10 in Ω, each evaluation one eigen-solve).
+//! Only those few brackets cost extra solves; the tracks' solves are reused,
+//! instead of a second tracking over a grid of its own. The markers are the
+//! crossings of the tracked modes inside the given speed range; a crossing
+//! two given speeds bracket twice (a track crossing kΩ and back between
+//! them) is not seen, as on the full search's grid.
+//!
+//! [`critical_speeds`]: crate::critical_speeds
 
+use crate::critical::{refine_crossings, CriticalSpeed};
 use crate::error::LinearError;
 use crate::modal::ModeCore;
-use crate::tracking::track;
+use crate::tracking::{n_candidates, track, Tracked};
 use crate::whirl::{self, Whirl};
 use rotordyn_fe::{Linearization, RotorSystem};
 use serde::{Deserialize, Serialize};
@@ -79,6 +93,44 @@ pub fn campbell(
     n_modes: usize,
     lin: Linearization,
 ) -> Result<CampbellResult, LinearError> {
+    Ok(tracked(sys, speeds_rad_s, n_modes, lin)?.0)
+}
+
+/// [`campbell`] and the crossings ω_d(Ω) = kΩ of its tracks (`harmonic` = k > 0,
+/// 1 for unbalance), refined to a relative tolerance of 1e-10 in Ω (see the
+/// module documentation), sorted by speed. The tracks are those of
+/// [`campbell`], bit for bit.
+pub fn campbell_with_criticals(
+    sys: &RotorSystem,
+    speeds_rad_s: &[f64],
+    n_modes: usize,
+    lin: Linearization,
+    harmonic: f64,
+) -> Result<(CampbellResult, Vec<CriticalSpeed>), LinearError> {
+    if !(harmonic.is_finite() && harmonic > 0.0) {
+        return Err(LinearError::param("harmonic", harmonic, "> 0"));
+    }
+    let (r, tr) = tracked(sys, speeds_rad_s, n_modes, lin)?;
+    let rel_tol = crate::CriticalOptions::new((0.0, 1.0)).rel_tol;
+    let crit = refine_crossings(
+        sys,
+        lin,
+        speeds_rad_s,
+        &tr.modes,
+        harmonic,
+        rel_tol,
+        n_candidates(n_modes),
+    )?;
+    Ok((r, crit))
+}
+
+/// The Campbell result and the tracked modes it was made from.
+fn tracked(
+    sys: &RotorSystem,
+    speeds_rad_s: &[f64],
+    n_modes: usize,
+    lin: Linearization,
+) -> Result<(CampbellResult, Tracked), LinearError> {
     if n_modes == 0 {
         return Err(LinearError::param("n_modes", 0, ">= 1"));
     }
@@ -105,11 +157,12 @@ pub fn campbell(
             mac: mac.clone(),
         })
         .collect();
-    Ok(CampbellResult {
+    let r = CampbellResult {
         speeds_rad_s: speeds_rad_s.to_vec(),
         speeds_rpm: speeds_rad_s.iter().map(|w| w * 30.0 / PI).collect(),
         linearization: lin,
         tracks,
-        warnings: tr.warnings,
-    })
+        warnings: tr.warnings.clone(),
+    };
+    Ok((r, tr))
 }

@@ -172,69 +172,134 @@ fn crossings(
         .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
         .collect();
     let tracked = track(sys, lin, &grid, opt.n_modes)?;
-    let mut solver = ModalSolver::new(sys, lin)?;
-    let k = opt.harmonic;
     let n_cand = n_candidates(opt.n_modes);
-    let mut out = Vec::new();
-    for (t, hist) in tracked.modes.iter().enumerate() {
-        for i in 0..hist.len().saturating_sub(1) {
-            let (w0, w1) = (grid[i], grid[i + 1]);
-            let g0 = hist[i].lambda.im - k * w0;
-            let g1 = hist[i + 1].lambda.im - k * w1;
-            if !(g0 > 0.0 && g1 <= 0.0 || g0 < 0.0 && g1 >= 0.0) {
-                continue;
+    refine_crossings(
+        sys,
+        lin,
+        &grid,
+        &tracked.modes,
+        opt.harmonic,
+        opt.rel_tol,
+        n_cand,
+    )
+}
+
+/// Crossings ω_d(Ω) = kΩ of already tracked modes: every sign change of
+/// g = ω_d − kΩ between consecutive speeds of a track (`modes[track][speed]`
+/// at `speeds`) is refined with Brent (relative tolerance `rel_tol` in Ω),
+/// each evaluation the mode best matching the track's shape at the bracket's
+/// lower end among the `n_cand` lowest. Brackets ending with a residual above
+/// [`MAX_RESIDUAL`] (a jump of the track) are dropped, a crossing reached from
+/// two tracks is reported once; sorted by speed.
+///
+/// The brackets are independent and refined in parallel (rayon, one
+/// [`ModalSolver`] per worker); each root depends only on its own bracket, and
+/// the duplicates are removed afterwards in track and speed order, so the
+/// result does not depend on the thread count.
+pub(crate) fn refine_crossings(
+    sys: &RotorSystem,
+    lin: Linearization,
+    speeds: &[f64],
+    modes: &[Vec<ModeCore>],
+    k: f64,
+    rel_tol: f64,
+    n_cand: usize,
+) -> Result<Vec<CriticalSpeed>, LinearError> {
+    use rayon::prelude::*;
+    // Validate once up front, so errors surface before the pool starts.
+    ModalSolver::new(sys, lin)?;
+    let mut brackets = Vec::new();
+    for (t, hist) in modes.iter().enumerate() {
+        for i in 0..hist.len().min(speeds.len()).saturating_sub(1) {
+            let g0 = hist[i].lambda.im - k * speeds[i];
+            let g1 = hist[i + 1].lambda.im - k * speeds[i + 1];
+            if g0 > 0.0 && g1 <= 0.0 || g0 < 0.0 && g1 >= 0.0 {
+                brackets.push((t, i, g0, g1));
             }
-            let reference = hist[i].clone();
-            let mut last: Option<ModeCore> = None;
-            let (root, _) = brent(
-                |w| -> Result<f64, LinearError> {
-                    let m = matched(&mut solver, w, &reference, n_cand)?;
-                    let g = m.as_ref().map_or(f64::NAN, |m| m.lambda.im - k * w);
-                    last = m;
-                    Ok(g)
-                },
-                w0,
-                w1,
-                g0,
-                g1,
-                opt.rel_tol,
-                0.0,
-                200,
-            )?;
-            let mode = match matched(&mut solver, root, &reference, n_cand)? {
-                Some(m) => m,
-                None => match last {
-                    Some(m) => m,
-                    None => continue,
-                },
-            };
-            let kw = k * root;
-            let residual_rel = ((mode.lambda.im - kw) / kw).abs();
-            // A sign change caused by a track jumping between modes (weak MAC, e.g. a
-            // mode turning overdamped) is a discontinuity, not a crossing: Brent then
-            // stops at the jump with a large residual. Such brackets are dropped.
-            if residual_rel.is_nan() || residual_rel > MAX_RESIDUAL {
-                continue;
-            }
-            // The same crossing reached from two tracks is reported once.
-            if out.iter().any(|c: &CriticalSpeed| {
-                (c.speed_rad_s - root).abs() <= 1e-8 * root.abs()
-                    && (c.forward_share - mode.share).abs() <= 1e-6
-            }) {
-                continue;
-            }
-            out.push(CriticalSpeed {
-                speed_rad_s: root,
-                speed_rpm: root * 30.0 / PI,
-                frequency_hz: mode.lambda.im / (2.0 * PI),
-                whirl: Whirl::from_share(mode.share),
-                forward_share: mode.share,
-                damping_ratio: mode.zeta(),
-                track: t,
-                residual_rel,
-            });
         }
+    }
+    let roots: Vec<Option<(usize, f64, ModeCore)>> = brackets
+        .par_iter()
+        .map_init(
+            || ModalSolver::new(sys, lin),
+            |solver, &(t, i, g0, g1)| match solver {
+                Ok(s) => refine_one(
+                    s,
+                    &modes[t][i],
+                    (speeds[i], speeds[i + 1]),
+                    (g0, g1),
+                    k,
+                    rel_tol,
+                    n_cand,
+                )
+                .map(|r| r.map(|(root, mode)| (t, root, mode))),
+                Err(e) => Err(e.clone()),
+            },
+        )
+        .collect::<Result<_, _>>()?;
+    let mut out: Vec<CriticalSpeed> = Vec::new();
+    for (t, root, mode) in roots.into_iter().flatten() {
+        // The same crossing reached from two tracks is reported once.
+        if out.iter().any(|c| {
+            (c.speed_rad_s - root).abs() <= 1e-8 * root.abs()
+                && (c.forward_share - mode.share).abs() <= 1e-6
+        }) {
+            continue;
+        }
+        let kw = k * root;
+        out.push(CriticalSpeed {
+            speed_rad_s: root,
+            speed_rpm: root * 30.0 / PI,
+            frequency_hz: mode.lambda.im / (2.0 * PI),
+            whirl: Whirl::from_share(mode.share),
+            forward_share: mode.share,
+            damping_ratio: mode.zeta(),
+            track: t,
+            residual_rel: ((mode.lambda.im - kw) / kw).abs(),
+        });
     }
     out.sort_by(|x, y| x.speed_rad_s.total_cmp(&y.speed_rad_s));
     Ok(out)
+}
+
+/// The root of g = ω_d − kΩ in one bracket `(w0, w1)` with `(g0, g1)`, following
+/// the mode best matching `reference`; `None` when the bracket straddles a jump
+/// of the track (no mode, or a residual above [`MAX_RESIDUAL`]).
+fn refine_one(
+    solver: &mut ModalSolver<'_>,
+    reference: &ModeCore,
+    (w0, w1): (f64, f64),
+    (g0, g1): (f64, f64),
+    k: f64,
+    rel_tol: f64,
+    n_cand: usize,
+) -> Result<Option<(f64, ModeCore)>, LinearError> {
+    let mut last: Option<ModeCore> = None;
+    let (root, _) = brent(
+        |w| -> Result<f64, LinearError> {
+            let m = matched(solver, w, reference, n_cand)?;
+            let g = m.as_ref().map_or(f64::NAN, |m| m.lambda.im - k * w);
+            last = m;
+            Ok(g)
+        },
+        w0,
+        w1,
+        g0,
+        g1,
+        rel_tol,
+        0.0,
+        200,
+    )?;
+    let Some(mode) = matched(solver, root, reference, n_cand)?.or(last) else {
+        return Ok(None);
+    };
+    let kw = k * root;
+    let residual_rel = ((mode.lambda.im - kw) / kw).abs();
+    // A sign change caused by a track jumping between modes (weak MAC, e.g. a
+    // mode turning overdamped) is a discontinuity, not a crossing: Brent then
+    // stops at the jump with a large residual. Such brackets are dropped.
+    if residual_rel.is_nan() || residual_rel > MAX_RESIDUAL {
+        return Ok(None);
+    }
+    Ok(Some((root, mode)))
 }

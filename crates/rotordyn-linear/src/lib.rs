@@ -20,6 +20,7 @@
 //!   log decrement, whirl and shapes at one speed;
 //! - [`campbell`]: modes followed across speed by shape (MAC) and frequency
 //!   continuity, with the step refined where the MAC drops;
+//!   [`campbell_with_criticals`] adds the crossings of those tracks;
 //! - [`critical_speeds`]: crossings ω_d(Ω) = kΩ by bracketing and Brent, for the
 //!   damped and the [`undamped`] system;
 //! - [`unbalance_response`], [`harmonic_response`], [`forced_response`]: steady
@@ -77,6 +78,12 @@
 //! (0–10000 rpm, 8 tracks) 3.2 s. The speeds are solved in parallel (rayon), the
 //! MAC matching is sequential. Critical speeds cost one such grid (81 speeds by
 //! default) per system (damped and undamped) plus ~10 solves per crossing.
+//! [`campbell_with_criticals`] (the `campbell` command's markers) instead
+//! brackets the crossings on the diagram's own tracks and adds only the ~10
+//! solves per crossing (refined in parallel): measured on the 32-element paper
+//! rotor, 100 speeds, 8 tracks, whole `rotordyn campbell` process 13.7 s →
+//! 5.4 s wall, 6.4 → 2.5 s CPU on a 2-core machine under load ≈ 8 (the tracks'
+//! ~100 eigen-solves of ~25 ms each are what remains).
 
 mod campbell;
 mod complex;
@@ -93,7 +100,7 @@ mod statics;
 mod tracking;
 mod whirl;
 
-pub use campbell::{campbell, CampbellResult, CampbellTrack};
+pub use campbell::{campbell, campbell_with_criticals, CampbellResult, CampbellTrack};
 pub use complex::ComplexValue;
 pub use critical::{
     critical_speeds, critical_speeds_with, CriticalOptions, CriticalSpeed, CriticalSpeedsResult,

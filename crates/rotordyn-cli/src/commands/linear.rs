@@ -90,17 +90,14 @@ pub fn campbell(
         return Err(CliError::input("--speeds: speeds must be ≥ 0 rpm"));
     }
     let omegas: Vec<f64> = rpm.iter().map(|&s| rpm_to_rad_s(s)).collect();
-    let r = lin::campbell(&sys, &omegas, n_modes, l).map_err(lerr(&lm.name))?;
+    // The figure's critical-speed markers: the 1X crossings of the tracks
+    // themselves, root-found (the full search of `critical` would track the
+    // modes a second time, and the undamped system too).
+    let (r, crit) =
+        lin::campbell_with_criticals(&sys, &omegas, n_modes, l, 1.0).map_err(lerr(&lm.name))?;
     for w in &r.warnings {
         eprintln!("warning [campbell-track]: {w}");
     }
-    let crit = lin::critical_speeds(
-        &sys,
-        (omegas[0].max(0.0), *omegas.last().unwrap_or(&0.0)),
-        l,
-        1,
-    )
-    .ok();
     let mut table =
         Table::new("campbell").with("speed [rpm]", ColumnData::F64(r.speeds_rpm.clone()));
     for t in &r.tracks {
@@ -125,18 +122,13 @@ pub fn campbell(
         modes: super::figures::campbell_modes(&r),
         excitation_orders: vec![1.0, 2.0],
         criticals: crit
-            .as_ref()
-            .map(|c| {
-                c.damped
-                    .iter()
-                    .map(|s| rotordyn_plot::CriticalSpeed {
-                        speed_rpm: s.speed_rpm,
-                        freq_hz: s.frequency_hz,
-                        label: format!("{:.0} rpm ({})", s.speed_rpm, whirl_str(s.whirl)),
-                    })
-                    .collect()
+            .iter()
+            .map(|s| rotordyn_plot::CriticalSpeed {
+                speed_rpm: s.speed_rpm,
+                freq_hz: s.frequency_hz,
+                label: format!("{:.0} rpm ({})", s.speed_rpm, whirl_str(s.whirl)),
             })
-            .unwrap_or_default(),
+            .collect(),
         max_freq_hz: None,
     };
     rotordyn_plot::campbell(&data, &out.join("campbell"), rotordyn_plot::Format::Both)
