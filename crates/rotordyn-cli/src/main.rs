@@ -192,7 +192,7 @@ enum Command {
     },
     /// Spectrum, orbit, Poincaré section and motion type of a measured signal (CSV with a header).
     Analyze {
-        /// CSV file with a header row.
+        /// Signal file: CSV with a header row, Parquet (`.parquet`) or `.npy` (columns `0`, `1`, …).
         signal: PathBuf,
         /// Sampling rate (Hz); needed without a time column. Overrides the time column's rate.
         #[arg(long)]
@@ -223,7 +223,7 @@ enum Command {
     },
     /// Wavelet-packet band energies of a signal (paper §3.4: db44, 4 levels, 1024 Hz).
     Bands {
-        /// CSV file with a header, or a `rotordyn run` output folder.
+        /// Signal file (CSV with a header, Parquet `.parquet`, `.npy`), or a `rotordyn run` output folder.
         signal: PathBuf,
         /// Sampling rate of the signal (Hz); needed for CSV files without a time column.
         #[arg(long)]

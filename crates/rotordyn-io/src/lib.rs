@@ -11,13 +11,15 @@
 pub mod atomic;
 pub mod lock;
 pub mod npy;
+pub mod parquet_columns;
 pub mod staging;
 pub mod stale;
 pub mod table;
 
 pub use atomic::{write_atomic, write_json};
 pub use lock::FolderLock;
-pub use npy::{npy_bytes, write_npy};
+pub use npy::{npy_bytes, read_npy, write_npy, NpyArray};
+pub use parquet_columns::{read_parquet_floats, FloatColumn};
 pub use staging::{Marker, StagedDir, MARKER};
 pub use table::{Column, ColumnData, Table};
 

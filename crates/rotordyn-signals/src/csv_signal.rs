@@ -27,8 +27,9 @@
 //! non-numeric cells in a used column, empty input, missing named column, bad time
 //! axis, f_s ≤ 0, and a record shorter than `min_revolutions` (default 2).
 
+use crate::columns::{check_headers, choose, finish, Samples};
 use crate::error::{Result, SignalError};
-use crate::poincare::{phased_instants, tach_instants, uniform_instants};
+use crate::poincare::{phased_instants, uniform_instants};
 use serde::{Deserialize, Serialize};
 use std::io::Read;
 use std::path::Path;
@@ -171,28 +172,11 @@ pub fn time_header(header: &str) -> Option<std::result::Result<f64, String>> {
     scale(u).filter(|_| is_base(b)).map(Ok)
 }
 
-/// `node4.y [m]` for `node4.x [m]` (the `.x` that ends the name before an optional
-/// unit); `None` for any other header.
-fn partner_y(x: &str) -> Option<String> {
-    let name_end = x.find([' ', '[', '(']).unwrap_or(x.len());
-    let name = &x[..name_end];
-    let stem = name.strip_suffix(".x")?;
-    Some(format!("{stem}.y{}", &x[name_end..]))
-}
-
-fn find_column(headers: &[String], name: &str) -> Result<usize> {
-    headers
-        .iter()
-        .position(|h| h == name)
-        .or_else(|| headers.iter().position(|h| h.eq_ignore_ascii_case(name)))
-        .ok_or_else(|| SignalError::CsvMissingColumn {
-            name: name.to_string(),
-            available: headers.join(", "),
-        })
-}
-
+/// A cell's number: the cell trimmed of surrounding (Unicode) whitespace, as
+/// the CSV reader's `Trim::All` would, then parsed; finite values only.
 fn parse_cell(cell: &str, line: u64, col: usize, headers: &[String]) -> Result<f64> {
-    match cell.trim().parse::<f64>() {
+    let cell = cell.trim();
+    match cell.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
         _ => Err(SignalError::CsvNotNumeric {
             line,
@@ -214,13 +198,22 @@ pub fn read_signal_csv_path(path: impl AsRef<Path>, opts: &CsvOptions) -> Result
 
 /// Reads a measured record from any reader (see module doc for format, column choice
 /// and errors).
+///
+/// One pass over the rows with a single reused record (no allocation per row):
+/// the columns are chosen from the header and the first row, then each row's
+/// used cells are parsed straight into the sample vectors. The errors are those
+/// of reading every row first: a malformed row anywhere (ragged, invalid UTF-8)
+/// wins over a bad column choice, which wins over the first unparsable cell.
 pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTable> {
+    // Fields are trimmed when parsed (`parse_cell`), not by the reader: its
+    // `Trim::All` rebuilds every record (two allocations per row).
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(true)
         .flexible(true)
-        .trim(csv::Trim::All)
+        .trim(csv::Trim::Headers)
         .comment(Some(b'#'))
         .delimiter(opts.delimiter)
+        .buffer_capacity(1 << 16)
         .from_reader(reader);
     let io_err = |e: csv::Error| SignalError::CsvIo {
         line: e.position().map(|p| p.line()),
@@ -232,26 +225,13 @@ pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTa
         .iter()
         .map(str::to_string)
         .collect();
-    if headers.is_empty() || headers.iter().all(|h| h.is_empty()) {
-        return Err(SignalError::CsvEmpty {
-            detail: "no header line",
-        });
-    }
-    for (j, h) in headers.iter().enumerate() {
-        if let Some(i) = headers[..j]
-            .iter()
-            .position(|g| !h.is_empty() && g.trim().eq_ignore_ascii_case(h.trim()))
-        {
-            return Err(SignalError::CsvDuplicateColumn {
-                name: h.clone(),
-                first: i + 1,
-                second: j + 1,
-            });
+    check_headers(&headers)?;
+    let mut rec = csv::StringRecord::new();
+    // reads the next row into `rec`: Ok(Some(line)), Ok(None) at the end
+    let mut next = |rec: &mut csv::StringRecord| -> Result<Option<u64>> {
+        if !rdr.read_record(rec).map_err(io_err)? {
+            return Ok(None);
         }
-    }
-    let mut rows: Vec<(u64, csv::StringRecord)> = Vec::new();
-    for rec in rdr.records() {
-        let rec = rec.map_err(io_err)?;
         let line = rec.position().map(|p| p.line()).unwrap_or(0);
         if rec.len() != headers.len() {
             return Err(SignalError::CsvRagged {
@@ -260,212 +240,63 @@ pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTa
                 found: rec.len(),
             });
         }
-        rows.push((line, rec));
-    }
-    let Some((first_line, first)) = rows.first() else {
+        Ok(Some(line))
+    };
+    let Some(first_line) = next(&mut rec)? else {
         return Err(SignalError::CsvEmpty {
             detail: "header but no data rows",
         });
     };
-    let bad_unit = |c: usize, unit: String| SignalError::CsvTimeUnit {
-        column: c + 1,
-        name: headers[c].clone(),
-        unit,
-    };
-    let time_like: Vec<bool> = headers.iter().map(|h| time_header(h).is_some()).collect();
-    let (time_col, time_scale) = match &opts.time_column {
-        Some(n) => {
-            let c = find_column(&headers, n)?;
-            match time_header(&headers[c]) {
-                Some(Err(u)) => return Err(bad_unit(c, u)),
-                Some(Ok(scale)) => (Some(c), scale),
-                None => (Some(c), 1.0), // named as time: seconds
-            }
-        }
-        None => match headers
-            .iter()
-            .enumerate()
-            .find_map(|(c, h)| time_header(h).map(|r| (c, r)))
-        {
-            Some((c, Ok(scale))) => (Some(c), scale),
-            Some((c, Err(u))) => return Err(bad_unit(c, u)),
-            None => (None, 1.0),
-        },
-    };
-    let tach_col = opts
-        .tach_column
-        .as_deref()
-        .map(|n| find_column(&headers, n))
-        .transpose()?;
-    // a time axis is never a signal
-    let not_time = |c: usize, role: &'static str| -> Result<usize> {
-        if Some(c) == time_col || time_like[c] {
-            return Err(SignalError::CsvTimeAsSignal {
-                role,
-                column: c + 1,
-                name: headers[c].clone(),
-            });
-        }
-        Ok(c)
-    };
-    let numeric_signal_cols: Vec<usize> = (0..headers.len())
-        .filter(|&c| Some(c) != time_col && !time_like[c] && Some(c) != tach_col)
-        .filter(|&c| {
-            first
-                .get(c)
+    let choice = choose(
+        &headers,
+        &|c| {
+            rec.get(c)
                 .is_some_and(|s| s.trim().parse::<f64>().is_ok_and(f64::is_finite))
-        })
-        .collect();
-    let named = |n: &str| headers.iter().position(|h| h.eq_ignore_ascii_case(n));
-    let x_col = match &opts.x_column {
-        Some(n) => not_time(find_column(&headers, n)?, "x")?,
-        None => match named("x").or_else(|| numeric_signal_cols.first().copied()) {
-            Some(c) => c,
-            None => {
-                // name the offending cell of the first row, if any
-                if let Some(c) = (0..headers.len())
-                    .find(|&c| Some(c) != time_col && !time_like[c] && Some(c) != tach_col)
-                {
-                    parse_cell(first.get(c).unwrap_or(""), *first_line, c, &headers)?;
-                }
-                return Err(SignalError::CsvNoSignal {
-                    detail: format!(
-                        "no numeric signal column besides time/tachometer (line 1 has: {})",
-                        headers.join(", ")
-                    ),
-                });
-            }
         },
-    };
-    let y_col = match &opts.y_column {
-        Some(n) => Some(not_time(find_column(&headers, n)?, "y")?),
-        None => named("y")
-            .filter(|&c| c != x_col)
-            .or_else(|| {
-                // the partner of `probe.x [unit]` is `probe.y [unit]` (a run's probes)
-                let partner = partner_y(&headers[x_col])?;
-                headers
-                    .iter()
-                    .position(|h| *h == partner)
-                    .filter(|c| numeric_signal_cols.contains(c))
-            })
-            .or_else(|| numeric_signal_cols.iter().copied().find(|&c| c != x_col)),
-    };
-    let n = rows.len();
-    let mut x = Vec::with_capacity(n);
-    let mut y = y_col.map(|_| Vec::with_capacity(n));
-    let mut t = time_col.map(|_| Vec::with_capacity(n));
-    let mut tach = tach_col.map(|_| Vec::with_capacity(n));
-    for (line, rec) in &rows {
-        let cell = |c: usize| parse_cell(rec.get(c).unwrap_or(""), *line, c, &headers);
-        x.push(cell(x_col)?);
-        if let (Some(c), Some(v)) = (y_col, y.as_mut()) {
-            v.push(cell(c)?);
-        }
-        if let (Some(c), Some(v)) = (time_col, t.as_mut()) {
-            v.push(cell(c)? * time_scale);
-        }
-        if let (Some(c), Some(v)) = (tach_col, tach.as_mut()) {
-            v.push(cell(c)?);
-        }
+        &|c| parse_cell(rec.get(c).unwrap_or(""), first_line, c, &headers).map(|_| ()),
+        opts,
+    );
+    let (mut x, mut y, mut t, mut tach) = (Vec::new(), None, None, None);
+    let mut lines: Vec<u64> = Vec::new();
+    // the first unparsable cell; reported once every row has been read
+    let mut bad_cell: Option<SignalError> = None;
+    if let Ok(ch) = &choice {
+        y = ch.y.map(|_| Vec::new());
+        t = ch.time.map(|_| Vec::new());
+        tach = ch.tach.map(|_| Vec::new());
     }
-    // sampling frequency
-    let fs_hz = match (opts.fs_hz, &t, time_col) {
-        (Some(fs), _, _) => fs,
-        (None, Some(tv), Some(tc)) => {
-            if tv.len() < 2 {
-                return Err(SignalError::TooShort {
-                    what: "CSV record (time axis)",
-                    found: tv.len(),
-                    needed: 2,
-                });
-            }
-            let mean_dt = (tv[tv.len() - 1] - tv[0]) / (tv.len() - 1) as f64;
-            let not_increasing = (1..tv.len()).find(|&i| tv[i] <= tv[i - 1]);
-            let non_uniform =
-                (1..tv.len()).find(|&i| ((tv[i] - tv[i - 1]) - mean_dt).abs() > 0.01 * mean_dt);
-            if let Some(i) = not_increasing.or(non_uniform) {
-                let dt = tv[i] - tv[i - 1];
-                let bad = if dt <= 0.0 {
-                    Some(format!(
-                        "time does not increase ({} after {}): f_s would be ≤ 0",
-                        tv[i],
-                        tv[i - 1]
-                    ))
-                } else {
-                    Some(format!(
-                        "non-uniform sampling: step {dt:e} s vs mean {mean_dt:e} s"
-                    ))
-                };
-                if let Some(detail) = bad {
-                    return Err(SignalError::CsvBadTime {
-                        line: rows[i].0,
-                        column: tc + 1,
-                        name: headers[tc].clone(),
-                        detail,
-                    });
+    let mut line = Some(first_line);
+    while let Some(l) = line {
+        if let (Ok(ch), None) = (&choice, &bad_cell) {
+            let mut row = || -> Result<()> {
+                let cell = |c: usize| parse_cell(rec.get(c).unwrap_or(""), l, c, &headers);
+                let vx = cell(ch.x)?;
+                let vy = ch.y.map(cell).transpose()?;
+                let vt = ch.time.map(cell).transpose()?;
+                let vk = ch.tach.map(cell).transpose()?;
+                x.push(vx);
+                if let (Some(v), Some(s)) = (vy, y.as_mut()) {
+                    s.push(v);
                 }
+                if let (Some(v), Some(s)) = (vt, t.as_mut()) {
+                    s.push(v * ch.time_scale);
+                }
+                if let (Some(v), Some(s)) = (vk, tach.as_mut()) {
+                    s.push(v);
+                }
+                lines.push(l);
+                Ok(())
+            };
+            if let Err(e) = row() {
+                bad_cell = Some(e);
             }
-            1.0 / mean_dt
         }
-        _ => {
-            return Err(SignalError::CsvNoTime {
-                columns: headers.join(", "),
-            })
-        }
-    };
-    if !(fs_hz.is_finite() && fs_hz > 0.0) {
-        return Err(SignalError::InvalidArgument {
-            name: "fs_hz",
-            value: fs_hz,
-            allowed: "finite and > 0",
-        });
+        line = next(&mut rec)?;
     }
-    let min_revs = opts.min_revolutions;
-    let (tach_edges_s, rev_hz, revolutions) = match &tach {
-        Some(tv) => {
-            let edges = tach_instants(tv, fs_hz, opts.tach_threshold)?;
-            let revs = edges.len().saturating_sub(1);
-            if revs < min_revs.max(1) {
-                return Err(SignalError::TooFewRevolutions {
-                    revolutions: revs as f64,
-                    needed: min_revs,
-                });
-            }
-            let r = revs as f64 / (edges[revs] - edges[0]);
-            (Some(edges), Some(r), Some(revs as f64))
-        }
-        None => match opts.rev_hz {
-            Some(r) => {
-                if !(r.is_finite() && r > 0.0) {
-                    return Err(SignalError::InvalidArgument {
-                        name: "rev_hz",
-                        value: r,
-                        allowed: "finite and > 0",
-                    });
-                }
-                let revs = n as f64 * r / fs_hz;
-                if revs < min_revs as f64 {
-                    return Err(SignalError::TooFewRevolutions {
-                        revolutions: revs,
-                        needed: min_revs,
-                    });
-                }
-                (None, Some(r), Some(revs))
-            }
-            None => (None, None, None),
-        },
-    };
-    Ok(SignalTable {
-        x_name: headers[x_col].clone(),
-        y_name: y_col.map(|c| headers[c].clone()),
-        headers,
-        x,
-        y,
-        time_s: t,
-        fs_hz,
-        tach_edges_s,
-        rev_hz,
-        revolutions,
-    })
+    let ch = choice?;
+    if let Some(e) = bad_cell {
+        return Err(e);
+    }
+    let samples = Samples { x, y, t, tach };
+    finish(headers, &ch, samples, &|i| lines[i], opts)
 }

@@ -156,6 +156,15 @@ pub enum SignalError {
         /// Underlying message.
         message: String,
     },
+    /// A Parquet or `.npy` signal file whose columns cannot be used: the
+    /// checks of the CSV variants, worded for columns and (0-based) rows.
+    #[error("{format}: {message}")]
+    ColumnInput {
+        /// `Parquet` or `.npy`.
+        format: &'static str,
+        /// What is wrong, naming the column and row.
+        message: String,
+    },
 }
 
 /// Result alias of this crate.

@@ -12,7 +12,8 @@
 //!   or a two-trajectory estimate from the caller).
 //! - [`classify`]: period-n / quasi-periodic / chaos / undetermined verdict with the
 //!   numbers behind it, and verdict comparison at Δt vs Δt/2.
-//! - [`csv_signal`]: measured signals from CSV (with tachometer), with line/column errors.
+//! - [`csv_signal`]: measured signals from CSV (with tachometer), with line/column errors;
+//!   [`columnar`]: the same from columns already read (Parquet, `.npy`).
 //! - [`analyze`]: the bundle of all of the above for one observation point.
 //!
 //! Units: time in s, frequencies in Hz (f_rev = running speed in rev/s), phases in rad,
@@ -67,6 +68,8 @@ pub mod analyze;
 pub mod certificate;
 pub mod chaos;
 pub mod classify;
+pub mod columnar;
+mod columns;
 pub mod csv_signal;
 pub mod error;
 pub mod invariant_curve;

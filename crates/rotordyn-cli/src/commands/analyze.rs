@@ -7,7 +7,7 @@
 use super::common::print_json;
 use crate::error::{CliError, CliResult};
 use rotordyn_signals::analyze::{analyze_input, AnalysisExtras, AnalyzeOptions};
-use rotordyn_signals::csv_signal::{read_signal_csv_path, CsvOptions};
+use rotordyn_signals::csv_signal::CsvOptions;
 use std::path::Path;
 
 /// Options of `analyze`.
@@ -63,8 +63,7 @@ pub fn run(signal: &Path, a: &AnalyzeArgs) -> CliResult<()> {
         rev_hz,
         ..Default::default()
     };
-    let t = read_signal_csv_path(signal, &opts)
-        .map_err(|e| CliError::input(format!("{}: {e}", signal.display())))?;
+    let t = super::signal_file::read_signal(signal, &opts)?;
     let y = t.y.clone().ok_or_else(|| {
         CliError::input(format!(
             "{}: a second signal column (y) is needed for the orbit",

@@ -6,7 +6,8 @@
 //! share of each terminal band is reported in frequency order (or natural
 //! order), with the band holding 2X flagged when `--rpm` is given. SIGNAL is
 //! a CSV file with a header, or a `rotordyn run` output folder with `--column`
-//! naming a probe (e.g. `node4.y`).
+//! naming a probe (e.g. `node4.y`); a `.parquet` or `.npy` file is read by
+//! column as a CSV one (see `signal_file`).
 
 use super::common::print_json;
 use crate::error::{CliError, CliResult};
@@ -92,8 +93,7 @@ pub fn read_input(
         min_revolutions: 0,
         ..Default::default()
     };
-    let table = rotordyn_signals::csv_signal::read_signal_csv_path(path, &opts)
-        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+    let table = super::signal_file::read_signal(path, &opts)?;
     Ok((table.x_name, table.x, table.fs_hz))
 }
 

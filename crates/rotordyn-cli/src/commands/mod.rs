@@ -11,4 +11,5 @@ pub mod paper;
 pub mod preset;
 pub mod ross;
 pub mod run;
+pub mod signal_file;
 pub mod sweep;
