@@ -102,6 +102,7 @@ fn bilinear(ratio: f64, periods: usize, discard: usize) -> CaseOutcome {
         ..TransientSettings::default()
     };
     let observe = Observe {
+        label: None,
         dof: "node1.y".into(),
         orbit_x: "node1.x".into(),
     };

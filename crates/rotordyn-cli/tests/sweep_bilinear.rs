@@ -203,6 +203,7 @@ fn project_sweep(ratios: &[f64]) -> Vec<PointRecord> {
         ..TransientSettings::default()
     };
     let observe = Observe {
+        label: None,
         dof: "node1.y".into(),
         orbit_x: "node1.x".into(),
     };

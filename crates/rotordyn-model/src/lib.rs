@@ -35,6 +35,7 @@ pub mod error;
 pub mod number;
 pub mod overrides;
 pub mod presets;
+pub mod probe_names;
 pub mod ranges;
 pub mod schema;
 pub mod spans;
@@ -46,6 +47,7 @@ pub use derived::{
 pub use error::{Location, ModelError};
 pub use number::fmt_num;
 pub use overrides::{apply_overrides, numeric_paths};
+pub use probe_names::{Item, ItemKind, ProbeDof};
 pub use schema::*;
 pub use validate::parse_probe;
 

@@ -795,6 +795,12 @@ fn probes(model: &Model, ck: &Checker<'_>) -> R {
     let n_shaft = model.n_shaft_nodes();
     for (i, name) in model.output.probes.iter().enumerate() {
         let p = format!("output.probes[{i}]");
+        // physical names (`disk2.y`, `pedestal.y`, `z=0.48.x`): crate::probe_names
+        match model.probe_dof(name) {
+            Ok(Some(_)) => continue,
+            Ok(None) => {}
+            Err(rule) => return Err(ck.invalid(&p, format!("\"{name}\""), rule)),
+        }
         let Some((node, dir)) = parse_probe(name) else {
             return Err(ck.invalid(
                 &p,

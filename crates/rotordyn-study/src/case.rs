@@ -45,7 +45,8 @@ pub struct Case {
 
 impl Case {
     /// The case of a loaded model, at its operating speed, observed at its
-    /// first `.y` probe (or its first probe, or node 1).
+    /// first `.y` probe (or its first probe; without probes at its first
+    /// active fault, [`crate::observe::default_observation`]).
     pub fn new(loaded: LoadedModel) -> Result<Case> {
         Case::configure(loaded, &CaseConfig::default())
     }
@@ -62,9 +63,9 @@ impl Case {
         let probes = &loaded.model.output.probes;
         let first_y = probes.iter().find(|p| p.ends_with(".y")).or(probes.first());
         let observe = match (config.observe, first_y) {
-            (Some(o), _) => Observe::parse(&sys, o)?,
-            (None, Some(p)) => Observe::parse(&sys, p)?,
-            (None, None) => Observe::node(&sys, 1)?,
+            (Some(o), _) => Observe::parse_in(&loaded.model, &sys, o)?,
+            (None, Some(p)) => Observe::parse_in(&loaded.model, &sys, p)?,
+            (None, None) => crate::observe::default_observation(&loaded.model, &sys)?,
         };
         Ok(Case {
             speed_rpm: config.speed_rpm.unwrap_or(loaded.model.operating.speed_rpm),
@@ -94,7 +95,7 @@ impl Case {
     /// Observes the case at `what`: a node (`node4`, `4`; a pedestal node
     /// pairs with the x of the shaft node above it) or a DOF (`node4.y`).
     pub fn observe(mut self, what: &str) -> Result<Case> {
-        self.observe = Observe::parse(&self.sys, what)?;
+        self.observe = Observe::parse_in(&self.loaded.model, &self.sys, what)?;
         Ok(self)
     }
 
@@ -121,7 +122,8 @@ impl Case {
         };
         let sys = assemble(&loaded.model, &loaded.name)?;
         let settings = case_settings(&loaded, &sys, &self.overrides)?;
-        let observe = Observe::parse(&sys, &self.observe.dof)?;
+        let mut observe = Observe::parse(&sys, &self.observe.dof)?;
+        observe.label = self.observe.label.clone();
         Ok(Case {
             loaded,
             sys,
@@ -279,13 +281,24 @@ fn case_settings(
 ) -> Result<TransientSettings> {
     let mut settings = settings_from_model(&loaded.model);
     overrides.apply(&mut settings, &loaded.name)?;
-    let probes: Vec<&str> = loaded
-        .model
-        .output
-        .probes
+    // physical names (`disk2.y`) stand for a DOF of this mesh; without
+    // probes the model records its faults' DOFs
+    let model = &loaded.model;
+    let listed = if model.output.probes.is_empty() {
+        model.fault_probes()
+    } else {
+        model.output.probes.clone()
+    };
+    let probes = listed
         .iter()
-        .map(String::as_str)
-        .collect();
+        .map(|p| {
+            loaded
+                .model
+                .probe_dof_name(p)
+                .map_err(|why| Error::input(format!("probe `{p}`: {why}")))
+        })
+        .collect::<Result<Vec<String>>>()?;
+    let probes: Vec<&str> = probes.iter().map(String::as_str).collect();
     add_probes(&mut settings, sys, &probes)?;
     Ok(settings)
 }

@@ -34,6 +34,9 @@
 //!   everything the mesh represents.
 //! - **`modal-failed`**: the modal analysis itself failed (reported, and the
 //!   mode-based checks skipped).
+//! - **`stale-probe`** (no numbers): a `nodeN.dir` probe of a built-in preset whose item
+//!   (disk, bearing, pedestal, rub) sits on another node in this mesh
+//!   ([`Model::stale_probe_warnings`]); value and limit NaN.
 
 use rotordyn_fe::{FaultSpec, LoosenessPieces, NormalLaw, RotorSystem};
 use rotordyn_model::Model;
@@ -185,6 +188,9 @@ pub fn check(
                 }
             }
         }
+    }
+    for message in model.stale_probe_warnings() {
+        out.push(Warning::new("stale-probe", message, f64::NAN, f64::NAN));
     }
     out
 }

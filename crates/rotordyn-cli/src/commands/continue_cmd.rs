@@ -177,9 +177,19 @@ pub fn run(args: &ContinueArgs) -> CliResult<()> {
             .probes
             .first()
             .cloned()
+            .or_else(|| {
+                model0
+                    .fault_probes()
+                    .into_iter()
+                    .find(|p| p.ends_with(".y"))
+            })
             .unwrap_or_else(|| sys0.dofs.name(0)),
     };
-    let obs = sys0.dofs.index_by_name(&observe).ok_or_else(|| {
+    // a physical name (`disk2.y`) stands for a DOF of this mesh
+    let dof_name = model0
+        .probe_dof_name(&observe)
+        .map_err(|why| CliError::input(format!("--observe `{observe}`: {why}")))?;
+    let obs = sys0.dofs.index_by_name(&dof_name).ok_or_else(|| {
         CliError::input(format!(
             "--observe `{observe}`: no such DOF in {} (e.g. {})",
             lm.name,

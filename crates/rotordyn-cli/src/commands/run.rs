@@ -156,7 +156,7 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         let node = observe.dof.split('.').next().unwrap_or("node").to_string();
         super::figures::four_panel(
             &run.outcome,
-            &format!("{name} at {speed} rpm, {}", observe.dof),
+            &format!("{name} at {speed} rpm, {}", observe.shown()),
             &dir.join(format!("figure-{node}")),
             settings.steps_per_period / settings.decimation.max(1),
             10,
@@ -290,14 +290,16 @@ fn print_report(name: &str, speed: f64, out: &Path, case: &CaseOutcome, no_fault
     if let Some(b) = case.outside_validity() {
         println!(
             "  motion at {}: no verdict — {}",
-            case.observe.dof,
+            case.observe.shown(),
             validity_label(b)
         );
     }
     if let Some(c) = &case.classification {
         println!(
             "  motion at {}: {} — {}",
-            case.observe.dof, c.verdict, c.reason
+            case.observe.shown(),
+            c.verdict,
+            c.reason
         );
         if let (Some(l), Some(per_rev)) = (&c.numbers.lyapunov, c.numbers.lyapunov_per_rev) {
             println!(

@@ -77,7 +77,7 @@ impl PointSetup {
         settings.energy_check = false;
         self.run.apply(&mut settings, &self.source)?;
         rotordyn_study::check_modes(&sys, model.operating.speed_rpm, &settings)?;
-        let observe = Observe::parse(&sys, &self.observe)?;
+        let observe = Observe::parse_in(&model, &sys, &self.observe)?;
         Ok(Prepared {
             model,
             sys,
