@@ -17,7 +17,9 @@
 //! the lattice has such failures); g2's files once more when Newmark began
 //! to rest on a force jump where the bounces accumulate (the secant run
 //! rests there; with `rest_capture = 0` the engine reproduces its previous
-//! results). A change of results that
+//! results); the summaries once more when they began to give the element
+//! extrema and state times per window, whole run and kept window (issue 19;
+//! the `windows` block is new, every other field is unchanged). A change of results that
 //! an issue asks for re-pins them, and its commit says which outputs
 //! changed and why. Set `ROTORDYN_GOLDEN_PRINT=1` to print the current
 //! digests.
@@ -31,10 +33,10 @@ mod common;
 const PINNED: &[(&str, &str)] = &[
     ("g1/poincare.parquet", "cd0f45ecf4ff9219"),
     ("g1/probes.parquet", "01b95320abf197b0"),
-    ("g1/summary.json", "a9c8626148317fa4"),
+    ("g1/summary.json", "16210dd8fd0f8fd5"),
     ("g2/poincare.parquet", "6088a5e397564b17"),
     ("g2/probes.parquet", "06da59121b0f75be"),
-    ("g2/summary.json", "465b777aa8709f1a"),
+    ("g2/summary.json", "1a50f4b658da9821"),
     ("g3/bifurcation.png", "f669ea539d920e02"),
     ("g3/bifurcation.svg", "ee6c4a3cd479b168"),
     ("g3/journal.jsonl", "64abbb40903e5db1"),

@@ -25,6 +25,7 @@ use crate::run::{run_case, CaseOutcome, SolverFailure, VerdictChecks};
 use crate::sanity::Warning;
 use crate::settings::{add_probes, check_modes, settings_from_model, RunOverrides};
 use crate::validity::ModelValidity;
+use crate::windows::Windows;
 use rotordyn_fe::RotorSystem;
 use rotordyn_model::Model;
 use rotordyn_signals::certificate::Certificate;
@@ -369,6 +370,11 @@ impl CaseRun {
             speed_rpm: self.outcome.speed_rpm,
             settings: &self.settings,
             solver: &r.summary,
+            windows: Windows::of(
+                r,
+                self.settings.period(r.omega_rad_s).unwrap_or(f64::NAN),
+                self.settings.discard_periods,
+            ),
             diverged: &r.diverged,
             observe: &self.outcome.observe,
             model_validity: ModelValidity::of(&self.outcome),
@@ -400,8 +406,12 @@ pub struct RunSummary<'a> {
     pub speed_rpm: f64,
     /// Transient settings.
     pub settings: &'a TransientSettings,
-    /// The solver's summary.
+    /// The solver's summary. Its `output_extrema` and `state_time` cover
+    /// the whole run, the discarded start-up transient included; `windows`
+    /// gives them for the whole run and for the kept window, labelled.
     pub solver: &'a rotordyn_transient::Summary,
+    /// Element extrema and state times per time window ([`Windows`]).
+    pub windows: Windows,
     /// Divergence, when the run diverged.
     pub diverged: &'a Option<rotordyn_transient::Divergence>,
     /// Observation.

@@ -10,6 +10,8 @@
 //!   their points through it); [`analysis`]: the Poincaré section, spectra,
 //!   orders and classification of a response; [`certify()`]: the runs
 //!   behind a verdict's certificate; [`validity`]: model validity.
+//! - [`windows`]: element extrema and state times over the whole run and
+//!   over the kept window, labelled (`summary.json`'s `windows`).
 //! - [`sanity`]: pre-flight physics checks (time step against the stiffest
 //!   mode and contact frequencies, conditioning, sag, speed past the mesh).
 //! - [`load`]: models from files, presets, TOML text, dotted-path
@@ -29,6 +31,7 @@ pub mod run;
 pub mod sanity;
 pub mod settings;
 pub mod validity;
+pub mod windows;
 
 pub use analysis::{accuracy_floor, analyse, Analysis};
 pub use case::{Case, CaseConfig, CaseRun, FailedRunSummary, RunSummary};
@@ -45,3 +48,4 @@ pub use settings::{
     RunOverrides,
 };
 pub use validity::{validity_label, ModelValidity};
+pub use windows::{WindowStats, Windows};
