@@ -138,6 +138,29 @@ fn screenshot(index: &Path, png: &Path) {
     let _ = std::fs::remove_dir_all(&profile);
 }
 
+/// The text a browser shows: the body without its tags and style sheet,
+/// one line per text node, entities decoded (the few the writer uses).
+fn visible_text(html: &str) -> String {
+    let body = &html[html.find("<body>").unwrap_or(0)..];
+    let mut out = String::new();
+    let mut in_tag = false;
+    for c in body.chars() {
+        match (in_tag, c) {
+            (false, '<') => {
+                in_tag = true;
+                out.push('\n');
+            }
+            (true, '>') => in_tag = false,
+            (false, c) => out.push(c),
+            (true, _) => {}
+        }
+    }
+    out.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&amp;", "&")
+}
+
 #[test]
 fn quick_report_has_every_section_figure_and_table() {
     let out = out_dir();
@@ -283,6 +306,17 @@ fn quick_report_has_every_section_figure_and_table() {
             "band ratios of column {col} sum to {sum}"
         );
         assert!(rows.iter().all(|r| r[col] >= 0.0));
+    }
+    // issue 19: report.md's Markdown is rendered, never shown literally:
+    // the visible text of index.html (outside tags and the style sheet)
+    // has no backtick or asterisk, while report.md has code spans and
+    // emphasis that became <code>, <em>, <strong>
+    assert!(md.contains('`') && md.contains("**") && md.contains(" *"));
+    assert!(html.contains("<code>") && html.contains("<strong>") && html.contains("<em>"));
+    let text = visible_text(&html);
+    for mark in ['`', '*'] {
+        let leak: Vec<&str> = text.lines().filter(|l| l.contains(mark)).collect();
+        assert!(leak.is_empty(), "literal {mark} in index.html: {leak:?}");
     }
     screenshot(
         &out.join("index.html"),

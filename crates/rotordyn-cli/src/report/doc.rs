@@ -1,5 +1,14 @@
 //! A report as a list of blocks, rendered to Markdown and to a standalone
 //! HTML page (inline CSS; figures beside it under `figures/`, no network).
+//!
+//! The text of every block is Markdown (CommonMark inline syntax: `code`,
+//! *emphasis*, **strong**, links). The HTML page keeps the blocks' own
+//! structure (tables with their agree/differ row colours, figures with
+//! captions) and renders each text with pulldown-cmark, so what reads as
+//! Markdown in `report.md` shows formatted, never as literal backticks or
+//! asterisks. Raw HTML in a text is shown as text, not passed through.
+
+use pulldown_cmark::{Event, Options, Parser};
 
 /// One block of the report.
 #[derive(Clone, Debug)]
@@ -8,7 +17,7 @@ pub enum Block {
     H2(String),
     /// Sub-section heading (level 3).
     H3(String),
-    /// A paragraph (plain text; `**bold**` is kept in Markdown and rendered in HTML).
+    /// A paragraph (Markdown inline text).
     P(String),
     /// A bulleted list.
     List(Vec<String>),
@@ -93,8 +102,8 @@ th{background:#eef}figure{margin:1.5em 0}figure img{max-width:100%;border:1px so
         s.push_str(&format!("<h1>{}</h1>\n", esc(&self.title)));
         for b in &self.blocks {
             match b {
-                Block::H2(t) => s.push_str(&format!("<h2>{}</h2>\n", esc(t))),
-                Block::H3(t) => s.push_str(&format!("<h3>{}</h3>\n", esc(t))),
+                Block::H2(t) => s.push_str(&format!("<h2>{}</h2>\n", inline(t))),
+                Block::H3(t) => s.push_str(&format!("<h3>{}</h3>\n", inline(t))),
                 Block::P(t) => s.push_str(&format!("<p>{}</p>\n", inline(t))),
                 Block::List(items) => {
                     s.push_str("<ul>\n");
@@ -106,7 +115,7 @@ th{background:#eef}figure{margin:1.5em 0}figure img{max-width:100%;border:1px so
                 Block::Table { headers, rows } => {
                     s.push_str("<table><thead><tr>");
                     for h in headers {
-                        s.push_str(&format!("<th>{}</th>", esc(h)));
+                        s.push_str(&format!("<th>{}</th>", inline(h)));
                     }
                     s.push_str("</tr></thead><tbody>\n");
                     for r in rows {
@@ -127,7 +136,7 @@ th{background:#eef}figure{margin:1.5em 0}figure img{max-width:100%;border:1px so
                 }
                 Block::Figure { stem, caption } => s.push_str(&format!(
                     "<figure><a href=\"{stem}.png\"><img src=\"{stem}.svg\" alt=\"{}\"></a><figcaption>{}</figcaption></figure>\n",
-                    esc(caption),
+                    esc(&plain(caption)),
                     inline(caption)
                 )),
             }
@@ -144,23 +153,80 @@ fn esc(t: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// Escapes and renders `**bold**` spans.
+/// The events of a Markdown text, raw HTML turned into text.
+fn events(t: &str) -> impl Iterator<Item = Event<'_>> {
+    Parser::new_ext(t, Options::ENABLE_STRIKETHROUGH).map(|e| match e {
+        Event::Html(h) | Event::InlineHtml(h) => Event::Text(h),
+        e => e,
+    })
+}
+
+/// A Markdown text as inline HTML (CommonMark by pulldown-cmark, the
+/// paragraph around a single-paragraph text left out).
 fn inline(t: &str) -> String {
-    let e = esc(t);
+    let t = inline_only(t);
     let mut out = String::new();
-    for (i, part) in e.split("**").enumerate() {
-        if i % 2 == 1 {
-            out.push_str(&format!("<b>{part}</b>"));
-        } else {
-            out.push_str(part);
-        }
+    pulldown_cmark::html::push_html(&mut out, events(&t));
+    let body = out.trim_end();
+    match body
+        .strip_prefix("<p>")
+        .and_then(|b| b.strip_suffix("</p>"))
+    {
+        Some(inner) if !inner.contains("<p>") => inner.to_string(),
+        _ => body.to_string(),
     }
-    out
+}
+
+/// The text with a leading block marker escaped, so that it reads as
+/// inline content: a heading `1. The model` is not an ordered list, a cell
+/// `- 3 dB` not a bullet, `# 5` not a heading, `> 2` not a quote.
+fn inline_only(t: &str) -> String {
+    let digits = t.bytes().take_while(u8::is_ascii_digit).count();
+    let rest = &t[digits..];
+    if digits > 0
+        && (rest.starts_with(". ") || rest.starts_with(") ") || rest == "." || rest == ")")
+    {
+        return format!("{}\\{rest}", &t[..digits]);
+    }
+    if ["- ", "+ ", "* ", "#", ">"]
+        .iter()
+        .any(|m| t.starts_with(m))
+        || t == "-"
+    {
+        return format!("\\{t}");
+    }
+    t.to_string()
+}
+
+/// A Markdown text as plain text (for attributes): its text and code spans.
+fn plain(t: &str) -> String {
+    let t = inline_only(t);
+    events(&t)
+        .filter_map(|e| match e {
+            Event::Text(x) | Event::Code(x) => Some(x.to_string()),
+            Event::SoftBreak | Event::HardBreak => Some(" ".into()),
+            _ => None,
+        })
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn inline_markdown_is_rendered_and_raw_html_escaped() {
+        assert_eq!(
+            inline("`k_r` is *small*"),
+            "<code>k_r</code> is <em>small</em>"
+        );
+        assert_eq!(inline("a <b>c</b> & d"), "a &lt;b&gt;c&lt;/b&gt; &amp; d");
+        assert_eq!(inline("k_r and f_n"), "k_r and f_n");
+        assert_eq!(plain("**x** = `1`"), "x = 1");
+        assert_eq!(inline("1. The model"), "1. The model");
+        assert_eq!(inline("- 3 dB"), "- 3 dB");
+        assert_eq!(inline("3.1 Influence"), "3.1 Influence");
+    }
 
     #[test]
     fn renders_tables_and_escapes() {
@@ -178,6 +244,6 @@ mod tests {
         let html = d.to_html();
         assert!(html.contains("<title>T&lt;1&gt;</title>"));
         assert!(html.contains("<tr class=\"agree\">"));
-        assert!(html.contains("<b>bold</b> &amp; more"));
+        assert!(html.contains("<strong>bold</strong> &amp; more"), "{html}");
     }
 }
