@@ -515,3 +515,38 @@ fn unbalance_csv_is_the_harmonic_solve() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Issue 19: the speeds a person wrote come back as written — `0:0.5:0.1`
+/// gives 0.1, 0.2, 0.3 (not 0.30000000000000004, accumulated steps) in
+/// plain decimals (not `3e-1`), and a frequency reads `75.03…`, not
+/// `7.503…e1`; every cell still reads back to the double it was.
+#[test]
+fn csv_numbers_are_the_decimals_a_person_wrote() {
+    let out = std::env::temp_dir().join(format!("rotordyn-csv-numbers-{}", std::process::id()));
+    let o = rotordyn(&[
+        "campbell",
+        "paper",
+        "--speeds",
+        "0:0.5:0.1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("campbell.csv")).unwrap();
+    let speeds: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(speeds, ["0", "0.1", "0.2", "0.3", "0.4", "0.5"]);
+    let f0 = csv.lines().nth(1).unwrap().split(',').nth(1).unwrap();
+    assert!(f0.starts_with("75.0") && !f0.contains('e'), "{f0}");
+    // the modal table prints no negative zero
+    let m = rotordyn(&["modal", "paper", "--speed", "0"]);
+    let text = String::from_utf8_lossy(&m.stdout);
+    assert!(
+        !text.contains("-0.0000 ") && !text.contains(" -0.000\n"),
+        "{text}"
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}

@@ -66,9 +66,19 @@ impl ColumnData {
     }
 }
 
-/// Shortest round-trip representation of an f64 (Rust's `{}` is exact).
+/// Shortest round-trip text of an f64 as a person reads it: plain decimals
+/// for magnitudes in [1e-5, 1e16) (`4500`, `0.3`, `75.0313`), the exponent
+/// form outside (`1.5e-7`, `1e300`); zero as `0` (also −0). The same rule as
+/// `rotordyn_model::fmt_num`, which this crate does not depend on.
 fn format_f64(x: f64) -> String {
-    format!("{x:e}")
+    let a = x.abs();
+    if a == 0.0 {
+        "0".to_string()
+    } else if !x.is_finite() || (1e-5..1e16).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
 }
 
 /// One named column.
@@ -379,7 +389,26 @@ mod tests {
         let text = std::fs::read_to_string(&p).unwrap();
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines[0], "t [s],n,ok,verdict,pts");
-        assert_eq!(lines[3], "3.333333333333333e-1,3,true,\"a,b\",2e0;3e0");
+        assert_eq!(lines[3], "0.3333333333333333,3,true,\"a,b\",2;3");
+        // every number reads back as the same f64, short where it can be
+        for x in [
+            1.0 / 3.0,
+            75.0313003535549,
+            1e-7,
+            1.5e300,
+            -2.5e-6,
+            1e-5,
+            0.1 + 0.2,
+        ] {
+            let t = format_f64(x);
+            assert_eq!(t.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{t}");
+            assert!(
+                t.len() <= 24 && (!t.contains('e') || !(1e-5..1e16).contains(&x.abs())),
+                "{t}"
+            );
+        }
+        assert_eq!(format_f64(-0.0), "0");
+        assert_eq!(format_f64(10.0), "10");
         let bad = Table::new("bad")
             .with("a", ColumnData::F64(vec![1.0]))
             .with("b", ColumnData::F64(vec![]));

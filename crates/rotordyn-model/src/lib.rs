@@ -45,7 +45,7 @@ pub use derived::{
     annulus_disk, hertz_a_eq4, hertz_a_eq5, shear_coefficient, ElementGeometry, Mesh,
 };
 pub use error::{Location, ModelError};
-pub use number::fmt_num;
+pub use number::{fmt_fixed, fmt_num};
 pub use overrides::{apply_overrides, numeric_paths};
 pub use probe_names::{Item, ItemKind, ProbeDof};
 pub use schema::*;

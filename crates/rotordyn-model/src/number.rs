@@ -14,9 +14,30 @@ pub fn fmt_num(x: f64) -> String {
     }
 }
 
+/// `x` with `decimals` places (`{:.N}`), without a negative zero: a value
+/// that rounds to zero prints `0.0000`, not `-0.0000` (a damping ratio of
+/// −1e-17 is no negative damping).
+pub fn fmt_fixed(x: f64, decimals: usize) -> String {
+    let s = format!("{x:.decimals$}");
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => s,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fixed_has_no_negative_zero() {
+        assert_eq!(fmt_fixed(-1e-17, 4), "0.0000");
+        assert_eq!(fmt_fixed(-0.0, 2), "0.00");
+        assert_eq!(fmt_fixed(-0.00005, 4), "-0.0001");
+        assert_eq!(fmt_fixed(-0.25, 1), "-0.2");
+        assert_eq!(fmt_fixed(-3.0, 0), "-3");
+        assert_eq!(fmt_fixed(0.123456, 3), "0.123");
+    }
 
     #[test]
     fn short_and_round_trip() {

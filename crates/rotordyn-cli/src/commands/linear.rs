@@ -8,6 +8,7 @@ use crate::range::parse_speeds;
 use rotordyn_io::{ColumnData, Table};
 use rotordyn_linear as lin;
 use rotordyn_linear::Whirl;
+use rotordyn_model::fmt_fixed;
 use std::path::Path;
 
 fn lerr(name: &str) -> impl Fn(lin::LinearError) -> CliError + '_ {
@@ -52,26 +53,36 @@ pub fn modal(model_arg: &str, speed_rpm: Option<f64>, json: bool) -> CliResult<(
     );
     for m in &r.modes {
         println!(
-            "{:>4} {:>12.4} {:>12.4} {:>10.5} {:>10.5} {:>9} {:>8.3}",
+            "{:>4} {:>12} {:>12} {:>10} {:>10} {:>9} {:>8}",
             m.index,
-            m.wd_hz,
-            m.wn_hz,
-            m.damping_ratio,
-            m.log_dec,
+            fmt_fixed(m.wd_hz, 4),
+            fmt_fixed(m.wn_hz, 4),
+            fmt_fixed(m.damping_ratio, 5),
+            fmt_fixed(m.log_dec, 5),
             whirl_str(m.whirl),
-            m.forward_share
+            fmt_fixed(m.forward_share, 3)
         );
     }
     if !r.overdamped.is_empty() {
         println!("overdamped roots (listed apart):");
         for o in &r.overdamped {
             println!(
-                "     |λ|/2π = {:.4} Hz, ζ = {:.4}",
-                o.wn_hz, o.damping_ratio
+                "     |λ|/2π = {:.4} Hz, ζ = {}",
+                o.wn_hz,
+                fmt_fixed(o.damping_ratio, 4)
             );
         }
     }
     Ok(())
+}
+
+/// The speeds as the user gave them (`0.3`), not as they come back from
+/// rad/s (Ω·30/π = `0.30000000000000004`): the results are computed at
+/// exactly those Ω, one per speed, in order.
+fn same_speeds(back: &mut [f64], asked: &[f64]) {
+    if back.len() == asked.len() {
+        back.copy_from_slice(asked);
+    }
 }
 
 /// `rotordyn campbell MODEL --speeds a:b:step --out DIR`.
@@ -90,7 +101,8 @@ pub fn campbell(
         return Err(CliError::input("--speeds: speeds must be ≥ 0 rpm"));
     }
     let omegas: Vec<f64> = rpm.iter().map(|&s| rpm_to_rad_s(s)).collect();
-    let r = lin::campbell(&sys, &omegas, n_modes, l).map_err(lerr(&lm.name))?;
+    let mut r = lin::campbell(&sys, &omegas, n_modes, l).map_err(lerr(&lm.name))?;
+    same_speeds(&mut r.speeds_rpm, &rpm);
     for w in &r.warnings {
         eprintln!("warning [campbell-track]: {w}");
     }
@@ -220,11 +232,11 @@ pub fn critical(model_arg: &str, max_rpm: Option<f64>, json: bool) -> CliResult<
         println!("{label}:");
         for c in list.iter() {
             println!(
-                "  {:>10.1} rpm  {:>9.3} Hz  {:<8}  ζ = {:.4}",
+                "  {:>10.1} rpm  {:>9.3} Hz  {:<8}  ζ = {}",
                 c.speed_rpm,
                 c.frequency_hz,
                 whirl_str(c.whirl),
-                c.damping_ratio
+                fmt_fixed(c.damping_ratio, 4)
             );
         }
         println!("  {}", between_sentence(list, op));
@@ -272,7 +284,8 @@ pub fn unbalance(
             )));
         }
     }
-    let r = lin::unbalance_response(&sys, &omegas, nodes, l).map_err(lerr(&lm.name))?;
+    let mut r = lin::unbalance_response(&sys, &omegas, nodes, l).map_err(lerr(&lm.name))?;
+    same_speeds(&mut r.speeds_rpm, &rpm);
     let mut table =
         Table::new("unbalance").with("speed [rpm]", ColumnData::F64(r.speeds_rpm.clone()));
     for n in &r.nodes {
