@@ -307,6 +307,39 @@ fn quick_report_has_every_section_figure_and_table() {
         );
         assert!(rows.iter().all(|r| r[col] >= 0.0));
     }
+    // issue 19: the header's model hash is the one `rotordyn run paper`
+    // writes (its flags change the run, not the model's hash)
+    let run_dir = out.join("run-hash");
+    let run = Command::new(bin())
+        .args([
+            "run",
+            "paper",
+            "--revs",
+            "2",
+            "--discard",
+            "1",
+            "--steps-per-rev",
+            "64",
+            "--no-figure",
+            "--out",
+        ])
+        .arg(&run_dir)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run_dir.join("summary.json")).unwrap())
+            .unwrap();
+    let run_hash = summary["model_hash"].as_str().unwrap();
+    assert!(
+        md.contains(&format!("Model hash `{}`", &run_hash[..16])),
+        "report header hash differs from run paper's {run_hash}"
+    );
+    assert!(md.contains(&format!("hash `{run_hash}`")));
     // issue 19: report.md's Markdown is rendered, never shown literally:
     // the visible text of index.html (outside tags and the style sheet)
     // has no backtick or asterisk, while report.md has code spans and

@@ -44,14 +44,20 @@ fn base_model(res: &Resolution) -> CliResult<Model> {
     Ok(m)
 }
 
+/// The model hash of the preset `paper` as written (what `rotordyn run
+/// paper` reports): SHA-256 of its canonical TOML.
+fn preset_hash() -> String {
+    presets::get("paper")
+        .and_then(|m| m.model_hash().ok())
+        .unwrap_or_default()
+}
+
 fn speeds(res: &Resolution) -> Vec<f64> {
-    let mut v = Vec::new();
-    let mut s = 500.0;
-    while s <= 8000.0 + 1e-9 {
-        v.push(s);
-        s += res.speed_step_rpm;
-    }
-    v
+    // 500 + k·step, not a running sum (which drifts off the round speeds)
+    let n = ((8000.0 - 500.0) / res.speed_step_rpm + 1e-9).floor() as usize;
+    (0..=n)
+        .map(|k| 500.0 + res.speed_step_rpm * k as f64)
+        .collect()
 }
 
 fn kr_values(res: &Resolution) -> Vec<f64> {
@@ -216,12 +222,17 @@ pub fn build(o: &PaperOptions, stages: &[Stage]) -> CliResult<Doc> {
         title: "Looseness–rubbing coupling fault in a dual-disk rotor: the study reproduced".into(),
         ..Default::default()
     };
-    let hash = base.model_hash().unwrap_or_default();
+    let hash = preset_hash();
+    let study_hash = base.model_hash().unwrap_or_default();
     doc.push(Block::P(format!(
-        "Reproduction of Liu, Tai, Li, Dong, Wen, *Characteristic analysis of looseness-rubbing coupling fault in dual-disk rotor system*, on rotordyn's built-in `paper` model, read as documented in MODEL.md. Produced by rotordyn {} ({}), model hash `{}`.",
+        "Reproduction of Liu, Tai, Li, Dong, Wen, *Characteristic analysis of looseness-rubbing coupling fault in dual-disk rotor system*, on rotordyn's built-in `paper` model, read as documented in MODEL.md. Produced by rotordyn {} ({}). Model hash `{}`: the preset `paper` as written, the hash `rotordyn run paper` gives; with the study's integrator settings ({} steps/rev, {} revolutions, {} discarded) written into it the hash is `{}`.",
         env!("CARGO_PKG_VERSION"),
         if o.quick { "quick mode: coarse time step and short records, for a first look only" } else { "full resolution" },
-        &hash[..hash.len().min(16)]
+        &hash[..hash.len().min(16)],
+        base.integrator.steps_per_rev,
+        base.integrator.revs,
+        base.integrator.discard_revs,
+        &study_hash[..study_hash.len().min(16)]
     )));
     let out = &o.out;
     for s in stages {
@@ -978,7 +989,7 @@ fn provenance(
     let i = &base.integrator;
     doc.push(Block::List(vec![
         format!("rotordyn {} — `rotordyn paper{}`", env!("CARGO_PKG_VERSION"), if res.quick { " --quick" } else { "" }),
-        format!("model: preset `paper`, hash `{}`", base.model_hash().unwrap_or_default()),
+        format!("model: preset `paper`, hash `{}` (SHA-256 of the canonical TOML of the preset as written, as in `rotordyn run paper`'s summary); with the study's integrator settings `{}`", preset_hash(), base.model_hash().unwrap_or_default()),
         format!("integrator: {:?}, γ = {}, β = {}, {} steps/rev, {} revolutions, {} discarded, Newton tolerances {:.0e} (residual) / {:.0e} (increment), event location {}", i.scheme, i.gamma(), i.beta(), res.steps_per_rev, res.revs, res.discard, i.tol_residual, i.tol_increment, if i.event_location { "on" } else { "off" }),
         format!("certificate of the nine cases' verdicts (both looseness laws): {}", match res.certify {
             Certify::Full => format!("full — Δt, Δt/2, Δt/4 ({}, {}, {} steps/rev), persistence over {} more revolutions, reference integrator", res.steps_per_rev, 2 * res.steps_per_rev, 4 * res.steps_per_rev, res.revs - res.discard),
