@@ -237,6 +237,9 @@ pub(crate) enum LegendKind {
     Line(Dash),
     Dot,
     Box,
+    /// An open diamond (white inside, outlined in the entry's colour): the
+    /// Campbell diagram's critical-speed marker.
+    Diamond,
 }
 
 /// Where a legend goes inside the plotting rectangle.
@@ -354,6 +357,20 @@ pub(crate) fn legend<DB: DrawingBackend>(
             LegendKind::Dot => {
                 area.draw(&Circle::new((kx + key / 2, cy), 5, e.color.filled()))
                     .map_err(de)?;
+            }
+            LegendKind::Diamond => {
+                let (x, y) = (kx + key / 2, cy);
+                let r = 7;
+                area.draw(&Polygon::new(
+                    vec![(x, y - r), (x + r, y), (x, y + r), (x - r, y)],
+                    WHITE.filled(),
+                ))
+                .map_err(de)?;
+                area.draw(&PathElement::new(
+                    vec![(x, y - r), (x + r, y), (x, y + r), (x - r, y), (x, y - r)],
+                    e.color.stroke_width(2),
+                ))
+                .map_err(de)?;
             }
             LegendKind::Box => {
                 area.draw(&Rectangle::new(

@@ -63,6 +63,15 @@ fn writes_files_with_labels_and_legend() {
         ],
     );
     assert_eq!(check_png(&dir.join("campbell.png")), (1200, 850));
+    // issue 19: the legend's key is the marker the plot draws, an open
+    // diamond (one per critical speed, one in the legend), not a dot
+    let text = std::fs::read_to_string(dir.join("campbell.svg")).unwrap();
+    assert!(!text.contains("<circle"), "a dot in the Campbell diagram");
+    let diamonds = text
+        .lines()
+        .filter(|l| l.starts_with("<polygon") && l.contains("fill=\"#FFFFFF\""))
+        .count();
+    assert_eq!(diamonds, data().criticals.len() + 1, "{text}");
 }
 
 #[test]

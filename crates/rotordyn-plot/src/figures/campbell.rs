@@ -232,7 +232,7 @@ impl Figure for Prepared<'_> {
             entries.push(LegendEntry {
                 label: "critical speed".to_string(),
                 color: INK,
-                kind: LegendKind::Dot,
+                kind: LegendKind::Diamond,
             });
         }
         let mut avoid: Vec<Vec<(f64, f64)>> = d
