@@ -19,8 +19,11 @@
 //! rests there; with `rest_capture = 0` the engine reproduces its previous
 //! results); the Parquet files once more when float columns began to be
 //! written byte-stream split (issue 20: the same values bit for bit, read
-//! back and compared, in 57 % of the bytes; no other file changed). A
-//! change of results that
+//! back and compared, in 57 % of the bytes; no other file changed); the
+//! summaries once more when they began to give the element extrema and
+//! state times per window, whole run and kept window (issue 19; the
+//! `windows` block is new, every other field is unchanged). A change of
+//! results that
 //! an issue asks for re-pins them, and its commit says which outputs
 //! changed and why. Set `ROTORDYN_GOLDEN_PRINT=1` to print the current
 //! digests.
@@ -34,10 +37,10 @@ mod common;
 const PINNED: &[(&str, &str)] = &[
     ("g1/poincare.parquet", "76da82e06a287334"),
     ("g1/probes.parquet", "589f489d484e2911"),
-    ("g1/summary.json", "a9c8626148317fa4"),
+    ("g1/summary.json", "16210dd8fd0f8fd5"),
     ("g2/poincare.parquet", "6f88d91827a992e8"),
     ("g2/probes.parquet", "a041a3d0a0b6e637"),
-    ("g2/summary.json", "465b777aa8709f1a"),
+    ("g2/summary.json", "1a50f4b658da9821"),
     ("g3/bifurcation.png", "f669ea539d920e02"),
     ("g3/bifurcation.svg", "ee6c4a3cd479b168"),
     ("g3/journal.jsonl", "64abbb40903e5db1"),

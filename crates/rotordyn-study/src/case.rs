@@ -25,6 +25,7 @@ use crate::run::{run_case, CaseOutcome, SolverFailure, VerdictChecks};
 use crate::sanity::Warning;
 use crate::settings::{add_probes, check_modes, settings_from_model, RunOverrides};
 use crate::validity::ModelValidity;
+use crate::windows::Windows;
 use rotordyn_fe::RotorSystem;
 use rotordyn_model::Model;
 use rotordyn_signals::certificate::Certificate;
@@ -45,7 +46,8 @@ pub struct Case {
 
 impl Case {
     /// The case of a loaded model, at its operating speed, observed at its
-    /// first `.y` probe (or its first probe, or node 1).
+    /// first `.y` probe (or its first probe; without probes at its first
+    /// active fault, [`crate::observe::default_observation`]).
     pub fn new(loaded: LoadedModel) -> Result<Case> {
         Case::configure(loaded, &CaseConfig::default())
     }
@@ -62,9 +64,9 @@ impl Case {
         let probes = &loaded.model.output.probes;
         let first_y = probes.iter().find(|p| p.ends_with(".y")).or(probes.first());
         let observe = match (config.observe, first_y) {
-            (Some(o), _) => Observe::parse(&sys, o)?,
-            (None, Some(p)) => Observe::parse(&sys, p)?,
-            (None, None) => Observe::node(&sys, 1)?,
+            (Some(o), _) => Observe::parse_in(&loaded.model, &sys, o)?,
+            (None, Some(p)) => Observe::parse_in(&loaded.model, &sys, p)?,
+            (None, None) => crate::observe::default_observation(&loaded.model, &sys)?,
         };
         Ok(Case {
             speed_rpm: config.speed_rpm.unwrap_or(loaded.model.operating.speed_rpm),
@@ -94,7 +96,7 @@ impl Case {
     /// Observes the case at `what`: a node (`node4`, `4`; a pedestal node
     /// pairs with the x of the shaft node above it) or a DOF (`node4.y`).
     pub fn observe(mut self, what: &str) -> Result<Case> {
-        self.observe = Observe::parse(&self.sys, what)?;
+        self.observe = Observe::parse_in(&self.loaded.model, &self.sys, what)?;
         Ok(self)
     }
 
@@ -121,7 +123,8 @@ impl Case {
         };
         let sys = assemble(&loaded.model, &loaded.name)?;
         let settings = case_settings(&loaded, &sys, &self.overrides)?;
-        let observe = Observe::parse(&sys, &self.observe.dof)?;
+        let mut observe = Observe::parse(&sys, &self.observe.dof)?;
+        observe.label = self.observe.label.clone();
         Ok(Case {
             loaded,
             sys,
@@ -279,13 +282,24 @@ fn case_settings(
 ) -> Result<TransientSettings> {
     let mut settings = settings_from_model(&loaded.model);
     overrides.apply(&mut settings, &loaded.name)?;
-    let probes: Vec<&str> = loaded
-        .model
-        .output
-        .probes
+    // physical names (`disk2.y`) stand for a DOF of this mesh; without
+    // probes the model records its faults' DOFs
+    let model = &loaded.model;
+    let listed = if model.output.probes.is_empty() {
+        model.fault_probes()
+    } else {
+        model.output.probes.clone()
+    };
+    let probes = listed
         .iter()
-        .map(String::as_str)
-        .collect();
+        .map(|p| {
+            loaded
+                .model
+                .probe_dof_name(p)
+                .map_err(|why| Error::input(format!("probe `{p}`: {why}")))
+        })
+        .collect::<Result<Vec<String>>>()?;
+    let probes: Vec<&str> = probes.iter().map(String::as_str).collect();
     add_probes(&mut settings, sys, &probes)?;
     Ok(settings)
 }
@@ -356,6 +370,11 @@ impl CaseRun {
             speed_rpm: self.outcome.speed_rpm,
             settings: &self.settings,
             solver: &r.summary,
+            windows: Windows::of(
+                r,
+                self.settings.period(r.omega_rad_s).unwrap_or(f64::NAN),
+                self.settings.discard_periods,
+            ),
             diverged: &r.diverged,
             observe: &self.outcome.observe,
             model_validity: ModelValidity::of(&self.outcome),
@@ -387,8 +406,12 @@ pub struct RunSummary<'a> {
     pub speed_rpm: f64,
     /// Transient settings.
     pub settings: &'a TransientSettings,
-    /// The solver's summary.
+    /// The solver's summary. Its `output_extrema` and `state_time` cover
+    /// the whole run, the discarded start-up transient included; `windows`
+    /// gives them for the whole run and for the kept window, labelled.
     pub solver: &'a rotordyn_transient::Summary,
+    /// Element extrema and state times per time window ([`Windows`]).
+    pub windows: Windows,
     /// Divergence, when the run diverged.
     pub diverged: &'a Option<rotordyn_transient::Divergence>,
     /// Observation.

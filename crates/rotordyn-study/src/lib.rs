@@ -12,6 +12,8 @@
 //!   behind a verdict's certificate; [`validity`]: model validity.
 //! - [`critical`]: the critical speeds over the default range (to 1.25 ×
 //!   60·f of the highest followed mode at rest).
+//! - [`windows`]: element extrema and state times over the whole run and
+//!   over the kept window, labelled (`summary.json`'s `windows`).
 //! - [`sanity`]: pre-flight physics checks (time step against the stiffest
 //!   mode and contact frequencies, conditioning, sag, speed past the mesh).
 //! - [`load`]: models from files, presets, TOML text, dotted-path
@@ -33,6 +35,7 @@ pub mod run;
 pub mod sanity;
 pub mod settings;
 pub mod validity;
+pub mod windows;
 
 pub use analysis::{accuracy_floor, analyse, Analysis};
 pub use case::{Case, CaseConfig, CaseRun, FailedRunSummary, RunSummary};
@@ -51,3 +54,4 @@ pub use settings::{
     RunOverrides,
 };
 pub use validity::{validity_label, ModelValidity};
+pub use windows::{WindowStats, Windows};
