@@ -810,23 +810,7 @@ fn probes(model: &Model, ck: &Checker<'_>) -> R {
                 "must name a DOF like \"node4.y\" (directions x, y, rx, ry)",
             ));
         };
-        let ok = if (1..=n_shaft).contains(&node) {
-            true
-        } else if let Some(q) = node
-            .checked_sub(n_shaft + 1)
-            .and_then(|k| model.pedestals.get(k))
-        {
-            q.support != Support::Rigid
-                && q.directions.iter().any(|d| {
-                    matches!(
-                        (d, dir),
-                        (PedestalDirection::X, "x") | (PedestalDirection::Y, "y")
-                    )
-                })
-        } else {
-            false
-        };
-        if !ok {
+        if !model.has_dof(node, dir) {
             return Err(ck.invalid(
                 &p,
                 format!("\"{name}\""),
