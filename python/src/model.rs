@@ -243,9 +243,10 @@ impl Model {
         let omegas = rad_s_of(&speeds)?;
         let sys = assemble(&self.loaded)?;
         let lin = rotordyn_fe::linearization_of(&self.loaded.model);
-        let r = py
+        let mut r = py
             .detach(|| rotordyn_linear::campbell(&sys, &omegas, modes, lin))
             .map_err(linear_err(&self.loaded.name))?;
+        rotordyn_study::speeds_as_given(&mut r.speeds_rpm, &speeds);
         to_py(py, &r)
     }
 
@@ -270,9 +271,10 @@ impl Model {
             )));
         }
         let lin = rotordyn_fe::linearization_of(&self.loaded.model);
-        let r = py
+        let mut r = py
             .detach(|| rotordyn_linear::unbalance_response(&sys, &omegas, &nodes, lin))
             .map_err(linear_err(&self.loaded.name))?;
+        rotordyn_study::speeds_as_given(&mut r.speeds_rpm, &speeds);
         to_py(py, &r)
     }
 

@@ -50,8 +50,8 @@ pub use run::{
     VerdictChecks,
 };
 pub use settings::{
-    add_probes, check_modes, check_run_size, rpm_to_rad_s, settings_from_model, start_state,
-    RunOverrides,
+    add_probes, check_modes, check_run_size, rpm_to_rad_s, settings_from_model, speeds_as_given,
+    start_state, RunOverrides,
 };
 pub use validity::{validity_label, ModelValidity};
 pub use windows::{WindowStats, Windows};

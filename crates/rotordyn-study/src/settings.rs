@@ -143,6 +143,16 @@ pub fn rpm_to_rad_s(rpm: f64) -> f64 {
     rpm * std::f64::consts::PI / 30.0
 }
 
+/// Puts back the speeds (rpm) as the user gave them (`0.3`) into a result's
+/// speed list computed from rad/s (Ω·30/π = `0.30000000000000004`): the
+/// results are computed at exactly those Ω, one per speed, in order, so
+/// only the printed rpm changes. Lists of another length are left alone.
+pub fn speeds_as_given(back: &mut [f64], asked: &[f64]) {
+    if back.len() == asked.len() {
+        back.copy_from_slice(asked);
+    }
+}
+
 /// Command-line overrides of the model's `[integrator]` (None keeps the model's).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct RunOverrides {

@@ -76,15 +76,6 @@ pub fn modal(model_arg: &str, speed_rpm: Option<f64>, json: bool) -> CliResult<(
     Ok(())
 }
 
-/// The speeds as the user gave them (`0.3`), not as they come back from
-/// rad/s (Ω·30/π = `0.30000000000000004`): the results are computed at
-/// exactly those Ω, one per speed, in order.
-fn same_speeds(back: &mut [f64], asked: &[f64]) {
-    if back.len() == asked.len() {
-        back.copy_from_slice(asked);
-    }
-}
-
 /// `rotordyn campbell MODEL --speeds a:b:step --out DIR`.
 pub fn campbell(
     model_arg: &str,
@@ -106,7 +97,7 @@ pub fn campbell(
     // modes a second time, and the undamped system too).
     let (mut r, crit) =
         lin::campbell_with_criticals(&sys, &omegas, n_modes, l, 1.0).map_err(lerr(&lm.name))?;
-    same_speeds(&mut r.speeds_rpm, &rpm);
+    rotordyn_study::speeds_as_given(&mut r.speeds_rpm, &rpm);
     for w in &r.warnings {
         eprintln!("warning [campbell-track]: {w}");
     }
@@ -253,7 +244,7 @@ pub fn unbalance(
         }
     }
     let mut r = lin::unbalance_response(&sys, &omegas, nodes, l).map_err(lerr(&lm.name))?;
-    same_speeds(&mut r.speeds_rpm, &rpm);
+    rotordyn_study::speeds_as_given(&mut r.speeds_rpm, &rpm);
     let mut table =
         Table::new("unbalance").with("speed [rpm]", ColumnData::F64(r.speeds_rpm.clone()));
     for n in &r.nodes {
