@@ -65,6 +65,21 @@ fn journal_indices(dir: &Path) -> Vec<u64> {
         .collect()
 }
 
+/// Every record of a sweep folder's journal, in file order (each line must parse).
+fn journal_records(dir: &Path) -> Vec<serde_json::Value> {
+    let text = std::fs::read_to_string(dir.join("journal.jsonl")).unwrap();
+    text.lines()
+        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()["record"].clone())
+        .collect()
+}
+
+/// The record of the point whose first parameter is `rpm`.
+fn record_at(recs: &[serde_json::Value], rpm: f64) -> &serde_json::Value {
+    recs.iter()
+        .find(|r| r["values"][0].as_f64() == Some(rpm))
+        .unwrap_or_else(|| panic!("no point at {rpm} rpm"))
+}
+
 #[test]
 fn thread_count_does_not_change_a_byte() {
     let base = scratch("threads");
@@ -321,17 +336,9 @@ fn a_diverging_point_is_recorded_and_the_sweep_goes_on() {
         .arg(&out);
     let o = ok(c);
     assert!(String::from_utf8_lossy(&o.stdout).contains("1 diverged"));
-    let text = std::fs::read_to_string(out.join("journal.jsonl")).unwrap();
-    let recs: Vec<serde_json::Value> = text
-        .lines()
-        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()["record"].clone())
-        .collect();
+    let recs = journal_records(&out);
     assert_eq!(recs.len(), 2);
-    let at = |rpm: f64| {
-        recs.iter()
-            .find(|r| r["values"][0].as_f64() == Some(rpm))
-            .unwrap()
-    };
+    let at = |rpm: f64| record_at(&recs, rpm);
     assert_eq!(at(4500.0)["status"], "ok");
     // --verify-dt ran the Δt/2 twin of the completed point.
     assert!(!at(4500.0)["verdict_half_dt"].as_str().unwrap().is_empty());
@@ -403,17 +410,10 @@ fn verify_dt_agrees_on_a_linear_rotor_and_its_1x_is_the_harmonic_response() {
         })
         .collect();
     assert_eq!(harmonic.len(), 2);
-    let journal = std::fs::read_to_string(out.join("journal.jsonl")).unwrap();
-    let recs: Vec<serde_json::Value> = journal
-        .lines()
-        .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()["record"].clone())
-        .collect();
+    let recs = journal_records(&out);
     assert_eq!(recs.len(), 2);
     for (rpm, amp) in harmonic {
-        let r = recs
-            .iter()
-            .find(|r| r["values"][0].as_f64() == Some(rpm))
-            .unwrap_or_else(|| panic!("no point at {rpm} rpm"));
+        let r = record_at(&recs, rpm);
         assert_eq!(r["verdict"], "period-1", "{rpm} rpm: {r}");
         assert_eq!(r["verdict_half_dt"], r["verdict"], "{rpm} rpm: {r}");
         assert_eq!(r["dt_sensitive"], false);
