@@ -62,7 +62,8 @@ pub fn analyze(
         )));
     }
     let (x, y) = (samples("x", &x)?, samples("y", &y)?);
-    let mut options = AnalyzeOptions::default();
+    // the measured-data defaults of `rotordyn analyze` (noise floor, delay section)
+    let mut options = AnalyzeOptions::measured();
     options.classify.rel_tol = tol;
     let extras = AnalysisExtras {
         velocity: None,

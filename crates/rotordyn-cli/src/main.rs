@@ -217,6 +217,20 @@ enum Command {
         /// Period-test tolerance as a fraction of the attractor span (measured data: noise, interpolation).
         #[arg(long, default_value_t = 1e-2)]
         tol: f64,
+        /// Keep only this band before the analysis, in orders of the running
+        /// speed, `LO:HI` (e.g. `0:10`: a 10X low-pass; zero-phase).
+        #[arg(long, value_name = "LO:HI")]
+        band: Option<String>,
+        /// Measurement noise (standard deviation, in the signal's units) that the
+        /// period test ignores: `auto` estimates it from the record's upper band,
+        /// `off` ignores none, or a number.
+        #[arg(
+            long,
+            default_value = "auto",
+            value_name = "auto|off|SIGMA",
+            allow_negative_numbers = true
+        )]
+        noise: String,
         /// Print the result as JSON.
         #[arg(long)]
         json: bool,
@@ -362,6 +376,8 @@ fn run(cli: Cli) -> CliResult<()> {
             y,
             tach,
             tol,
+            band,
+            noise,
             json,
         } => {
             let a = commands::analyze::AnalyzeArgs {
@@ -372,6 +388,8 @@ fn run(cli: Cli) -> CliResult<()> {
                 y,
                 tach,
                 tol,
+                band,
+                noise,
                 json,
             };
             commands::analyze::run(&signal, &a)

@@ -73,6 +73,7 @@ mod columns;
 pub mod csv_signal;
 pub mod error;
 pub mod invariant_curve;
+pub mod measured;
 pub mod orbit;
 pub mod poincare;
 pub mod rng;

@@ -3,11 +3,19 @@
 //! peak alternation, orbit shape, Poincaré section (interpolated at
 //! once-per-revolution instants from the running speed or a key-phasor
 //! column) and the motion classification with its numbers.
+//!
+//! Measured data: the period test ignores section differences below the
+//! measurement noise (estimated from the record's upper band, or given with
+//! `--noise`), the section's second coordinate is the displacement a quarter
+//! revolution later (no differentiated noise), and `--band LO:HI` keeps only
+//! those orders (`rotordyn_signals::measured`). Amplitudes are printed in the
+//! unit the column header names (`x [m]`, `y (mm)`), metres as µm.
 
 use super::common::print_json;
 use crate::error::{CliError, CliResult};
 use rotordyn_signals::analyze::{analyze_input, AnalysisExtras, AnalyzeOptions};
 use rotordyn_signals::csv_signal::CsvOptions;
+use rotordyn_signals::measured::NoiseFloor;
 use std::path::Path;
 
 /// Options of `analyze`.
@@ -27,6 +35,10 @@ pub struct AnalyzeArgs {
     pub tach: Option<String>,
     /// Relative tolerance of the period test (fraction of the attractor span).
     pub tol: f64,
+    /// Band kept, `LO:HI` in orders (None: the whole record).
+    pub band: Option<String>,
+    /// Noise floor: `auto`, `off` or a standard deviation in signal units.
+    pub noise: String,
     /// Print JSON.
     pub json: bool,
 }
@@ -88,15 +100,20 @@ pub fn run(signal: &Path, a: &AnalyzeArgs) -> CliResult<()> {
             a.tol
         )));
     }
-    let mut options = AnalyzeOptions::default();
     // Measured data: noise and the interpolation of once-per-revolution
     // samples between samples set the floor, not round-off.
+    let mut options = AnalyzeOptions::measured();
     options.classify.rel_tol = a.tol;
+    if let Some(m) = options.measured.as_mut() {
+        m.noise = noise_floor(&a.noise)?;
+        m.band_orders = a.band.as_deref().map(band_orders).transpose()?;
+    }
     let r = analyze_input(&t.x, &y, t.fs_hz, rev, &extras, &options)
         .map_err(|e| CliError::input(format!("{}: {e}", signal.display())))?;
     if a.json {
         return print_json(&r);
     }
+    let unit = Unit::of(t.y_name.as_deref().unwrap_or("y"));
     println!(
         "{}: x = `{}`, y = `{}`, {} samples at {} Hz, {:.1} revolutions at {:.1} rpm",
         signal.display(),
@@ -108,14 +125,41 @@ pub fn run(signal: &Path, a: &AnalyzeArgs) -> CliResult<()> {
         rev * 60.0
     );
     println!(
-        "order amplitudes of {} ({:?} window):",
-        r.y.name, r.y.orders.window
+        "order amplitudes of {} ({:?} window){}:",
+        r.y.name,
+        r.y.orders.window,
+        unit.heading()
     );
     for l in &r.y.orders.lines {
         println!(
-            "  {:>5}  {:>10.4e} at {:.2} Hz",
-            l.label, l.amplitude, l.freq_hz
+            "  {:>5}  {:>10.4e}{} at {:.2} Hz",
+            l.label,
+            l.amplitude,
+            unit.suffix(l.amplitude),
+            l.freq_hz
         );
+    }
+    if let Some(m) = &r.measured {
+        if let Some([lo, hi]) = m.band_orders {
+            println!("band: orders {lo} to {hi} kept (zero-phase)");
+        }
+        match (m.noise_std, m.noise_band_hz) {
+            (Some(s), band) => println!(
+                "noise: σ = {:.4e}{}{}; the period test ignores section differences below {:.4e}{} (z = {:.2}, σ in the analysed band {:.4e})",
+                s,
+                unit.suffix(s),
+                band.map(|[a, b]| format!(" (estimated from {a:.0}–{b:.0} Hz)"))
+                    .unwrap_or_else(|| " (given)".into()),
+                m.period_floor,
+                unit.suffix(m.period_floor),
+                m.z,
+                m.section_noise_std
+            ),
+            (None, _) if a.noise == "off" => println!("noise: off (--noise off)"),
+            (None, _) => println!(
+                "noise: not estimated (the rate is below 67× the running speed, so the motion may fill the spectrum); give it with --noise SIGMA"
+            ),
+        }
     }
     let opt = |v: Option<f64>| v.map(|v| format!("{v:.3}")).unwrap_or_else(|| "—".into());
     println!(
@@ -128,10 +172,81 @@ pub fn run(signal: &Path, a: &AnalyzeArgs) -> CliResult<()> {
         "orbit: clipping index {:.2} (≈1 ellipse, >3 clipped/trapezoidal)",
         r.orbit.clipping_index
     );
-    println!("Poincaré section: {} points", r.poincare.x.len());
+    println!(
+        "Poincaré section: {} points{}",
+        r.poincare.x.len(),
+        if r.measured.is_some() {
+            " (displacement and the displacement ¼ revolution later)"
+        } else {
+            ""
+        }
+    );
     println!(
         "motion: {} — {}",
         r.classification.verdict, r.classification.reason
     );
     Ok(())
+}
+
+/// `--noise`: `auto`, `off` or a standard deviation ≥ 0.
+fn noise_floor(text: &str) -> CliResult<NoiseFloor> {
+    match text.trim() {
+        "auto" => Ok(NoiseFloor::Estimate),
+        "off" => Ok(NoiseFloor::Off),
+        v => match v.parse::<f64>() {
+            Ok(s) if s.is_finite() && s >= 0.0 => Ok(NoiseFloor::Given(s)),
+            _ => Err(CliError::input(format!(
+                "--noise {text}: allowed `auto`, `off`, or a standard deviation ≥ 0 in the signal's units"
+            ))),
+        },
+    }
+}
+
+/// `--band LO:HI` in orders, 0 ≤ LO < HI.
+fn band_orders(text: &str) -> CliResult<[f64; 2]> {
+    let bad = || {
+        CliError::input(format!(
+            "--band {text}: allowed LO:HI in orders of the running speed, 0 ≤ LO < HI (e.g. 0:10)"
+        ))
+    };
+    let (lo, hi) = text.split_once(':').ok_or_else(bad)?;
+    let (lo, hi): (f64, f64) = (
+        lo.trim().parse().map_err(|_| bad())?,
+        hi.trim().parse().map_err(|_| bad())?,
+    );
+    if lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo {
+        Ok([lo, hi])
+    } else {
+        Err(bad())
+    }
+}
+
+/// The unit a column header names (`y [m]`, `y (mm)`), for printing.
+struct Unit(Option<String>);
+
+impl Unit {
+    fn of(header: &str) -> Unit {
+        let h = header.trim_end();
+        let inner = [('[', ']'), ('(', ')')].iter().find_map(|&(open, close)| {
+            let body = h.strip_suffix(close)?;
+            let at = body.rfind(open)?;
+            Some(body[at + open.len_utf8()..].trim().to_string())
+        });
+        Unit(inner.filter(|u| !u.is_empty()))
+    }
+
+    fn heading(&self) -> String {
+        match &self.0 {
+            Some(u) => format!(", in {u}"),
+            None => ", in the signal's units (no unit in the column header)".into(),
+        }
+    }
+
+    fn suffix(&self, v: f64) -> String {
+        match self.0.as_deref() {
+            Some("m") => format!(" m ({:.3} µm)", v * 1e6),
+            Some(u) => format!(" {u}"),
+            None => String::new(),
+        }
+    }
 }
