@@ -257,7 +257,8 @@ enum Command {
         /// Band order: freq (frequency order, paper Table 1) or natural (MATLAB wenergy).
         #[arg(long, default_value = "freq")]
         order: String,
-        /// Column (CSV; default: the first numeric column that is not time) or probe (run folder).
+        /// Column (CSV; default: the first numeric column that is not time) or probe
+        /// (run folder; default: the DOF the run observed, `summary.json`'s `observe.dof`).
         #[arg(long)]
         column: Option<String>,
         /// Running speed (rpm): flags the band holding 2X.

@@ -5,8 +5,8 @@
 //! packet tree (default db44, 4 levels, symmetric extension) and the energy
 //! share of each terminal band is reported in frequency order (or natural
 //! order), with the band holding 2X flagged when `--rpm` is given. SIGNAL is
-//! a CSV file with a header, or a `rotordyn run` output folder with `--column`
-//! naming a probe (e.g. `node4.y`); a `.parquet` or `.npy` file is read by
+//! a CSV file with a header, or a `rotordyn run` output folder (its observed
+//! probe, or `--column` naming another, e.g. `node6.y`); a `.parquet` or `.npy` file is read by
 //! column as a CSV one (see `signal_file`).
 
 use super::common::print_json;
@@ -50,12 +50,14 @@ pub fn read_input(
     if path.is_dir() {
         let pq = path.join("probes.parquet");
         let t = Table::read_parquet(&pq).map_err(|e| CliError::input(e.to_string()))?;
-        let probe = column.ok_or_else(|| {
-            CliError::input(format!(
-                "{}: a run folder needs --column PROBE (e.g. node4.y)",
-                path.display()
-            ))
-        })?;
+        let observed;
+        let probe = match column {
+            Some(c) => c,
+            None => {
+                observed = observed_probe(path)?;
+                observed.as_str()
+            }
+        };
         let names: Vec<&str> = t.columns.iter().map(|c| c.name.as_str()).collect();
         let col = t
             .columns
@@ -95,6 +97,29 @@ pub fn read_input(
     };
     let table = super::signal_file::read_signal(path, &opts)?;
     Ok((table.x_name, table.x, table.fs_hz))
+}
+
+/// The DOF the run observed (`summary.json`'s `observe.dof`, e.g. `node4.y`):
+/// the probe `bands` takes from a run folder without `--column`.
+fn observed_probe(run: &Path) -> CliResult<String> {
+    let path = run.join("summary.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        CliError::input(format!(
+            "{}: {e}; name the probe with --column PROBE (e.g. node4.y)",
+            path.display()
+        ))
+    })?;
+    let v: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+    v["observe"]["dof"]
+        .as_str()
+        .map(str::to_string)
+        .ok_or_else(|| {
+            CliError::input(format!(
+                "{}: no `observe.dof`; name the probe with --column PROBE (e.g. node4.y)",
+                path.display()
+            ))
+        })
 }
 
 #[derive(Serialize)]
