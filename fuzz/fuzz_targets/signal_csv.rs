@@ -36,6 +36,7 @@ fn option_sets() -> Vec<CsvOptions> {
             tach_column: Some("k".into()),
             tach_threshold: Some(0.5),
             min_revolutions: 2,
+            max_gap: 3,
             ..Default::default()
         },
     ]

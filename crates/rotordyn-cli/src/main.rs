@@ -231,6 +231,10 @@ enum Command {
             allow_negative_numbers = true
         )]
         noise: String,
+        /// Fill runs of up to N missing samples (empty or NaN cells of the x and
+        /// y columns) by linear interpolation; 0 refuses any (the default).
+        #[arg(long, default_value_t = 0, value_name = "N")]
+        fill_gaps: usize,
         /// Print the result as JSON.
         #[arg(long)]
         json: bool,
@@ -379,6 +383,7 @@ fn run(cli: Cli) -> CliResult<()> {
             tol,
             band,
             noise,
+            fill_gaps,
             json,
         } => {
             let a = commands::analyze::AnalyzeArgs {
@@ -391,6 +396,7 @@ fn run(cli: Cli) -> CliResult<()> {
                 tol,
                 band,
                 noise,
+                fill_gaps,
                 json,
             };
             commands::analyze::run(&signal, &a)

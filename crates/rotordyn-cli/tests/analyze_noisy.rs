@@ -8,8 +8,10 @@
 //! put in (5 %: the median of ≈ 7,700 exponential bins has a standard error
 //! of about 1 %); without the noise floor (`--noise off`) the same record is
 //! not period-1 (the floor, not luck, decides); a band of 0–10X leaves the
-//! verdict; amplitudes are printed in µm from the `[m]` header; bad `--band`
-//! and `--noise` values are input errors naming the flag.
+//! verdict; two 2-sample dropouts are refused by default and filled with
+//! `--fill-gaps 2` (verdict unchanged); amplitudes are printed in µm from the
+//! `[m]` header; bad `--band` and `--noise` values are input errors naming
+//! the flag.
 
 use rotordyn_signals::rng::SplitMix64;
 use std::path::Path;
@@ -125,6 +127,33 @@ fn a_noisy_rig_record_of_a_period_1_run_is_period_1() {
     let (code, out_band, err) = analyze(&noisy, &["--band", "0:10"]);
     assert_eq!(code, 0, "{err}");
     assert_eq!(motion(&out_band), "period-1", "{out_band}");
+
+    // two short dropouts (empty x cells, NaN y cells): refused by default,
+    // filled with --fill-gaps, the verdict unchanged
+    let text = std::fs::read_to_string(&noisy).unwrap();
+    let mut holed = String::new();
+    for (i, line) in text.lines().enumerate() {
+        let row = i as i64 - 1; // data row index (line 1 is the header)
+        if matches!(row, 1000 | 1001 | 20_000 | 20_001) {
+            let t = line.split(',').next().unwrap();
+            holed.push_str(&format!("{t},,NaN\n"));
+        } else {
+            holed.push_str(line);
+            holed.push('\n');
+        }
+    }
+    let gaps = dir.join("gaps.csv");
+    std::fs::write(&gaps, holed).unwrap();
+    let (code, _, err) = analyze(&gaps, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("line 1002"), "{err}");
+    let (code, out_gaps, err) = analyze(&gaps, &["--fill-gaps", "2"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out_gaps.contains("gaps: 8 missing sample(s) in 4 gap(s)"),
+        "{out_gaps}"
+    );
+    assert_eq!(motion(&out_gaps), "period-1", "{out_gaps}");
 
     for (flag, value) in [
         ("--band", "10:2"),

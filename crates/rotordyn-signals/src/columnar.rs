@@ -109,8 +109,20 @@ fn read(
             ColumnValues::Other { .. } => Err(not_numeric(c, 0)),
         }
     };
-    let x = used(ch.x)?;
-    let y = ch.y.map(used).transpose()?;
+    // a signal column may hold NaN (a missing sample) when gaps are filled
+    let signal = |c: usize| -> Result<Vec<f64>> {
+        match &columns[c].1 {
+            ColumnValues::F64(v) if opts.max_gap > 0 => {
+                match v.iter().position(|x| x.is_infinite()) {
+                    Some(row) => Err(not_numeric(c, row)),
+                    None => Ok(v.clone()),
+                }
+            }
+            _ => used(c),
+        }
+    };
+    let x = signal(ch.x)?;
+    let y = ch.y.map(signal).transpose()?;
     let t = ch
         .time
         .map(|c| used(c).map(|v| v.into_iter().map(|s| s * ch.time_scale).collect()))

@@ -178,11 +178,16 @@ pub(crate) fn choose(
 pub(crate) fn finish(
     headers: Vec<String>,
     ch: &Choice,
-    s: Samples,
+    mut s: Samples,
     line_of: &dyn Fn(usize) -> u64,
     opts: &CsvOptions,
 ) -> Result<SignalTable> {
     let n = s.x.len();
+    let mut filled = fill_gaps(&mut s.x, ch.x, &headers, line_of, opts.max_gap)?;
+    if let (Some(y), Some(c)) = (s.y.as_mut(), ch.y) {
+        let fy = fill_gaps(y, c, &headers, line_of, opts.max_gap)?;
+        filled = (filled.0 + fy.0, filled.1 + fy.1);
+    }
     let fs_hz = match (opts.fs_hz, &s.t, ch.time) {
         (Some(fs), _, _) => fs,
         (None, Some(tv), Some(tc)) => {
@@ -276,7 +281,60 @@ pub(crate) fn finish(
         tach_edges_s,
         rev_hz,
         revolutions,
+        filled,
     })
+}
+
+/// Fills each run of NaN samples of `v` (at most `max_gap` long, inside the
+/// record) by linear interpolation between its neighbours; (samples, gaps)
+/// filled. Errors name the line of the run's first sample.
+fn fill_gaps(
+    v: &mut [f64],
+    column: usize,
+    headers: &[String],
+    line_of: &dyn Fn(usize) -> u64,
+    max_gap: usize,
+) -> Result<(usize, usize)> {
+    let (mut samples, mut gaps, mut i) = (0, 0, 0);
+    while i < v.len() {
+        if !v[i].is_nan() {
+            i += 1;
+            continue;
+        }
+        let end = (i..v.len()).find(|&k| !v[k].is_nan()).unwrap_or(v.len());
+        let len = end - i;
+        let where_ = if i == 0 {
+            Some("at the record's start")
+        } else if end == v.len() {
+            Some("at the record's end")
+        } else {
+            None
+        };
+        if len > max_gap || where_.is_some() {
+            return Err(SignalError::CsvGap {
+                line: line_of(i),
+                column: column + 1,
+                name: headers[column].clone(),
+                detail: match where_ {
+                    Some(w) => format!(
+                        "{len} missing sample(s) {w} cannot be interpolated; cut them from the record"
+                    ),
+                    None => format!(
+                        "{len} missing sample(s) in a row, more than --fill-gaps {max_gap} fills"
+                    ),
+                },
+            });
+        }
+        let (a, b) = (v[i - 1], v[end]);
+        for k in i..end {
+            let s = (k + 1 - i) as f64 / (len + 1) as f64;
+            v[k] = a + s * (b - a);
+        }
+        samples += len;
+        gaps += 1;
+        i = end;
+    }
+    Ok((samples, gaps))
 }
 
 /// A CSV-worded error of the shared checks, reworded for a column format
@@ -313,6 +371,12 @@ pub(crate) fn for_columns(format: &'static str, e: SignalError) -> SignalError {
              choose another column"
         ),
         SignalError::CsvBadTime {
+            line,
+            column,
+            name,
+            detail,
+        }
+        | SignalError::CsvGap {
             line,
             column,
             name,

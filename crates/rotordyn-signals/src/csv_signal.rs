@@ -56,6 +56,11 @@ pub struct CsvOptions {
     pub delimiter: u8,
     /// Minimum number of revolutions in the record (default 2).
     pub min_revolutions: usize,
+    /// Longest run of missing signal samples (empty or NaN cells of the x
+    /// and y columns) filled by linear interpolation between its neighbours
+    /// (default 0: a missing sample is an error). A longer gap, or one at the
+    /// record's start or end, is an error naming its line.
+    pub max_gap: usize,
 }
 
 impl Default for CsvOptions {
@@ -70,6 +75,7 @@ impl Default for CsvOptions {
             tach_threshold: None,
             delimiter: b',',
             min_revolutions: 2,
+            max_gap: 0,
         }
     }
 }
@@ -98,6 +104,9 @@ pub struct SignalTable {
     /// Number of revolutions covered (complete revolutions between edges with a
     /// tachometer, N f_rev / f_s otherwise).
     pub revolutions: Option<f64>,
+    /// Missing signal samples filled ([`CsvOptions::max_gap`]): (samples, gaps).
+    #[serde(default)]
+    pub filled: (usize, usize),
 }
 
 impl SignalTable {
@@ -270,8 +279,17 @@ pub fn read_signal_csv<R: Read>(reader: R, opts: &CsvOptions) -> Result<SignalTa
         if let (Ok(ch), None) = (&choice, &bad_cell) {
             let mut row = || -> Result<()> {
                 let cell = |c: usize| parse_cell(rec.get(c).unwrap_or(""), l, c, &headers);
-                let vx = cell(ch.x)?;
-                let vy = ch.y.map(cell).transpose()?;
+                // a signal cell may be missing (empty or NaN) when gaps are filled
+                let signal = |c: usize| {
+                    let text = rec.get(c).unwrap_or("").trim();
+                    if opts.max_gap > 0 && (text.is_empty() || text.eq_ignore_ascii_case("nan")) {
+                        Ok(f64::NAN)
+                    } else {
+                        cell(c)
+                    }
+                };
+                let vx = signal(ch.x)?;
+                let vy = ch.y.map(signal).transpose()?;
                 let vt = ch.time.map(cell).transpose()?;
                 let vk = ch.tach.map(cell).transpose()?;
                 x.push(vx);

@@ -148,6 +148,19 @@ pub enum SignalError {
         /// What is wrong.
         detail: String,
     },
+    /// Missing signal samples that cannot be filled (too long a run, or at an
+    /// end of the record; see `CsvOptions::max_gap`).
+    #[error("CSV line {line}, column {column} ('{name}'): {detail}")]
+    CsvGap {
+        /// 1-based line of the first missing sample.
+        line: u64,
+        /// 1-based column number.
+        column: usize,
+        /// Header name of the column.
+        name: String,
+        /// What is wrong.
+        detail: String,
+    },
     /// Low-level CSV parse or I/O failure (bad UTF-8, unreadable file).
     #[error("CSV read error{}: {message}", line.map(|l| format!(" at line {l}")).unwrap_or_default())]
     CsvIo {

@@ -292,3 +292,79 @@ fn time_headers_with_units_read_to_the_same_record() {
     assert_eq!((t.x, t.y), (vec![1.0, 3.0, 5.0], Some(vec![2.0, 4.0, 6.0])));
     assert!(t.time_s.is_none());
 }
+
+/// Short gaps (empty or NaN cells of the signal columns) are filled by linear
+/// interpolation when `max_gap` allows: exact for a linear signal (x = 2 + 3t
+/// to round-off), within (ωh)²/8 of the amplitude for a sine over a 3-sample
+/// gap (h = 4 samples between the neighbours); the same from columns
+/// (Parquet/`.npy`) as from CSV. A longer gap, a gap at either end, and any
+/// gap with the default `max_gap = 0` are errors naming the first missing
+/// sample's line.
+#[test]
+fn short_gaps_are_filled_and_long_ones_refused() {
+    use rotordyn_signals::columnar::{read_signal_columns, ColumnValues};
+    let fs = 1000.0;
+    let n = 400;
+    let missing = |i: usize| matches!(i, 50 | 120..=122 | 300..=301);
+    let mut text = String::from("time,x,y\n");
+    let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    for i in 0..n {
+        let t = i as f64 / fs;
+        let (x, y) = (2.0 + 3.0 * t, (TAU * 10.0 * t).sin());
+        let cell = |v: f64, empty: bool| match (missing(i), empty) {
+            (true, true) => String::new(),
+            (true, false) => "NaN".into(),
+            _ => format!("{v}"),
+        };
+        text.push_str(&format!("{t},{},{}\n", cell(x, true), cell(y, false)));
+        xs.push(if missing(i) { f64::NAN } else { x });
+        ys.push(if missing(i) { f64::NAN } else { y });
+    }
+    let o = CsvOptions {
+        max_gap: 3,
+        ..opts()
+    };
+    let t = read_signal_csv(text.as_bytes(), &o).unwrap();
+    assert_eq!(t.filled, (12, 6), "6 samples in 3 gaps, in x and in y");
+    let h = 4.0 / fs;
+    let sine_bound = (TAU * 10.0 * h).powi(2) / 8.0;
+    for i in (0..n).filter(|&i| missing(i)) {
+        let tt = i as f64 / fs;
+        assert!((t.x[i] - (2.0 + 3.0 * tt)).abs() < 1e-12, "x[{i}]");
+        let y = t.y.as_ref().unwrap()[i];
+        assert!((y - (TAU * 10.0 * tt).sin()).abs() <= sine_bound, "y[{i}]");
+    }
+    let time: Vec<f64> = (0..n).map(|i| i as f64 / fs).collect();
+    let cols = vec![
+        ("time".to_string(), ColumnValues::F64(time.clone())),
+        ("x".to_string(), ColumnValues::F64(xs.clone())),
+        ("y".to_string(), ColumnValues::F64(ys.clone())),
+    ];
+    let c = read_signal_columns("Parquet", cols, &o).unwrap();
+    assert_eq!((c.x, c.y, c.filled), (t.x, t.y, t.filled));
+    // refused: the default, a 3-sample gap with max_gap 2, a gap at an end
+    match read_signal_csv(text.as_bytes(), &opts()) {
+        Err(SignalError::CsvNotNumeric { line, .. }) => assert_eq!(line, 52),
+        other => panic!("{other:?}"),
+    }
+    let two = CsvOptions {
+        max_gap: 2,
+        ..opts()
+    };
+    match read_signal_csv(text.as_bytes(), &two) {
+        Err(SignalError::CsvGap { line, column, .. }) => assert_eq!((line, column), (122, 2)),
+        other => panic!("{other:?}"),
+    }
+    let mut ends = String::from("time,x,y\n0,,0\n");
+    for i in 1..n {
+        ends.push_str(&format!("{},{i},0\n", i as f64 / fs));
+    }
+    match read_signal_csv(ends.as_bytes(), &o) {
+        Err(SignalError::CsvGap {
+            line: 2, detail, ..
+        }) => {
+            assert!(detail.contains("start"), "{detail}")
+        }
+        other => panic!("{other:?}"),
+    }
+}

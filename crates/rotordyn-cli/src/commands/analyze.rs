@@ -39,6 +39,8 @@ pub struct AnalyzeArgs {
     pub band: Option<String>,
     /// Noise floor: `auto`, `off` or a standard deviation in signal units.
     pub noise: String,
+    /// Longest run of missing samples filled (0: none).
+    pub fill_gaps: usize,
     /// Print JSON.
     pub json: bool,
 }
@@ -73,6 +75,7 @@ pub fn run(signal: &Path, a: &AnalyzeArgs) -> CliResult<()> {
         time_column: a.time.clone(),
         fs_hz: a.fs_hz,
         rev_hz,
+        max_gap: a.fill_gaps,
         ..Default::default()
     };
     let t = super::signal_file::read_signal(signal, &opts)?;
@@ -124,6 +127,12 @@ pub fn run(signal: &Path, a: &AnalyzeArgs) -> CliResult<()> {
         r.revolutions,
         rev * 60.0
     );
+    if t.filled.0 > 0 {
+        println!(
+            "gaps: {} missing sample(s) in {} gap(s) filled by linear interpolation",
+            t.filled.0, t.filled.1
+        );
+    }
     println!(
         "order amplitudes of {} ({:?} window){}:",
         r.y.name,
