@@ -31,13 +31,21 @@ enum Command {
         #[arg(long, allow_negative_numbers = true, value_parser = flags::speed_rpm)]
         speed: Option<f64>,
     },
-    /// Damped natural frequencies, damping, whirl and mode shapes at one speed.
+    /// Damped natural frequencies, damping, whirl and mode shapes at one speed;
+    /// with --out, the mode-shape figure too.
     Modal {
         /// Model file or preset name.
         model: String,
         /// Spin speed (rpm); default: the model's operating speed.
         #[arg(long, allow_negative_numbers = true, value_parser = flags::speed_rpm)]
         speed: Option<f64>,
+        /// Output folder for the mode-shape figure (mode_shapes.svg/.png);
+        /// none by default.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Number of modes drawn in the figure, lowest first (>= 1).
+        #[arg(long, default_value_t = 4, value_parser = flags::count)]
+        shapes: usize,
         /// Print the result as JSON.
         #[arg(long)]
         json: bool,
@@ -292,7 +300,13 @@ fn run(cli: Cli) -> CliResult<()> {
     match cli.command {
         Command::Preset { name } => commands::preset::run(name.as_deref()),
         Command::Matrices { model, out, speed } => commands::matrices::run(&model, &out, speed),
-        Command::Modal { model, speed, json } => commands::linear::modal(&model, speed, json),
+        Command::Modal {
+            model,
+            speed,
+            out,
+            shapes,
+            json,
+        } => commands::linear::modal(&model, speed, out.as_deref(), shapes, json),
         Command::Campbell {
             model,
             speeds,

@@ -43,6 +43,7 @@
 //! | [`motion_map`] | parameter grid coloured by [`MotionClass`] | 1200×850 |
 //! | [`band_bars`] | wavelet-packet band energy ratios (paper Fig. 11), 2X marker | 1400×800 |
 //! | [`rotor_drawing`] | schematic: stepped shaft, disks, bearings, pedestal, casing, nodes | 1400×700 |
+//! | [`mode_shapes`] | normalised mode shapes along z, bearings and disks marked | 1200×800 |
 //! | [`xy_lines`] | generic curves, lin/log axes | 1200×800 |
 //!
 //! ## Units
@@ -86,6 +87,7 @@ pub use figures::four_panel::{
     four_panel, FourPanelData, Orbit, Poincare, PoincareOrdinate, Spectrum, SpectrumStyle,
     TimeWaveform,
 };
+pub use figures::mode_shapes::{mode_shapes, ModeShapeCurve, ModeShapesData, Station, StationKind};
 pub use figures::motion::MotionClass;
 pub use figures::motion_map::{motion_map, MotionMapData};
 pub use figures::rotor_drawing::{

@@ -35,13 +35,33 @@ fn whirl_str(w: Whirl) -> &'static str {
     }
 }
 
-/// `rotordyn modal MODEL --speed RPM`.
-pub fn modal(model_arg: &str, speed_rpm: Option<f64>, json: bool) -> CliResult<()> {
+/// `rotordyn modal MODEL --speed RPM [--out DIR --shapes N]`.
+pub fn modal(
+    model_arg: &str,
+    speed_rpm: Option<f64>,
+    out: Option<&Path>,
+    shapes: usize,
+    json: bool,
+) -> CliResult<()> {
     let lm = load_model(model_arg)?;
     let sys = assemble(&lm.model, &lm.name)?;
     let l = rotordyn_fe::linearization_of(&lm.model);
     let rpm = speed_rpm.unwrap_or(lm.model.operating.speed_rpm);
     let r = lin::modal(&sys, rpm_to_rad_s(rpm), l).map_err(lerr(&lm.name))?;
+    if let Some(dir) = out {
+        let data = super::mode_shapes::figure_data(&lm.name, &lm.model, &sys, &r, shapes);
+        let staged = super::common::staged_output(dir, "modal")?;
+        rotordyn_plot::mode_shapes(
+            &data,
+            &staged.path().join("mode_shapes"),
+            rotordyn_plot::Format::Both,
+        )
+        .map_err(|e| CliError::runtime(e.to_string()))?;
+        staged.commit()?;
+        if !json {
+            println!("mode shapes → {}", dir.join("mode_shapes.svg").display());
+        }
+    }
     if json {
         return print_json(&r);
     }

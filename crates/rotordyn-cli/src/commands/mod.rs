@@ -7,6 +7,7 @@ pub mod continue_cmd;
 pub mod figures;
 pub mod linear;
 pub mod matrices;
+pub mod mode_shapes;
 pub mod paper;
 pub mod preset;
 pub mod ross;

@@ -5,6 +5,7 @@ pub mod bifurcation;
 pub mod bode;
 pub mod campbell;
 pub mod four_panel;
+pub mod mode_shapes;
 pub mod motion;
 pub mod motion_map;
 pub mod rotor_drawing;
