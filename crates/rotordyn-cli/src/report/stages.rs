@@ -321,7 +321,8 @@ fn model_section(doc: &mut Doc, m: &Model, out: &Path) -> CliResult<()> {
         .map(|r| plot::RubMark {
             z_m: r.z.unwrap_or(0.48),
             clearance_m: r.clearance,
-            label: format!("casing, c = {:.0} µm", r.clearance * 1e6),
+            // the drawing adds the clearance (`casing, c = 210 µm`)
+            label: "casing".into(),
         })
         .collect();
     let nodes = sys

@@ -17,9 +17,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::axis::{Axis, AxisScale};
 use crate::data::Ctx;
-use crate::draw::{dash_pieces, stroke_pixels, Geo};
+use crate::draw::{dash_pieces, stroke_pixels, text_width, Geo};
 use crate::error::Result;
-use crate::ink::Target;
+use crate::ink::{Rect, Target};
 use crate::palette::{series, GUIDE, INK, LIGHT};
 use crate::save::{de, render, DrawError, Figure, Format};
 use crate::style::{anchored, chart, text, titled, Frame, LABEL, SMALL, TICK};
@@ -77,7 +77,8 @@ pub struct RubMark {
     pub z_m: f64,
     /// Radial clearance (m), ≥ 0.
     pub clearance_m: f64,
-    /// Label, e.g. `casing`.
+    /// Name, e.g. `casing` (default when empty); the drawing adds the clearance
+    /// (`casing, c = 210 µm`), so the name should not state it.
     pub label: String,
 }
 
@@ -217,6 +218,89 @@ fn spring(a: (f64, f64), b: (f64, f64), w: f64) -> Vec<(f64, f64)> {
     v
 }
 
+/// The casing label: the rub's name (default `casing`) and its clearance, `casing, c = 210 µm`.
+/// The name should not state the clearance itself.
+pub(crate) fn rub_label(rub: &RubMark) -> String {
+    let lab = if rub.label.is_empty() {
+        "casing"
+    } else {
+        rub.label.as_str()
+    };
+    format!("{lab}, c = {}", fmt_len(rub.clearance_m))
+}
+
+/// A label to place: its text, candidate anchors `(x, y, horizontal anchor)` in canvas pixels
+/// (vertically centred), best first, and its colour.
+struct Label {
+    text: String,
+    at: Vec<(f64, f64, HPos)>,
+    color: RGBColor,
+}
+
+/// Estimated extent of `text` at font size [`SMALL`] anchored at `(x, y)` (vertically centred):
+/// the advance width in the embedded font (see `draw::text_width`) by one font size.
+fn extent(text: &str, (x, y, h): (f64, f64, HPos)) -> Rect {
+    let w = text_width(text, SMALL);
+    let x0 = match h {
+        HPos::Left => x,
+        HPos::Center => x - w / 2.0,
+        HPos::Right => x - w,
+    };
+    Rect {
+        x0,
+        y0: y - SMALL / 2.0,
+        x1: x0 + w,
+        y1: y + SMALL / 2.0,
+    }
+}
+
+fn overlaps(a: &Rect, b: &Rect) -> bool {
+    a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1
+}
+
+/// Picks for each label the first candidate anchor whose extent lies inside `canvas` (2 px in)
+/// and clear of the obstacles and of the labels placed before; when none fits, the first
+/// candidate shifted horizontally into the canvas.
+fn place_labels<'a>(
+    labels: &'a [Label],
+    obstacles: &[Rect],
+    canvas: &Rect,
+) -> Vec<(&'a Label, (f64, f64, HPos))> {
+    let inner = Rect {
+        x0: canvas.x0 + 2.0,
+        y0: canvas.y0 + 2.0,
+        x1: canvas.x1 - 2.0,
+        y1: canvas.y1 - 2.0,
+    };
+    let mut taken: Vec<Rect> = obstacles.to_vec();
+    let mut out = Vec::new();
+    for l in labels {
+        let Some(&first) = l.at.first() else { continue };
+        let fits = |c: &(f64, f64, HPos), taken: &[Rect]| {
+            let e = extent(&l.text, *c);
+            e.x0 >= inner.x0
+                && e.x1 <= inner.x1
+                && e.y0 >= inner.y0
+                && e.y1 <= inner.y1
+                && !taken.iter().any(|t| overlaps(&e, t))
+        };
+        let chosen = l.at.iter().copied().find(|c| fits(c, &taken)).unwrap_or({
+            let e = extent(&l.text, first);
+            let dx = if e.x0 < inner.x0 {
+                inner.x0 - e.x0
+            } else if e.x1 > inner.x1 {
+                inner.x1 - e.x1
+            } else {
+                0.0
+            };
+            (first.0 + dx, first.1, first.2)
+        });
+        taken.push(extent(&l.text, chosen));
+        out.push((l, chosen));
+    }
+    out
+}
+
 fn fmt_len(m: f64) -> String {
     if m < 1e-3 {
         format!("{:.0} µm", m * 1e6)
@@ -311,6 +395,11 @@ impl Figure for Prepared<'_> {
             .map_err(de)?;
         }
 
+        // Labels placed at the end, clear of the canvas edge and of each other
+        // (see `place_labels`); disks and pedestal blocks are obstacles.
+        let mut labels: Vec<Label> = Vec::new();
+        let mut obstacles: Vec<Rect> = Vec::new();
+
         // Disks.
         for disk in &d.disks {
             let r = rad(disk.outer_diameter_m / 2.0);
@@ -337,13 +426,18 @@ impl Figure for Prepared<'_> {
                     .filter(|rb| (rb.z_m - disk.z_m).abs() <= disk.width_m / 2.0 + 1e-12)
                     .map(|rb| (rb.clearance_m * k).clamp(8.0, 0.2 * h) + 12.0)
                     .fold(0.0, f64::max);
-                area.draw(&Text::new(
-                    disk.label.clone(),
-                    rel((x, yc + r + below + 8.0)),
-                    anchored(SMALL, HPos::Center, VPos::Top),
-                ))
-                .map_err(de)?;
+                labels.push(Label {
+                    text: disk.label.clone(),
+                    at: vec![(x, yc + r + below + 8.0 + SMALL / 2.0, HPos::Center)],
+                    color: INK,
+                });
             }
+            obstacles.push(Rect {
+                x0: x - half,
+                y0: yc - r,
+                x1: x + half,
+                y1: yc + r,
+            });
         }
 
         // Casing clearance at rub locations.
@@ -380,17 +474,15 @@ impl Figure for Prepared<'_> {
                     .collect();
                 stroke_pixels(&area, target, &rect, &hatch, INK, 1.0)?;
             }
-            let lab = if rub.label.is_empty() {
-                "casing".to_string()
-            } else {
-                rub.label.clone()
-            };
-            area.draw(&Text::new(
-                format!("{lab}, c = {}", fmt_len(rub.clearance_m)),
-                rel((x + half + 22.0, yc - r - gap - 4.0)),
-                anchored(SMALL, HPos::Left, VPos::Bottom),
-            ))
-            .map_err(de)?;
+            let ly = yc - r - gap - 4.0 - SMALL / 2.0;
+            labels.push(Label {
+                text: rub_label(rub),
+                at: vec![
+                    (x + half + 22.0, ly, HPos::Left),
+                    (x - half - 22.0, ly, HPos::Right),
+                ],
+                color: INK,
+            });
             label_top.push((x, yc - r - gap - 10.0));
         }
 
@@ -445,13 +537,25 @@ impl Figure for Prepared<'_> {
                         INK.stroke_width(2),
                     ))
                     .map_err(de)?;
+                    obstacles.push(Rect {
+                        x0: x - 26.0,
+                        y0: yb0,
+                        x1: x + 26.0,
+                        y1: yb1,
+                    });
                     if !p.label.is_empty() {
-                        area.draw(&Text::new(
-                            p.label.clone(),
-                            rel((x, (yb0 + yb1) / 2.0)),
-                            anchored(SMALL, HPos::Center, VPos::Center),
-                        ))
-                        .map_err(de)?;
+                        let ym = (yb0 + yb1) / 2.0;
+                        labels.push(Label {
+                            text: p.label.clone(),
+                            // beside the block, else a row lower (beside the support)
+                            at: vec![
+                                (x - 34.0, ym, HPos::Right),
+                                (x - 34.0, ym + 1.6 * SMALL, HPos::Right),
+                                (x + 34.0, ym, HPos::Left),
+                                (x + 34.0, ym + 1.6 * SMALL, HPos::Left),
+                            ],
+                            color: INK,
+                        });
                     }
                     let color = if p.loose { series(1) } else { INK };
                     let sp2 = spring((x, yb1), (x, y_ground), 16.0);
@@ -465,22 +569,25 @@ impl Figure for Prepared<'_> {
                             vec![(x + 16.0, ym + 4.0), (x + 30.0, ym + 4.0)],
                         ];
                         stroke_pixels(&area, target, &rect, &gap, color, 2.0)?;
-                        area.draw(&Text::new(
-                            "loose".to_string(),
-                            rel((x + 36.0, ym)),
-                            anchored(SMALL, HPos::Left, VPos::Center).color(&color),
-                        ))
-                        .map_err(de)?;
+                        labels.push(Label {
+                            text: "loose".to_string(),
+                            at: vec![(x + 36.0, ym, HPos::Left), (x - 20.0, ym, HPos::Right)],
+                            color,
+                        });
                     }
                 }
             }
             if !b.label.is_empty() {
-                area.draw(&Text::new(
-                    b.label.clone(),
-                    rel((x - 22.0, (s_top + y_ground) / 2.0 - 40.0)),
-                    anchored(SMALL, HPos::Right, VPos::Center),
-                ))
-                .map_err(de)?;
+                // Beside the spring above the pedestal block, else beside the spring.
+                let ly = match &b.pedestal {
+                    Some(_) => s_top + (y_ground - s_top) * 0.21,
+                    None => (s_top + y_ground) / 2.0 - 40.0,
+                };
+                labels.push(Label {
+                    text: b.label.clone(),
+                    at: vec![(x - 22.0, ly, HPos::Right), (x + 22.0, ly, HPos::Left)],
+                    color: INK,
+                });
             }
         }
 
@@ -511,6 +618,22 @@ impl Figure for Prepared<'_> {
             .map_err(de)?;
         }
 
+        let (cw, chh) = self.size();
+        let canvas = Rect {
+            x0: 0.0,
+            y0: 0.0,
+            x1: f64::from(cw),
+            y1: f64::from(chh),
+        };
+        for (l, (x, y, hpos)) in place_labels(&labels, &obstacles, &canvas) {
+            area.draw(&Text::new(
+                l.text.clone(),
+                rel((x, y)),
+                anchored(SMALL, hpos, VPos::Center).color(&l.color),
+            ))
+            .map_err(de)?;
+        }
+
         // Scale note.
         let note = format!("radial dimensions ×{:.0} relative to axial", k / axial_k);
         area.draw(&Text::new(
@@ -521,5 +644,172 @@ impl Figure for Prepared<'_> {
         .map_err(de)?;
         root.present().map_err(de)?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::save::svg_string;
+
+    /// The report's rotor: three bearings (the middle one on a loose pedestal with a long
+    /// label), two disks, a casing at disk 2, five nodes.
+    fn paper() -> RotorDrawingData {
+        let disk = |z: f64, label: &str| DiskMark {
+            z_m: z,
+            outer_diameter_m: 0.08,
+            width_m: 0.015,
+            label: label.into(),
+        };
+        let bearing = |z: f64, label: &str, pedestal: Option<PedestalMark>| BearingMark {
+            z_m: z,
+            label: label.into(),
+            pedestal,
+        };
+        RotorDrawingData {
+            title: "Dual-disk, triple-bearing rotor".into(),
+            shaft: vec![ShaftSection {
+                z_start_m: 0.0,
+                z_end_m: 0.64,
+                outer_diameter_m: 0.01,
+                inner_diameter_m: 0.0,
+            }],
+            disks: vec![disk(0.16, "disk 1"), disk(0.48, "disk 2")],
+            bearings: vec![
+                bearing(0.0, "left bearing", None),
+                bearing(
+                    0.32,
+                    "middle bearing",
+                    Some(PedestalMark {
+                        loose: true,
+                        label: "middle pedestal (pedestal.y, looseness δ = 10 µm)".into(),
+                    }),
+                ),
+                bearing(0.64, "right bearing", None),
+            ],
+            rubs: vec![RubMark {
+                z_m: 0.48,
+                clearance_m: 210e-6,
+                label: "casing".into(),
+            }],
+            nodes: (0..5)
+                .map(|i| NodeMark {
+                    number: i + 1,
+                    z_m: 0.16 * i as f64,
+                })
+                .collect(),
+        }
+    }
+
+    fn attr(line: &str, name: &str) -> Option<String> {
+        let key = format!(" {name}=\"");
+        let start = line.find(&key)? + key.len();
+        let end = start + line[start..].find('"')?;
+        Some(line[start..end].to_string())
+    }
+
+    /// `(x, y, anchor, font-size, dy, text)` of every horizontal `<text>` element.
+    type Text = (f64, f64, String, f64, String, String);
+
+    fn texts(svg: &str) -> Vec<Text> {
+        let mut out = Vec::new();
+        let mut lines = svg.lines();
+        while let Some(l) = lines.next() {
+            let l = l.trim_start();
+            if !l.starts_with("<text") || l.contains("rotate(") {
+                continue;
+            }
+            let content = if let Some(i) = l.find('>').filter(|i| !l[i + 1..].is_empty()) {
+                l[i + 1..].trim_end_matches("</text>").to_string()
+            } else {
+                lines.next().unwrap_or("").to_string()
+            };
+            out.push((
+                attr(l, "x").and_then(|v| v.parse().ok()).unwrap(),
+                attr(l, "y").and_then(|v| v.parse().ok()).unwrap(),
+                attr(l, "text-anchor").unwrap_or_else(|| "start".into()),
+                attr(l, "font-size").and_then(|v| v.parse().ok()).unwrap(),
+                attr(l, "dy").unwrap_or_default(),
+                content.replace("&amp;", "&"),
+            ));
+        }
+        out
+    }
+
+    // Every text's estimated extent — its advance width in the embedded font at the plotters
+    // size (SVG font-size × 1.24), one plotters size tall (≥ the font's ascent + descent) below,
+    // around or above its anchor as the SVG `dy` puts it (0.76em top, 0.5ex centre, −0.5ex
+    // bottom) — lies inside the
+    // 1400×700 canvas; no text states a clause twice; no two texts overlap and no text crosses a pedestal block (the
+    // `<rect>`s in the pedestal fill).
+    #[test]
+    fn labels_stay_inside_the_canvas_clear_of_the_pedestal_and_unrepeated() {
+        let data = paper();
+        let x = Axis::padded(0.0, 0.64, AxisScale::Linear, 0.06);
+        let svg = svg_string(
+            &Prepared {
+                d: &data,
+                x,
+                r_max: 0.04,
+            },
+            Path::new("<test>"),
+        )
+        .unwrap();
+        let light = format!("#{:02X}{:02X}{:02X}", LIGHT.0, LIGHT.1, LIGHT.2);
+        let blocks: Vec<Rect> = svg
+            .lines()
+            .map(str::trim_start)
+            .filter(|l| l.starts_with("<rect") && l.contains(&format!("fill=\"{light}\"")))
+            .map(|l| {
+                let v = |n| attr(l, n).and_then(|s| s.parse::<f64>().ok()).unwrap();
+                Rect {
+                    x0: v("x"),
+                    y0: v("y"),
+                    x1: v("x") + v("width"),
+                    y1: v("y") + v("height"),
+                }
+            })
+            .collect();
+        assert_eq!(blocks.len(), 1, "one pedestal block");
+        let all = texts(&svg);
+        for want in ["left bearing", "casing, c = 210 µm", "loose"] {
+            assert!(all.iter().any(|t| t.5 == want), "no text {want:?}");
+        }
+        let mut drawn: Vec<(String, Rect)> = Vec::new();
+        for (x, y, anchor, fs, dy, t) in &all {
+            let size = fs * 1.24;
+            let w = text_width(t, size);
+            let x0 = match anchor.as_str() {
+                "middle" => x - w / 2.0,
+                "end" => x - w,
+                _ => *x,
+            };
+            let y0 = match dy.as_str() {
+                "0.76em" => *y,
+                "-0.5ex" => y - size,
+                _ => y - size / 2.0,
+            };
+            let e = Rect {
+                x0,
+                y0,
+                x1: x0 + w,
+                y1: y0 + size,
+            };
+            assert!(
+                e.x0 >= 0.0 && e.x1 <= 1400.0 && e.y0 >= 0.0 && e.y1 <= 700.0,
+                "{t:?} extends past the canvas: {e:?}"
+            );
+            let clauses: Vec<&str> = t.split(", ").map(str::trim).collect();
+            for (i, c) in clauses.iter().enumerate() {
+                assert!(!clauses[i + 1..].contains(c), "{t:?} repeats {c:?}");
+            }
+            for (u, f) in &drawn {
+                assert!(!overlaps(&e, f), "{t:?} overlaps {u:?}");
+            }
+            drawn.push((t.clone(), e));
+            for b in &blocks {
+                assert!(!overlaps(&e, b), "{t:?} overlaps the pedestal block {b:?}");
+            }
+        }
     }
 }
