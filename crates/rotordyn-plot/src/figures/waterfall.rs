@@ -3,7 +3,9 @@
 //! * [`waterfall`]: a pseudo-3-D stack — each spectrum drawn on a baseline at its speed
 //!   (y axis, rpm), amplitude rising upward with one common scale (a scale bar gives µm),
 //!   nearer (lower-speed) spectra hiding those behind them; the order lines `f = k·n/60` are
-//!   straight lines in this view.
+//!   straight lines in this view. The scale is set by the ordinary spectra, not by an outlier
+//!   (see [`stack_scale`]): a spectrum whose peak exceeds it is clipped at it and marked with
+//!   its true peak.
 //! * [`waterfall_map`]: a colour map over (frequency, speed), colour = log₁₀ amplitude over a
 //!   fixed number of decades below the peak, with a colour bar.
 
@@ -34,9 +36,9 @@ pub struct SpeedSpectrum {
     /// Amplitude of each bin (µm), same length as `freq_hz`.
     pub amplitude_um: Vec<f64>,
     /// The run at this speed left its model's validity (no verdict): the
-    /// stacked waterfall draws it greyed, clipped at the height of the
-    /// valid spectra's peak, and marks it; the amplitude scale is set by
-    /// the valid spectra only.
+    /// stacked waterfall draws it greyed, clipped at the amplitude scale,
+    /// and marks it; the amplitude scale is set by the valid spectra only
+    /// (see [`stack_scale`]).
     #[serde(default)]
     pub outside_validity: bool,
 }
@@ -67,6 +69,9 @@ struct Prepared<'a> {
     f: Axis,
     n: Axis,
     a_max: f64,
+    /// Amplitude (µm) drawn [`PEAK_SPACINGS`] speed spacings tall in the stacked view
+    /// ([`stack_scale`] of the valid spectra's peaks); taller peaks are clipped at it.
+    a_scale: f64,
     /// Speed units (rpm) per µm of amplitude in the stacked view.
     rpm_per_um: f64,
     map: bool,
@@ -75,6 +80,30 @@ struct Prepared<'a> {
 /// Tallest peak height in units of the mean speed spacing.
 const PEAK_SPACINGS: f64 = 2.5;
 
+/// A spectrum's peak counts as an outlier above this multiple of the (lower) median peak.
+pub const OUTLIER_RATIO: f64 = 5.0;
+
+/// Amplitude scale of the stacked view from the spectra's peak amplitudes (µm): the largest
+/// peak not above [`OUTLIER_RATIO`] × the lower median of the peaks. Without outliers this is
+/// the largest peak (the whole stack drawn to scale); one run with a thousandfold peak (a
+/// resonance, a diverging point) no longer flattens the others into their baselines. `None`
+/// when no peak is positive.
+pub fn stack_scale(peaks: &[f64]) -> Option<f64> {
+    let mut p: Vec<f64> = peaks
+        .iter()
+        .copied()
+        .filter(|a| a.is_finite() && *a > 0.0)
+        .collect();
+    if p.is_empty() {
+        return None;
+    }
+    p.sort_by(f64::total_cmp);
+    let median = p[(p.len() - 1) / 2];
+    p.into_iter()
+        .filter(|a| *a <= OUTLIER_RATIO * median)
+        .fold(None, |m: Option<f64>, a| Some(m.map_or(a, |m| m.max(a))))
+}
+
 fn prepare<'a>(data: &'a WaterfallData, ctx: &Ctx<'_>, map: bool) -> Result<Prepared<'a>> {
     if data.spectra.is_empty() {
         return Err(ctx.empty("spectra"));
@@ -82,6 +111,8 @@ fn prepare<'a>(data: &'a WaterfallData, ctx: &Ctx<'_>, map: bool) -> Result<Prep
     let mut a_max = 0.0f64;
     let mut a_valid = 0.0f64;
     let mut f_top = 0.0f64;
+    let mut valid_peaks = Vec::new();
+    let mut all_peaks = Vec::new();
     for (i, s) in data.spectra.iter().enumerate() {
         if !s.speed_rpm.is_finite() {
             return Err(ctx.invalid(
@@ -94,14 +125,20 @@ fn prepare<'a>(data: &'a WaterfallData, ctx: &Ctx<'_>, map: bool) -> Result<Prep
             s.freq_hz.len(),
             s.amplitude_um.len(),
         )?;
+        let mut peak = 0.0f64;
         for (f, a) in s.freq_hz.iter().zip(&s.amplitude_um) {
             if f.is_finite() && a.is_finite() && *f >= 0.0 {
                 a_max = a_max.max(*a);
+                peak = peak.max(*a);
                 if !s.outside_validity {
                     a_valid = a_valid.max(*a);
                 }
                 f_top = f_top.max(*f);
             }
+        }
+        all_peaks.push(peak);
+        if !s.outside_validity {
+            valid_peaks.push(peak);
         }
     }
     if a_valid > 0.0 {
@@ -110,6 +147,9 @@ fn prepare<'a>(data: &'a WaterfallData, ctx: &Ctx<'_>, map: bool) -> Result<Prep
     if a_max <= 0.0 {
         return Err(ctx.empty("spectra[..].amplitude_um (no positive finite amplitude)"));
     }
+    let a_scale = stack_scale(&valid_peaks)
+        .or_else(|| stack_scale(&all_peaks))
+        .unwrap_or(a_max);
     let f_hi = match data.max_freq_hz {
         Some(f) if f.is_finite() && f > 0.0 => f,
         Some(f) => {
@@ -141,7 +181,7 @@ fn prepare<'a>(data: &'a WaterfallData, ctx: &Ctx<'_>, map: bool) -> Result<Prep
         let e = edges(&speeds, AxisScale::Linear);
         (Axis::new(e[0], e[e.len() - 1], AxisScale::Linear), 0.0)
     } else {
-        let rpm_per_um = PEAK_SPACINGS * spacing / a_max;
+        let rpm_per_um = PEAK_SPACINGS * spacing / a_scale;
         (
             Axis::new(
                 n_lo - 0.4 * spacing,
@@ -157,6 +197,7 @@ fn prepare<'a>(data: &'a WaterfallData, ctx: &Ctx<'_>, map: bool) -> Result<Prep
         f,
         n,
         a_max,
+        a_scale,
         rpm_per_um,
         map,
     })
@@ -230,14 +271,20 @@ impl Prepared<'_> {
                 .zip(&s.amplitude_um)
                 .filter(|(f, a)| f.is_finite() && a.is_finite() && **f >= 0.0 && **f <= self.f.hi())
                 .map(|(f, a)| {
-                    let a = if s.outside_validity {
-                        a.clamp(0.0, self.a_max)
-                    } else {
-                        a.max(0.0)
-                    };
-                    (*f, s.speed_rpm + a * self.rpm_per_um)
+                    (
+                        *f,
+                        s.speed_rpm + a.clamp(0.0, self.a_scale) * self.rpm_per_um,
+                    )
                 })
                 .collect();
+            // A valid spectrum taller than the scale: clipped, marked with its true peak.
+            let clipped_peak = s
+                .freq_hz
+                .iter()
+                .zip(&s.amplitude_um)
+                .filter(|(f, a)| f.is_finite() && a.is_finite() && **f >= 0.0 && **f <= self.f.hi())
+                .map(|(_, a)| *a)
+                .fold(0.0f64, f64::max);
             if pts.is_empty() {
                 continue;
             }
@@ -277,6 +324,18 @@ impl Prepared<'_> {
                 .map_err(de)?;
             } else {
                 stroke_pixels(&area, target, &geo.rect, &runs, series(0), 1.6)?;
+                if clipped_peak > self.a_scale {
+                    let (xr, yr) = geo.px((self.f.hi(), s.speed_rpm));
+                    area.draw(&Text::new(
+                        format!("clipped: peak {} µm", trim_sig(clipped_peak)),
+                        (
+                            (xr - 4.0).clamp(-1e6, 1e6) as i32 - base.0,
+                            (yr - 3.0).clamp(-1e6, 1e6) as i32 - base.1,
+                        ),
+                        anchored(SMALL, HPos::Right, VPos::Bottom),
+                    ))
+                    .map_err(de)?;
+                }
             }
             let baseline = vec![vec![(self.f.lo(), s.speed_rpm), (self.f.hi(), s.speed_rpm)]];
             polylines(
@@ -290,7 +349,7 @@ impl Prepared<'_> {
         }
         self.order_lines(&mut ch, target)?;
         // Scale bar at the upper left.
-        let v = scale_bar_value(self.a_max);
+        let v = scale_bar_value(self.a_scale);
         let h_px = v
             * self.rpm_per_um
             * (geo.px((0.0, self.n.lo())).1 - geo.px((0.0, self.n.lo() + 1.0)).1);
@@ -530,6 +589,20 @@ impl Prepared<'_> {
     }
 }
 
+/// `v` to three significant digits, without trailing zeros (`5000`, `0.0123`).
+fn trim_sig(v: f64) -> String {
+    if !(v.is_finite() && v > 0.0) {
+        return trim(v);
+    }
+    let d = (2 - v.log10().floor() as i32).clamp(0, 12) as usize;
+    let s = format!("{v:.d$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 fn trim(v: f64) -> String {
     let s = format!("{v:.6}");
     s.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -559,6 +632,107 @@ impl Figure for Prepared<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::save::svg_string;
+
+    /// Points of every `<polyline>` stroked in `color`.
+    fn polylines(svg: &str, color: RGBColor) -> Vec<Vec<(f64, f64)>> {
+        let stroke = format!("stroke=\"#{:02X}{:02X}{:02X}\"", color.0, color.1, color.2);
+        svg.lines()
+            .map(str::trim_start)
+            .filter(|l| l.starts_with("<polyline") && l.contains(&stroke))
+            .filter_map(|l| {
+                let start = l.find(" points=\"")? + 9;
+                let end = start + l[start..].find('"')?;
+                Some(
+                    l[start..end]
+                        .split_whitespace()
+                        .filter_map(|p| {
+                            let (x, y) = p.split_once(',')?;
+                            Some((x.parse().ok()?, y.parse().ok()?))
+                        })
+                        .collect(),
+                )
+            })
+            .collect()
+    }
+
+    // Eleven spectra 500 rpm apart, each a 1X line of 10 µm (a triangle over three bins on a
+    // 0.1 µm floor), except one of 5000 µm at 3500 rpm. Read back from the SVG: the spacing of
+    // the baselines (the light horizontal lines, one per speed) gives the pixels of a speed
+    // step; every ordinary spectrum's line stands at least 2 steps tall (the scale draws the
+    // largest ordinary peak PEAK_SPACINGS = 2.5 steps tall; 2 leaves half a step for the
+    // pixel rounding and the 0.1 µm floor). Scaled by the outlier it would be 2.5·10/5000 =
+    // 0.005 steps, under a pixel. The outlier is clipped at the same height and marked with
+    // its true peak.
+    #[test]
+    fn an_outlier_does_not_flatten_the_other_spectra() {
+        let spectra: Vec<SpeedSpectrum> = (0..11)
+            .map(|i| {
+                let rpm = 1000.0 + 500.0 * i as f64;
+                let peak = if i == 5 { 5000.0 } else { 10.0 };
+                let freq_hz: Vec<f64> = (0..=200).map(|k| k as f64).collect();
+                let f1 = (rpm / 60.0).round();
+                let amplitude_um = freq_hz
+                    .iter()
+                    .map(|f| 0.1 + (peak * (1.0 - (f - f1).abs())).max(0.0))
+                    .collect();
+                SpeedSpectrum {
+                    speed_rpm: rpm,
+                    freq_hz,
+                    amplitude_um,
+                    outside_validity: false,
+                }
+            })
+            .collect();
+        let data = WaterfallData {
+            title: "outlier".into(),
+            spectra,
+            orders: vec![1.0],
+            max_freq_hz: None,
+            coordinate: "y4".into(),
+            map_decades: None,
+        };
+        let ctx = Ctx {
+            figure: "waterfall",
+            path: Path::new("<test>"),
+        };
+        let p = prepare(&data, &ctx, false).unwrap();
+        let svg = svg_string(&p, Path::new("<test>")).unwrap();
+        let mut bases: Vec<f64> = polylines(&svg, crate::palette::LIGHT)
+            .iter()
+            .filter(|l| l.len() == 2 && l[0].1 == l[1].1)
+            .map(|l| l[0].1)
+            .collect();
+        bases.sort_by(f64::total_cmp);
+        bases.dedup();
+        assert_eq!(bases.len(), 11, "one baseline per speed");
+        let step = (bases[10] - bases[0]) / 10.0;
+        let lines = polylines(&svg, series(0));
+        assert_eq!(lines.len(), 11, "one line per spectrum");
+        for l in &lines {
+            let top = l.iter().map(|q| q.1).fold(f64::INFINITY, f64::min);
+            let bottom = l.iter().map(|q| q.1).fold(f64::NEG_INFINITY, f64::max);
+            let h = bottom - top;
+            assert!(
+                h >= 2.0 * step,
+                "a spectrum only {h:.1} px tall (step {step:.1} px)"
+            );
+            assert!(
+                h <= PEAK_SPACINGS * step + 1.0,
+                "a spectrum {h:.1} px tall, above the scale"
+            );
+        }
+        assert!(svg.contains("clipped: peak 5000 µm"), "outlier not marked");
+    }
+
+    #[test]
+    fn stack_scale_ignores_outliers_only() {
+        // lower median of [1, 2, 3, 100] is 2: 100 > 5·2 is an outlier, 3 is not
+        assert_eq!(stack_scale(&[3.0, 100.0, 1.0, 2.0]), Some(3.0));
+        // no outlier: the largest peak
+        assert_eq!(stack_scale(&[4.0, 9.0, 5.0]), Some(9.0));
+        assert_eq!(stack_scale(&[0.0, f64::NAN]), None);
+    }
 
     #[test]
     fn scale_bar_is_a_nice_number_below_six_tenths_of_the_peak() {
