@@ -41,6 +41,7 @@ pub mod ranges;
 pub mod schema;
 pub mod spans;
 pub mod start;
+pub mod units;
 pub mod validate;
 
 pub use derived::{
@@ -51,6 +52,7 @@ pub use number::{fmt_fixed, fmt_num};
 pub use overrides::{apply_overrides, numeric_paths};
 pub use probe_names::{Item, ItemKind, ProbeDof};
 pub use schema::*;
+pub use units::unit_of_path;
 pub use validate::parse_probe;
 
 use spans::SpanIndex;

@@ -7,8 +7,11 @@
 //! A point outside model validity is drawn as a grey column over the valid
 //! points' range ([`hatch_column`]), not with its own section.
 //!
-//! A log axis is used for a parameter whose values are positive and
-//! geometrically spaced (constant ratio to 1e-9), as `a:b:N:log` produces.
+//! A log axis is used for a parameter whose values are log-spaced ([`scale_of`]):
+//! all positive and either geometric (constant ratio to 1e-9, as `a:b:N:log`
+//! produces) or spread over at least a decade with steps far more even in
+//! ratio than in difference (`2e5, 5e6, 8e7`). Axis labels carry the
+//! parameter's unit ([`rotordyn_model::unit_of_path`]).
 
 use super::output::SweepManifest;
 use super::record::{PointRecord, PointStatus};
@@ -59,12 +62,43 @@ pub fn finite_range(v: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     })
 }
 
-/// Axis scale for a parameter's values (see module doc).
+/// How much more even (max/min) the steps must be in ratio than in
+/// difference for [`scale_of`] to choose a log axis for an uneven grid.
+pub const LOG_EVENNESS: f64 = 2.0;
+
+/// Axis scale for a parameter's values. Log when every value is positive
+/// and either (a) the sorted values are geometric (every ratio of
+/// neighbours equal to 1e-9, and not also arithmetic), or (b) they span at
+/// least a decade and the spread of their steps (largest over smallest) is
+/// at least [`LOG_EVENNESS`] times larger in difference than in log ratio:
+/// `2e5, 5e6, 8e7` steps by 4.8e6 and 7.5e7 (spread 15.6) but by ×25 and
+/// ×16 (log spread 1.16). Two values: log when they are two decades or more
+/// apart. Linear otherwise.
 pub fn scale_of(values: &[f64]) -> AxisScale {
     let mut v: Vec<f64> = values.to_vec();
     v.sort_by(f64::total_cmp);
-    if v.len() < 3 || v.iter().any(|&x| x.is_nan() || x <= 0.0) {
+    v.dedup();
+    if v.len() < 2 || v.iter().any(|&x| !x.is_finite() || x <= 0.0) {
         return AxisScale::Linear;
+    }
+    let span = v[v.len() - 1] / v[0];
+    if v.len() == 2 {
+        return if span >= 100.0 {
+            AxisScale::Log
+        } else {
+            AxisScale::Linear
+        };
+    }
+    let spread = |s: &[f64]| {
+        let (lo, hi) = s
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+        hi / lo
+    };
+    let diffs: Vec<f64> = v.windows(2).map(|w| w[1] - w[0]).collect();
+    let logs: Vec<f64> = v.windows(2).map(|w| (w[1] / w[0]).ln()).collect();
+    if span >= 10.0 && spread(&diffs) >= LOG_EVENNESS * spread(&logs) {
+        return AxisScale::Log;
     }
     let r0 = v[1] / v[0];
     let geometric = v
@@ -85,12 +119,17 @@ fn is_speed(path: &str) -> bool {
     matches!(path, "speed" | "speed_rpm" | "operating.speed_rpm")
 }
 
-/// Axis label of a parameter: the path, with the unit for the speed aliases.
-fn label_of(path: &str) -> String {
+/// Axis label of a parameter: `shaft speed (rpm)` for the speed aliases,
+/// else the path with its unit (`faults.rub[0].k_r (N/m)`), or "(model-file
+/// units)" for a path the unit table does not know.
+pub fn label_of(path: &str) -> String {
     if is_speed(path) {
-        "shaft speed (rpm)".to_string()
-    } else {
-        format!("{path} (model-file units)")
+        return "shaft speed (rpm)".to_string();
+    }
+    match rotordyn_model::unit_of_path(path) {
+        Some("-") => format!("{path} (dimensionless)"),
+        Some(u) => format!("{path} ({u})"),
+        None => format!("{path} (model-file units)"),
     }
 }
 
@@ -249,6 +288,23 @@ mod tests {
         assert_eq!(scale_of(&[1.0, 10.0, 100.0]), AxisScale::Log);
         assert_eq!(scale_of(&[500.0, 1000.0, 1500.0]), AxisScale::Linear);
         assert_eq!(scale_of(&[-1.0, 1.0, 3.0]), AxisScale::Linear);
+        // uneven but log-spaced: differences spread 15.6, ratios' logs 1.16
+        assert_eq!(scale_of(&[2e5, 5e6, 8e7]), AxisScale::Log);
+        // within a decade, slightly uneven: linear
+        assert_eq!(scale_of(&[1000.0, 2000.0, 3500.0]), AxisScale::Linear);
+        assert_eq!(scale_of(&[2e5, 8e7]), AxisScale::Log);
+        assert_eq!(scale_of(&[3000.0, 5000.0]), AxisScale::Linear);
+    }
+
+    #[test]
+    fn labels_carry_units() {
+        assert_eq!(label_of("faults.rub[0].k_r"), "faults.rub[0].k_r (N/m)");
+        assert_eq!(label_of("speed"), "shaft speed (rpm)");
+        assert_eq!(
+            label_of("rub.friction_coefficient"),
+            "rub.friction_coefficient (dimensionless)"
+        );
+        assert_eq!(label_of("what.ever"), "what.ever (model-file units)");
     }
 
     #[test]
