@@ -252,7 +252,7 @@ fn quick_report_has_every_section_figure_and_table() {
     assert!(md.contains("| verdict (Δt) | certificate |"));
     let row = md
         .lines()
-        .find(|l| l.starts_with("| 6000 rpm (node 6) |"))
+        .find(|l| l.starts_with("| 6000 rpm (pedestal.y) |"))
         .expect("comparison row for 6000 rpm");
     assert!(row.contains("outside model validity (rub@node4"), "{row}");
     assert!(!row.contains("agree") && !row.contains("differ"), "{row}");

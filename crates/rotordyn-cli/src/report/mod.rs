@@ -10,6 +10,7 @@
 
 pub mod cases;
 pub mod doc;
+pub mod names;
 mod stages;
 pub mod verdicts;
 

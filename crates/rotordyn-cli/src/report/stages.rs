@@ -3,6 +3,7 @@
 
 use super::cases::{case_model, paper_cases, Study, Variant};
 use super::doc::{Block, Doc};
+use super::names;
 use super::verdicts::{comparison_section, Results, Standing};
 use super::{PaperOptions, Resolution, Stage};
 use crate::certify::Certify;
@@ -12,7 +13,7 @@ use crate::error::{CliError, CliResult};
 use rayon::prelude::*;
 use rotordyn_io::{ColumnData, Table};
 use rotordyn_linear::Whirl;
-use rotordyn_model::{presets, Model};
+use rotordyn_model::{presets, Model, Support};
 use rotordyn_plot as plot;
 use rotordyn_signals::classify::Motion;
 use rotordyn_study::{run_case, settings_from_model, CaseOutcome, Observe};
@@ -240,16 +241,21 @@ pub fn build(o: &PaperOptions, stages: &[Stage]) -> CliResult<Doc> {
             Stage::Model => model_section(&mut doc, &base, out)?,
             Stage::Linear => linear_section(&mut doc, &base, &res, out)?,
             Stage::RubStiffness => {
-                study_section(&mut doc, Study::RubStiffness, &results, &res, out)?
+                study_section(&mut doc, &base, Study::RubStiffness, &results, &res, out)?
             }
-            Stage::LoosenessStiffness => {
-                study_section(&mut doc, Study::LoosenessStiffness, &results, &res, out)?
-            }
-            Stage::Speed => study_section(&mut doc, Study::Speed, &results, &res, out)?,
+            Stage::LoosenessStiffness => study_section(
+                &mut doc,
+                &base,
+                Study::LoosenessStiffness,
+                &results,
+                &res,
+                out,
+            )?,
+            Stage::Speed => study_section(&mut doc, &base, Study::Speed, &results, &res, out)?,
             Stage::Waterfall => waterfall_section(&mut doc, &results, &res, out)?,
             Stage::Bands => bands_section(&mut doc, &results, &res, out)?,
-            Stage::Bifurcation => bifurcation_section(&mut doc, &results, &res, out)?,
-            Stage::Comparison => comparison_section(&mut doc, &results, out)?,
+            Stage::Bifurcation => bifurcation_section(&mut doc, &base, &results, &res, out)?,
+            Stage::Comparison => comparison_section(&mut doc, &base, &results, out)?,
         }
     }
     provenance(
@@ -268,6 +274,60 @@ fn fig(doc: &mut Doc, stem: &str, caption: String) {
         stem: format!("figures/{stem}"),
         caption,
     });
+}
+
+/// The node the rub-stiffness cases observe (paper Fig. 6: disk 2).
+fn rub_study_node() -> usize {
+    paper_cases()
+        .iter()
+        .find(|c| c.study == Study::RubStiffness)
+        .map_or(4, |c| c.node)
+}
+
+/// Where the (first) rub contact acts, by physical name: `disk 2 (disk2.x, disk2.y)`.
+fn rub_at(m: &Model) -> String {
+    let node = m
+        .items()
+        .into_iter()
+        .find(|it| it.kind == rotordyn_model::ItemKind::Rub)
+        .and_then(|it| it.node);
+    match node {
+        Some(n) => format!(
+            "at {} ({}, {})",
+            names::item_name(m, n),
+            names::probe_name(m, n, "x"),
+            names::probe_name(m, n, "y")
+        ),
+        None => "no rub".into(),
+    }
+}
+
+/// The drawing's label of the pedestal named `name`: its name, probe and
+/// looseness gap, from the model (`middle pedestal (pedestal.y, looseness
+/// δ = 10 µm)`).
+fn pedestal_label(m: &Model, name: &str) -> String {
+    let Some(i) = m.pedestals.iter().position(|p| p.name == name) else {
+        return name.to_string();
+    };
+    let node = m.pedestal_node(i);
+    let gap = match &m.pedestals[i].support {
+        Support::Looseness { gap, direction, .. } => Some((*gap, direction)),
+        _ => None,
+    };
+    match gap {
+        Some((g, dir)) => {
+            let d = match dir {
+                rotordyn_model::PedestalDirection::X => "x",
+                rotordyn_model::PedestalDirection::Y => "y",
+            };
+            format!(
+                "{name} ({}, looseness δ = {} µm)",
+                names::probe_name(m, node, d),
+                rotordyn_model::fmt_num(g * 1e6)
+            )
+        }
+        None => format!("{name} ({})", names::probe_name(m, node, "y")),
+    }
 }
 
 fn model_section(doc: &mut Doc, m: &Model, out: &Path) -> CliResult<()> {
@@ -310,7 +370,7 @@ fn model_section(doc: &mut Doc, m: &Model, out: &Path) -> CliResult<()> {
             label: b.name.clone().unwrap_or_default(),
             pedestal: b.pedestal.as_ref().map(|p| plot::PedestalMark {
                 loose: true,
-                label: format!("{p} (node 6, looseness δ = 10 µm)"),
+                label: pedestal_label(m, p),
             }),
         })
         .collect();
@@ -353,7 +413,7 @@ fn model_section(doc: &mut Doc, m: &Model, out: &Path) -> CliResult<()> {
         vec!["pedestal".into(), "m6 = 1.1 kg, kf2 = 8e5 N/m, kf3 = 1e9 N/m, δ = 10 µm, two-piece law (Eq. 2)".into(), "paper §3".into()],
         vec!["pedestal damping".into(), "c_f = 2e3 N·s/m".into(), "**not stated**".into()],
         vec!["looseness force".into(), "`continuous` (slope k_f on each piece); `secant` (F = −k_f(y)·y, jump at δ) shown beside it".into(), "**choice** (MODEL.md §3)".into()],
-        vec!["rub".into(), "node 4, c = 210 µm, f = 0.3, linear k_r (2e5, 5e6, 8e7 N/m)".into(), "paper §3".into()],
+        vec!["rub".into(), format!("{}, c = 210 µm, f = 0.3, linear k_r (2e5, 5e6, 8e7 N/m)", rub_at(m)), "paper §3".into()],
         vec!["friction direction".into(), "`slip`: opposes the slip velocity Ω·R + whirl; Eq. 8 (fixed sign) as a variant".into(), "**choice** (MODEL.md §4)".into()],
         vec!["unbalance".into(), "156e-6 kg·m on each disk, phases 0° and 0°".into(), "magnitude stated, **phase not stated**".into()],
         vec!["journal masses m1, m3, m5".into(), "0".into(), "**not stated**".into()],
@@ -470,7 +530,7 @@ fn linear_section(doc: &mut Doc, m: &Model, res: &Resolution, out: &Path) -> Cli
         .map(|n| {
             let y = n.dof_y.is_some();
             plot::BodeCurve {
-                label: format!("node {} {}", n.node, if y { "y" } else { "x" }),
+                label: names::probe_name(m, n.node, if y { "y" } else { "x" }),
                 speed_rpm: ub.speeds_rpm.clone(),
                 amplitude_um: (if y {
                     &n.amplitude_y_m
@@ -496,7 +556,19 @@ fn linear_section(doc: &mut Doc, m: &Model, res: &Resolution, out: &Path) -> Cli
         markers_rpm: vec![4500.0],
     };
     plot::bode(&bode, &out.join("figures/bode"), plot::Format::Both).map_err(rt)?;
-    fig(doc, "bode", "Unbalance response (0-peak amplitude and phase lag) at disk 1 (node 2), disk 2 (node 4) and the pedestal (node 6); 4500 rpm marked. The linear disk-2 amplitude at 4500 rpm is to be compared with the 210 µm clearance.".into());
+    let at: Vec<String> = ub
+        .nodes
+        .iter()
+        .map(|n| {
+            let dir = if n.dof_y.is_some() { "y" } else { "x" };
+            format!(
+                "{} ({})",
+                names::item_name(m, n.node),
+                names::probe_name(m, n.node, dir)
+            )
+        })
+        .collect();
+    fig(doc, "bode", format!("Unbalance response (0-peak amplitude and phase lag) at {}; 4500 rpm marked. The linear disk-2 amplitude at 4500 rpm is to be compared with the 210 µm clearance.", at.join(", ")));
     if let Some(n4) = ub.nodes.iter().find(|n| n.node == 4) {
         let i = ub
             .speeds_rpm
@@ -534,17 +606,23 @@ fn contact(c: &CaseOutcome, element_prefix: &str, state: &str) -> String {
 
 fn study_section(
     doc: &mut Doc,
+    m: &Model,
     study: Study,
     results: &Results,
     res: &Resolution,
     out: &Path,
 ) -> CliResult<()> {
+    let observed = paper_cases()
+        .into_iter()
+        .find(|c| c.study == study)
+        .map(|c| names::item_name(m, c.node))
+        .unwrap_or_default();
     let (title, intro) = match study {
-        Study::RubStiffness => ("3.1 Influence of the rub stiffness (node 4)", "kf2 = 8e5 N/m, 4500 rpm, k_r = 2e5, 5e6, 8e7 N/m (paper Fig. 6)."),
-        Study::LoosenessStiffness => ("3.2 Influence of the looseness stiffness (node 6)", "k_r = 5e6 N/m, 4500 rpm, kf2 = 1e5, 5e5, 5e6 N/m (paper Fig. 7); orbit (x3, y6), Poincaré (y6, ẏ6)."),
-        Study::Speed => ("3.3 Influence of the rotational speed (node 6)", "kf2 = 8e5 N/m, k_r = 5e6 N/m, 3500, 4000, 6000 rpm (paper Fig. 8)."),
+        Study::RubStiffness => ("3.1 Influence of the rub stiffness", "kf2 = 8e5 N/m, 4500 rpm, k_r = 2e5, 5e6, 8e7 N/m (paper Fig. 6)."),
+        Study::LoosenessStiffness => ("3.2 Influence of the looseness stiffness", "k_r = 5e6 N/m, 4500 rpm, kf2 = 1e5, 5e5, 5e6 N/m (paper Fig. 7); orbit (x3, y6), Poincaré (y6, ẏ6)."),
+        Study::Speed => ("3.3 Influence of the rotational speed", "kf2 = 8e5 N/m, k_r = 5e6 N/m, 3500, 4000, 6000 rpm (paper Fig. 8)."),
     };
-    doc.push(Block::H2(title.into()));
+    doc.push(Block::H2(format!("{title} ({observed})")));
     doc.push(Block::P(format!(
         "{intro} Newmark average acceleration with Newton and event location, {} steps/rev, {} revolutions of which {} discarded. {} Spectrum panels: log amplitude axis (20 dB a decade) floored {:.0} dB below the peak.{}",
         res.steps_per_rev,
@@ -572,7 +650,7 @@ fn study_section(
                     res.steps_per_rev,
                     10,
                 )?;
-                fig(doc, case.id, format!("{} at node {}: waveform (last 10 revolutions), orbit, amplitude spectrum, Poincaré section. Paper: {}.", case.label, case.node, case.paper));
+                fig(doc, case.id, format!("{} at {} ({}): waveform (last 10 revolutions), orbit, amplitude spectrum, Poincaré section. Paper: {}.", case.label, names::item_name(m, case.node), names::probe_name(m, case.node, "y"), case.paper));
                 write_series(c, &out.join(format!("data/{}.parquet", case.id)))?;
             }
         }
@@ -820,6 +898,7 @@ fn motion_category(c: &Result<CaseOutcome, String>) -> (usize, String) {
 
 fn bifurcation_section(
     doc: &mut Doc,
+    m: &Model,
     results: &Results,
     res: &Resolution,
     out: &Path,
@@ -935,7 +1014,7 @@ fn bifurcation_section(
                 plot::Format::Both,
             )
             .map_err(rt)?;
-            fig(doc, &stem, format!("Poincaré points of {short} against {xlabel}, coloured by the motion verdict at node 4 (cold start at every point, Δt only: these points are not certified). A grey column marks a value outside model validity (no verdict; its own orbit, in millimetres, is not drawn)."));
+            fig(doc, &stem, format!("Poincaré points of {short} against {xlabel}, coloured by the motion verdict at {} (cold start at every point, Δt only: these points are not certified). A grey column marks a value outside model validity (no verdict; its own orbit, in millimetres, is not drawn).", names::probe_name(m, rub_study_node(), "y")));
             Table::new("bifurcation")
                 .with(xlabel, ColumnData::F64(p))
                 .with(format!("{short} [um]"), ColumnData::F64(q))
@@ -961,7 +1040,8 @@ fn bifurcation_section(
                     }
                 }
                 doc.push(Block::P(format!(
-                    "Motion at node 4 along the sweep: {}.",
+                    "Motion at {} along the sweep: {}.",
+                    names::probe_name(m, rub_study_node(), "y"),
                     runs.join("; ")
                 )));
             }

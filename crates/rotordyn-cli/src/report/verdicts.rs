@@ -157,7 +157,15 @@ pub fn matches_paper(paper: PaperMotion, ours: Motion) -> bool {
 }
 
 /// The comparison with the paper, from certified verdicts only.
-pub fn comparison_section(doc: &mut Doc, results: &Results, out: &Path) -> CliResult<()> {
+///
+/// Cases are named by their observed DOF's physical probe name (`disk2.y`,
+/// `pedestal.y`, [`super::names`]) in `model`.
+pub fn comparison_section(
+    doc: &mut Doc,
+    model: &rotordyn_model::Model,
+    results: &Results,
+    out: &Path,
+) -> CliResult<()> {
     doc.push(Block::H2("7. Comparison with the paper".into()));
     doc.push(Block::P("Each row of MODEL.md §7: the paper's finding and this implementation's verdict with the `continuous` and the paper-literal `secant` looseness law, each with its certificate (convergence at Δt, Δt/2, Δt/4; persistence over a second kept window; the reference integrator — see section 3). Only a **certified** verdict is compared with the paper: **agree** / **differ** is said of certified verdicts only; an artefact, a transient or an unresolved verdict is no finding about the model, and a run outside model validity has no verdict. The last column says, per row, which finding is physics of the stated model, which an artefact and which outside validity. The variants that test an unstated choice run at Δt only (uncertified); a variant that reproduces the paper's verdict is a hint to certify with `rotordyn run --certify full`, not a finding.".into()));
     let mut rows = Vec::new();
@@ -193,7 +201,11 @@ pub fn comparison_section(doc: &mut Doc, results: &Results, out: &Path) -> CliRe
             .map(|v| v.label())
             .collect();
         let mut row = vec![
-            format!("{} (node {})", case.label, case.node),
+            format!(
+                "{} ({})",
+                case.label,
+                super::names::probe_name(model, case.node, "y")
+            ),
             case.paper.to_string(),
             base.short(),
             judged(&base).into(),
