@@ -290,6 +290,21 @@ fn hostile_values_never_panic() {
             ..Default::default()
         };
         tally(xy_lines(&xy, &stem.with_extension("xy"), fmt(i)));
+
+        let ms = ModeShapesData {
+            modes: vec![ModeShapeCurve {
+                label: "m".into(),
+                z_m: r.vec(n),
+                amplitude: r.vec(if i % 7 == 0 { m } else { n }),
+            }],
+            stations: vec![Station {
+                z_m: r.value(),
+                label: "b".into(),
+                kind: StationKind::Bearing,
+            }],
+            ..Default::default()
+        };
+        tally(mode_shapes(&ms, &stem.with_extension("ms"), fmt(i)));
     }
     // Both outcomes must occur, or the generator is not exercising the validation paths.
     assert!(ok > 20 && err > 20, "ok {ok}, err {err}");
