@@ -96,6 +96,7 @@ mod harmonic;
 mod modal;
 mod operators;
 mod root;
+mod shape;
 mod statics;
 mod tracking;
 mod whirl;
@@ -120,6 +121,7 @@ pub use modal::{
 };
 pub use operators::undamped;
 pub use rotordyn_fe::Linearization;
+pub use shape::signed_major_axis;
 pub use statics::{
     static_deflection, static_deflection_under, StaticResult, SupportReaction, STATIC_RCOND_MIN,
 };

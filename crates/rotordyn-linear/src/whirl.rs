@@ -29,6 +29,17 @@ pub enum Whirl {
     Mixed,
 }
 
+impl Whirl {
+    /// The word for it, as serialised: `forward`, `backward`, `mixed`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Whirl::Forward => "forward",
+            Whirl::Backward => "backward",
+            Whirl::Mixed => "mixed",
+        }
+    }
+}
+
 /// Half-width of the forward-share band classified as [`Whirl::Mixed`].
 pub const MIXED_BAND: f64 = 0.01;
 

@@ -27,14 +27,6 @@ fn print_linearization(sys: &rotordyn_fe::RotorSystem, l: rotordyn_fe::Lineariza
     }
 }
 
-fn whirl_str(w: Whirl) -> &'static str {
-    match w {
-        Whirl::Forward => "forward",
-        Whirl::Backward => "backward",
-        Whirl::Mixed => "mixed",
-    }
-}
-
 /// `rotordyn modal MODEL --speed RPM [--out DIR --shapes N]`.
 pub fn modal(
     model_arg: &str,
@@ -79,7 +71,7 @@ pub fn modal(
             fmt_fixed(m.wn_hz, 4),
             fmt_fixed(m.damping_ratio, 5),
             fmt_fixed(m.log_dec, 5),
-            whirl_str(m.whirl),
+            m.whirl.as_str(),
             fmt_fixed(m.forward_share, 3)
         );
     }
@@ -135,7 +127,7 @@ pub fn campbell(
             )
             .with(
                 format!("mode{} whirl", t.id),
-                ColumnData::Str(t.whirl.iter().map(|w| whirl_str(*w).to_string()).collect()),
+                ColumnData::Str(t.whirl.iter().map(|w| w.as_str().to_string()).collect()),
             );
     }
     table.write_csv(&out.join("campbell.csv"))?;
@@ -149,7 +141,7 @@ pub fn campbell(
             .map(|s| rotordyn_plot::CriticalSpeed {
                 speed_rpm: s.speed_rpm,
                 freq_hz: s.frequency_hz,
-                label: format!("{:.0} rpm ({})", s.speed_rpm, whirl_str(s.whirl)),
+                label: format!("{:.0} rpm ({})", s.speed_rpm, s.whirl.as_str()),
             })
             .collect(),
         max_freq_hz: None,
@@ -214,7 +206,7 @@ pub fn critical(model_arg: &str, max_rpm: Option<f64>, json: bool) -> CliResult<
                 "  {:>10.1} rpm  {:>9.3} Hz  {:<8}  ζ = {}",
                 c.speed_rpm,
                 c.frequency_hz,
-                whirl_str(c.whirl),
+                c.whirl.as_str(),
                 fmt_fixed(c.damping_ratio, 4)
             );
         }
