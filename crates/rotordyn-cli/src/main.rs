@@ -129,6 +129,11 @@ enum Command {
         /// Also write the probes as CSV.
         #[arg(long)]
         csv: bool,
+        /// Record the probes every N-th step of the kept window (N divides the
+        /// steps per revolution): files N× smaller; the Poincaré section, the
+        /// energy balance and the summary still see every step.
+        #[arg(long, default_value_t = 1, value_name = "N")]
+        decimate: usize,
         /// Print the summary as JSON.
         #[arg(long)]
         json: bool,
@@ -354,6 +359,7 @@ fn run(cli: Cli) -> CliResult<()> {
             steps_per_rev,
             out,
             csv,
+            decimate,
             json,
             figure,
             no_figure,
@@ -375,6 +381,7 @@ fn run(cli: Cli) -> CliResult<()> {
                 discard,
                 steps_per_rev,
                 csv,
+                decimate,
                 json,
                 figure,
                 no_figure,

@@ -109,8 +109,26 @@ impl Case {
     /// Overrides the model's `[integrator]` (revolutions, discard, steps
     /// per revolution, reduction, propagator); checked at once.
     pub fn with_overrides(mut self, overrides: RunOverrides) -> Result<Case> {
+        let decimation = self.settings.decimation;
         self.settings = case_settings(&self.loaded, &self.sys, &overrides)?;
         self.overrides = overrides;
+        self.record_every(decimation)
+    }
+
+    /// Records the probes at every `n`-th step of the kept window only
+    /// (`TransientSettings::decimation`; 1, the default, records every
+    /// step). The Poincaré section, the energy balance and the summary's
+    /// extrema still see every step; the spectrum and the figure see the
+    /// record, at steps_per_rev / n samples per revolution, so `n` must
+    /// divide the steps per revolution.
+    pub fn record_every(mut self, n: usize) -> Result<Case> {
+        let spr = self.settings.steps_per_period;
+        if n == 0 || spr % n != 0 {
+            return Err(Error::input(format!(
+                "record every {n} steps: allowed a divisor of the {spr} steps per revolution (1 records every step)"
+            )));
+        }
+        self.settings.decimation = n;
         Ok(self)
     }
 
@@ -122,7 +140,8 @@ impl Case {
             ..self.loaded
         };
         let sys = assemble(&loaded.model, &loaded.name)?;
-        let settings = case_settings(&loaded, &sys, &self.overrides)?;
+        let mut settings = case_settings(&loaded, &sys, &self.overrides)?;
+        settings.decimation = self.settings.decimation;
         let mut observe = Observe::parse(&sys, &self.observe.dof)?;
         observe.label = self.observe.label.clone();
         Ok(Case {

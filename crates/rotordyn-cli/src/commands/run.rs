@@ -67,6 +67,8 @@ pub struct RunOptions {
     pub integrator: CaseIntegrator,
     /// Switch every fault off ([`rotordyn_model::Model::without_faults`]).
     pub no_faults: bool,
+    /// Record the probes every N-th step (a divisor of the steps per revolution).
+    pub decimate: usize,
 }
 
 /// Runs the command: the case ([`rotordyn_study::Case`]) set up from the
@@ -88,7 +90,12 @@ pub fn run(model_arg: &str, out: &Path, o: &RunOptions) -> CliResult<()> {
         // transient solver sees a system without fault elements.
         no_faults: o.no_faults,
     };
-    let case = Case::configure(lm, &config)?;
+    let mut case = Case::configure(lm, &config)?;
+    if o.decimate != 1 {
+        case = case
+            .record_every(o.decimate)
+            .map_err(|e| CliError::input(format!("--decimate {}: {e}", o.decimate)))?;
+    }
     if let Some(w) = free_free_warning(case.model(), &case.loaded().name) {
         eprintln!("{w}");
     }
