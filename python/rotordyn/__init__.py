@@ -5,7 +5,10 @@ layer). Models come from a file, a preset or TOML text; ``Model.run`` runs a
 nonlinear transient and classifies the motion exactly as ``rotordyn run``
 does (``RunResult.summary`` is the dict of its ``summary.json``);
 ``Model.matrices``, ``Model.modal``, ``Model.campbell``, ``Model.unbalance``
-and ``Model.static`` are the linear analyses; ``from_ross`` converts a ROSS
+and ``Model.static`` are the linear analyses; ``Model.sweep`` is
+``rotordyn sweep`` (a ``SweepResult`` with the per-point table, the verdicts
+and the Poincare points, in memory or in the program's output folder);
+``from_ross`` converts a ROSS
 rotor; ``analyze`` and ``bands`` work on measured signals.
 
     >>> import rotordyn
@@ -28,6 +31,7 @@ from ._rotordyn import (
     RotordynError,
     RunResult,
     SolverError,
+    SweepResult,
     __version__,
     preset,
     presets,
@@ -87,6 +91,7 @@ __all__ = [
     "RotordynError",
     "RunResult",
     "SolverError",
+    "SweepResult",
     "__version__",
     "analyze",
     "bands",

@@ -44,6 +44,39 @@ class RunResult:
     def to_pandas(self) -> Any:
         """The probes as a pandas.DataFrame indexed by `t [s]`."""
 
+class SweepResult:
+    """A finished sweep: the columns of sweep.parquet and poincare.parquet."""
+
+    @property
+    def params(self) -> list[str]:
+        """The swept parameter paths, first varying fastest."""
+    @property
+    def table(self) -> dict[str, Any]:
+        """Column -> values per point by index (numpy arrays; list columns as lists of arrays)."""
+    @property
+    def verdicts(self) -> npt.NDArray[np.str_]:
+        """The verdict of each point, by index."""
+    @property
+    def poincare(self) -> dict[str, npt.NDArray[Any]]:
+        """One row per Poincare point: index, revolution, the parameters, poincare [m], poincare_velocity [m/s]."""
+    @property
+    def manifest(self) -> dict[str, Any]:
+        """The dict of sweep.json."""
+    @property
+    def out(self) -> Optional[PathLike[str]]:
+        """The output folder, or None for an in-memory sweep."""
+    @property
+    def resumed(self) -> int:
+        """Points read back from the folder's journal."""
+    @property
+    def warnings(self) -> list[str]:
+        """The model's warnings, each once."""
+    def __len__(self) -> int: ...
+    def to_pandas(self) -> Any:
+        """The per-point table as a pandas.DataFrame."""
+    def poincare_to_pandas(self) -> Any:
+        """The Poincare table as a pandas.DataFrame."""
+
 class Model:
     """A validated rotor model."""
 
@@ -73,6 +106,26 @@ class Model:
         no_faults: bool = False,
     ) -> RunResult:
         """One nonlinear transient run, as `rotordyn run` does it (releases the GIL)."""
+    def sweep(
+        self,
+        params: Mapping[str, Sequence[float]],
+        *,
+        speed: Optional[float] = None,
+        revs: Optional[int] = None,
+        discard: Optional[int] = None,
+        steps_per_rev: Optional[int] = None,
+        observe: str = "node4.y",
+        ic: str = "cold",
+        direction: str = "up",
+        certify: str = "none",
+        lyapunov: bool = False,
+        no_faults: bool = False,
+        threads: int = 0,
+        shard: Optional[tuple[int, int]] = None,
+        out: Optional[Union[str, PathLike[str]]] = None,
+        progress: bool = True,
+    ) -> SweepResult:
+        """A parameter sweep as `rotordyn sweep` runs it (releases the GIL; Ctrl-C stops it)."""
     def matrices(self, speed: float = 0.0) -> dict[str, Any]:
         """M, K, C, G (n x n numpy arrays), gravity, dofs (the DOF table), speed_rpm, linearization."""
     def modal(self, speed: Optional[float] = None) -> dict[str, Any]:

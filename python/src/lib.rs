@@ -3,10 +3,11 @@
 //! file, a preset or TOML text with dotted-path overrides; transient runs
 //! with their verdict, summary (the dict of `summary.json`) and probes as
 //! numpy arrays that own the solver's buffers (no copy); the linear
-//! analyses; `analyze` and `bands` on numpy arrays.
+//! analyses; parameter sweeps (`Model.sweep`, the library's sweep with a
+//! progress bar); `analyze` and `bands` on numpy arrays.
 //!
-//! Long calls (a run, the linear analyses, the signal analyses) release
-//! the GIL. Errors are the exceptions below with the messages the
+//! Long calls (a run, a sweep, the linear analyses, the signal analyses)
+//! release the GIL. Errors are the exceptions below with the messages the
 //! `rotordyn` program prints.
 
 use pyo3::create_exception;
@@ -18,6 +19,7 @@ use serde::Serialize;
 mod model;
 mod result;
 mod signals;
+mod sweep;
 
 create_exception!(
     rotordyn,
@@ -78,6 +80,7 @@ fn _rotordyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("SolverError", py.get_type::<SolverError>())?;
     m.add_class::<model::Model>()?;
     m.add_class::<result::RunResult>()?;
+    m.add_class::<sweep::SweepResult>()?;
     m.add_function(wrap_pyfunction!(model::preset, m)?)?;
     m.add_function(wrap_pyfunction!(model::presets, m)?)?;
     m.add_function(wrap_pyfunction!(signals::analyze, m)?)?;

@@ -13,14 +13,24 @@ use rotordyn_study::{Case, CaseConfig, Certify, LoadedModel, RunOverrides, Verdi
 #[pyclass(name = "Model", module = "rotordyn", frozen)]
 pub struct Model {
     loaded: LoadedModel,
+    /// The values set by `with_values` so far (dotted path, value), in
+    /// order: a sweep sets them at every point before its own.
+    fixed: Vec<(String, f64)>,
+}
+
+impl Model {
+    fn new(loaded: LoadedModel) -> Model {
+        Model {
+            loaded,
+            fixed: Vec::new(),
+        }
+    }
 }
 
 /// A preset model by name (`rotordyn.presets()` lists them).
 #[pyfunction]
 pub fn preset(name: &str) -> PyResult<Model> {
-    Ok(Model {
-        loaded: LoadedModel::preset(name).map_err(py_err)?,
-    })
+    Ok(Model::new(LoadedModel::preset(name).map_err(py_err)?))
 }
 
 /// The names of the preset models.
@@ -100,18 +110,18 @@ impl Model {
     /// A model file (TOML; see docs/model-file.md).
     #[staticmethod]
     fn from_file(path: std::path::PathBuf) -> PyResult<Model> {
-        Ok(Model {
-            loaded: LoadedModel::from_file(&path.to_string_lossy()).map_err(py_err)?,
-        })
+        Ok(Model::new(
+            LoadedModel::from_file(&path.to_string_lossy()).map_err(py_err)?,
+        ))
     }
 
     /// A model from TOML text; `name` stands for the file in messages.
     #[staticmethod]
     #[pyo3(signature = (text, name = "<string>"))]
     fn from_toml(text: &str, name: &str) -> PyResult<Model> {
-        Ok(Model {
-            loaded: LoadedModel::from_toml(text, name).map_err(py_err)?,
-        })
+        Ok(Model::new(
+            LoadedModel::from_toml(text, name).map_err(py_err)?,
+        ))
     }
 
     /// The model with numeric values set by dotted path, e.g.
@@ -122,8 +132,12 @@ impl Model {
         for (k, v) in values.iter() {
             pairs.push((k.extract()?, v.extract()?));
         }
+        let mut fixed = self.fixed.clone();
+        fixed.extend(pairs.iter().cloned());
+        // the text stays the original: all values so far apply to it
         Ok(Model {
-            loaded: self.loaded.with_values(&pairs).map_err(py_err)?,
+            loaded: self.loaded.with_values(&fixed).map_err(py_err)?,
+            fixed,
         })
     }
 
@@ -195,6 +209,71 @@ impl Model {
             .detach(|| configure_and_run(loaded, &config, &checks))
             .map_err(|e| py_err(*e))?;
         RunResult::new(py, run)
+    }
+
+    /// A parameter sweep, as `rotordyn sweep` runs it: `params` maps
+    /// dotted model paths (`"faults.rub[0].k_r"`, `"speed"`) to their
+    /// values (the first varies fastest); `speed` (rpm) fixes the
+    /// operating speed of every point; `revs`, `discard`, `steps_per_rev`
+    /// override the model's `[integrator]`; `observe` is the observed DOF
+    /// or node (default the program's, `node4.y`); `ic` `"cold"` or
+    /// `"continue"`, `direction` `"up"` or `"down"`; `certify`,
+    /// `lyapunov`, `no_faults` as for `run`; `threads` worker threads (0:
+    /// all cores; the results do not depend on it); `shard` `(k, n)`;
+    /// `out` the folder `rotordyn sweep --out` writes (resumable), None
+    /// for an in-memory sweep; `progress` a bar (tqdm when installed, else
+    /// a line on stderr). Releases the GIL while it runs.
+    #[pyo3(signature = (params, *, speed = None, revs = None, discard = None, steps_per_rev = None, observe = "node4.y", ic = "cold", direction = "up", certify = "none", lyapunov = false, no_faults = false, threads = 0, shard = None, out = None, progress = true))]
+    fn sweep(
+        &self,
+        py: Python<'_>,
+        params: &Bound<'_, PyDict>,
+        speed: Option<f64>,
+        revs: Option<usize>,
+        discard: Option<usize>,
+        steps_per_rev: Option<usize>,
+        observe: &str,
+        ic: &str,
+        direction: &str,
+        certify: &str,
+        lyapunov: bool,
+        no_faults: bool,
+        threads: usize,
+        shard: Option<(usize, usize)>,
+        out: Option<std::path::PathBuf>,
+        progress: bool,
+    ) -> PyResult<crate::sweep::SweepResult> {
+        let mut grid: Vec<(String, Vec<f64>)> = Vec::with_capacity(params.len());
+        for (k, v) in params.iter() {
+            let path: String = k.extract()?;
+            let values: Vec<f64> = v.extract().map_err(|_| {
+                InputError::new_err(format!(
+                    "params[{path:?}]: give a sequence of numbers (a list, a tuple, a numpy array)"
+                ))
+            })?;
+            grid.push((path, values));
+        }
+        let args = crate::sweep::SweepArgs {
+            params: grid,
+            speed,
+            overrides: RunOverrides {
+                revs,
+                discard,
+                steps_per_rev,
+                ..RunOverrides::default()
+            },
+            observe: observe.to_string(),
+            ic: ic.to_string(),
+            direction: direction.to_string(),
+            certify: certify.to_string(),
+            lyapunov,
+            no_faults,
+            threads,
+            shard,
+            out,
+            progress,
+        };
+        crate::sweep::run(py, &self.loaded, &self.fixed, args)
     }
 
     /// The assembled matrices at `speed` (rpm; K with the looseness
@@ -318,9 +397,7 @@ impl Model {
             .map_err(|e| RotordynError::new_err(e.to_string()))?;
         let warnings = imported.warnings.iter().map(|w| w.to_string()).collect();
         Ok((
-            Model {
-                loaded: LoadedModel::from_toml(&toml, name).map_err(py_err)?,
-            },
+            Model::new(LoadedModel::from_toml(&toml, name).map_err(py_err)?),
             warnings,
         ))
     }

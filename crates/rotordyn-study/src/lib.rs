@@ -16,6 +16,10 @@
 //!   over the kept window, labelled (`summary.json`'s `windows`).
 //! - [`sanity`]: pre-flight physics checks (time step against the stiffest
 //!   mode and contact frequencies, conditioning, sag, speed past the mesh).
+//! - [`sweep`]: parameter sweeps by dotted path over a grid, on all
+//!   cores, resumable from a journal, sharded, merged; the sweep folder's
+//!   files (`sweep.json`, `journal.jsonl`, `sweep.parquet`,
+//!   `poincare.parquet`).
 //! - [`load`]: models from files, presets, TOML text, dotted-path
 //!   overrides; [`settings`]: transient settings from the model and their
 //!   overrides; [`limits`]: a run's record memory.
@@ -34,6 +38,7 @@ pub mod observe;
 pub mod run;
 pub mod sanity;
 pub mod settings;
+pub mod sweep;
 pub mod validity;
 pub mod windows;
 

@@ -12,14 +12,13 @@
 //! files an unsharded run writes, byte for byte.
 
 use super::common::load_model;
-use crate::error::{CliError, CliResult};
+use crate::error::CliResult;
 use crate::sweep::figures;
-use crate::sweep::grid::{Direction, Grid, IcPolicy, Param, Shard};
-use crate::sweep::journal::Journal;
-use crate::sweep::output::{read_manifest, write_tables, SweepManifest};
-use crate::sweep::point::{PointSetup, RunOverrides};
+use crate::sweep::grid::{grid_of, parse_param, parse_shard, DirectionArg, IcArg, Shard};
+use crate::sweep::output::SweepManifest;
 use crate::sweep::record::{PointRecord, PointStatus};
-use crate::sweep::runner::{self, RunPlan};
+use rotordyn_study::sweep::{Sweep, SweepObserver, SweepSpec};
+use rotordyn_study::RunOverrides;
 use std::path::{Path, PathBuf};
 
 /// Which figure files to write.
@@ -62,10 +61,10 @@ pub struct SweepArgs {
     pub out: PathBuf,
     /// Initial conditions: cold (every point from the model's start) or continue (from the previous point's final state).
     #[arg(long, value_enum, default_value = "cold")]
-    pub ic: IcPolicy,
+    pub ic: IcArg,
     /// Direction along the first parameter (matters with --ic continue).
     #[arg(long, value_enum, default_value = "up")]
-    pub direction: Direction,
+    pub direction: DirectionArg,
     /// Run shard K of N (K from 0), e.g. --shard $SLURM_ARRAY_TASK_ID/8.
     #[arg(long)]
     pub shard: Option<String>,
@@ -131,51 +130,21 @@ pub struct MergeArgs {
     pub figures: FigureFormat,
 }
 
-/// The manifest of a sweep: everything its results depend on.
-pub fn manifest_of(
-    args: &SweepArgs,
-    name: &str,
-    text: &str,
-    hash: String,
-    grid: &Grid,
-    base_settings: &rotordyn_transient::TransientSettings,
-) -> SweepManifest {
-    let mut settings = serde_json::json!({
-        "revs": args.revs,
-        "discard": args.discard,
-        "steps_per_rev": args.steps_per_rev,
-        "verify_dt": args.verify_dt,
-        "transient": base_settings,
-    });
-    // only when given, so the manifests of earlier sweeps are unchanged
-    if let (Some(c), Some(obj)) = (args.certify, settings.as_object_mut()) {
-        obj.insert(
-            "certify".into(),
-            serde_json::json!(crate::certify::Certify::from(c)),
-        );
+/// The sweep's warnings on stderr and, once the folder is open, its
+/// progress bar.
+struct Terminal {
+    bar: Option<indicatif::ProgressBar>,
+}
+
+impl SweepObserver for Terminal {
+    fn point_done(&self, _done: usize, _total: usize, _record: &PointRecord) {
+        if let Some(bar) = &self.bar {
+            bar.inc(1);
+        }
     }
-    // only when on, so the manifests of earlier sweeps are unchanged
-    if let (true, Some(obj)) = (args.lyapunov, settings.as_object_mut()) {
-        obj.insert("lyapunov".into(), true.into());
-    }
-    // only when given, so the manifests of full-model sweeps are unchanged
-    if let (Some(m), Some(obj)) = (args.modes, settings.as_object_mut()) {
-        obj.insert("modes".into(), m.into());
-    }
-    // only when on, so the manifests of sweeps with faults are unchanged
-    if let (true, Some(obj)) = (args.no_faults, settings.as_object_mut()) {
-        obj.insert("no_faults".into(), true.into());
-    }
-    SweepManifest {
-        program: concat!("rotordyn ", env!("CARGO_PKG_VERSION")).to_string(),
-        model_name: name.to_string(),
-        model_hash: hash,
-        model_toml: text.to_string(),
-        grid: grid.clone(),
-        ic: args.ic,
-        direction: args.direction,
-        observe: args.observe.clone(),
-        settings,
+
+    fn warning(&self, message: &str) {
+        eprintln!("{message}");
     }
 }
 
@@ -209,99 +178,48 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
     let params = args
         .params
         .iter()
-        .map(|p| Param::parse(p))
+        .map(|p| parse_param(p))
         .collect::<CliResult<Vec<_>>>()?;
-    let grid = Grid::new(params)?;
+    let grid = grid_of(params)?;
     let shard = match &args.shard {
-        Some(s) => Shard::parse(s)?,
+        Some(s) => parse_shard(s)?,
         None => Shard::all(),
     };
-    let run_overrides = RunOverrides {
-        revs: args.revs,
-        discard: args.discard,
-        steps_per_rev: args.steps_per_rev,
-        modes: args.modes,
-        propagator: args.propagator,
-    };
-    let setup = PointSetup {
-        text: lm.text.clone(),
-        source: lm.name.clone(),
-        paths: grid.params.iter().map(|p| p.path.clone()).collect(),
-        run: run_overrides.clone(),
+    let name = lm.name.clone();
+    let spec = SweepSpec {
+        ic: args.ic.into(),
+        direction: args.direction.into(),
         observe: args.observe.clone(),
-        no_faults: args.no_faults,
-        checks: rotordyn_study::VerdictChecks {
-            certify,
-            lyapunov: args.lyapunov,
-            ..Default::default()
+        overrides: RunOverrides {
+            revs: args.revs,
+            discard: args.discard,
+            steps_per_rev: args.steps_per_rev,
+            modes: args.modes,
+            propagator: args.propagator,
         },
+        verify_dt: args.verify_dt,
+        certify: args.certify.map(crate::certify::Certify::from),
+        lyapunov: args.lyapunov,
+        no_faults: args.no_faults,
+        ..SweepSpec::new(lm, grid)
     };
-    // Check paths, values and observation on the first point before any run.
-    let first: Vec<f64> = grid
-        .params
-        .iter()
-        .map(|p| p.values.first().copied().unwrap_or(f64::NAN))
-        .collect();
-    let first_point = setup.prepare(&first)?;
-    // the record memory of one point (each worker thread holds one)
-    let mut point_settings = first_point.settings.clone();
-    rotordyn_study::add_probes(
-        &mut point_settings,
-        &first_point.sys,
-        &[&first_point.observe.dof, &first_point.observe.orbit_x],
-    )?;
-    crate::limits::check_record_memory(
-        &first_point.sys,
-        &point_settings,
-        certify != crate::certify::Certify::None,
-    )?;
-    let mut base_settings = rotordyn_study::settings_from_model(&lm.model);
-    run_overrides.apply(&mut base_settings, &lm.name)?;
-    let hash = lm
-        .model
-        .model_hash()
-        .map_err(|e| CliError::runtime(e.to_string()))?;
-    let manifest = manifest_of(args, &lm.name, &lm.text, hash, &grid, &base_settings);
-    let id = manifest.id();
+    // checks paths, values and observation on the first point before any run
+    let sweep = Sweep::new(spec, &Terminal { bar: None })?;
     let out = &args.out;
-    crate::sweep::output::prepare_dir(out)?;
-    // one writer per folder: a second sweep into it is refused, naming the first
-    let _lock = rotordyn_io::FolderLock::acquire(out)?;
-    if out.join("sweep.json").exists() && read_manifest(out)?.id() != id {
-        return Err(CliError::input(format!(
-            "{}: holds a different sweep (other model, parameters or settings); use a new --out folder or delete it",
-            out.display()
-        )));
+    let folder = sweep.open(out, shard)?;
+    if let Some(w) = folder.journal_warning() {
+        eprintln!("{w}");
     }
-    rotordyn_io::write_json(&out.join("sweep.json"), &manifest)?;
-    let journal = Journal::open(&out.join("journal.jsonl"), &id)?;
-    let chains = grid.shard_chains(args.ic, args.direction, shard);
-    let total: usize = chains.iter().map(Vec::len).sum();
-    let done = chains
-        .iter()
-        .flatten()
-        .filter(|i| journal.done().contains_key(i))
-        .count();
-    let bar = progress_bar(total as u64, done as u64, args.quiet);
-    let plan = RunPlan {
-        ic: args.ic,
-        direction: args.direction,
-        shard,
-        threads: args.threads,
-    };
-    let tick = || bar.inc(1);
-    let records = runner::run(
-        &grid,
-        &plan,
-        &journal,
-        &id,
-        &|i: usize, v: &[f64], s: Option<&[f64]>| setup.evaluate(i, v, s),
-        &tick,
-    )?;
-    bar.finish_and_clear();
-    write_tables(out, &manifest, &records)?;
+    let done = folder.resumed();
+    let bar = progress_bar(folder.total() as u64, done as u64, args.quiet);
+    let terminal = Terminal { bar: Some(bar) };
+    let records = folder.run(args.threads, &terminal)?;
+    if let Some(bar) = &terminal.bar {
+        bar.finish_and_clear();
+    }
+    let manifest = sweep.manifest();
     if shard.n == 1 {
-        draw_figures(out, &manifest, &records, args.figures);
+        draw_figures(out, manifest, &records, args.figures);
     }
     let count = |s: PointStatus| records.iter().filter(|r| r.status == s).count();
     let sensitive = records.iter().filter(|r| r.dt_sensitive).count();
@@ -312,7 +230,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
     };
     println!(
         "sweep of {}{part}: {} points ({} resumed from the journal), {} diverged, {} failed{} → {}",
-        lm.name,
+        name,
         records.len(),
         done,
         count(PointStatus::Diverged),
@@ -334,7 +252,7 @@ pub fn run(args: &SweepArgs) -> CliResult<()> {
 /// Runs `merge`.
 pub fn merge(args: &MergeArgs) -> CliResult<()> {
     let dirs: Vec<&Path> = args.dirs.iter().map(|d| d.as_path()).collect();
-    let (manifest, records) = crate::sweep::output::merge(&dirs, &args.out)?;
+    let (manifest, records) = crate::sweep::output::merge(&dirs, &args.out, &|w| eprintln!("{w}"))?;
     draw_figures(&args.out, &manifest, &records, args.figures);
     println!(
         "merged {} points from {} shard(s) into {}",

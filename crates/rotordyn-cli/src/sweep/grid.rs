@@ -1,170 +1,91 @@
-//! The sweep grid: parameters, points, continuation chains and shards.
-//!
-//! Points are numbered with the first parameter varying fastest:
-//! `index = i0 + n0·(i1 + n1·i2 …)`. Under the `continue` initial-condition
-//! policy each point starts from the final state of its predecessor along the
-//! first parameter (a *chain*: all points sharing the other indices), walked
-//! up or down. Shards are interleaved chains (for `cold`, every point is its
-//! own chain), so `--shard K/N` takes chains K, K+N, K+2N, … (K from 0).
+//! The sweep grid ([`rotordyn_study::sweep::grid`]) as the command line
+//! gives it: `--param PATH=RANGE` (the range grammar of [`crate::range`]),
+//! `--shard K/N`, and the values of `--ic` and `--direction`.
 
 use crate::error::{CliError, CliResult};
 use crate::range::parse_range;
-use serde::{Deserialize, Serialize};
+pub use rotordyn_study::sweep::grid::{Direction, Grid, IcPolicy, Param, Shard};
 
-/// One swept parameter: a model-file path and its values.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Param {
-    /// Dotted path in the model file (or an alias such as `speed`).
-    pub path: String,
-    /// Values in file units.
-    pub values: Vec<f64>,
-}
-
-impl Param {
-    /// Parses `path=range` (see [`crate::range`]).
-    pub fn parse(text: &str) -> CliResult<Param> {
-        let (path, range) = text.split_once('=').ok_or_else(|| {
-            CliError::input(format!(
-                "--param `{text}`: expected PATH=RANGE, e.g. speed=500:8000:10"
-            ))
-        })?;
-        let path = path.trim();
-        if path.is_empty() {
-            return Err(CliError::input(format!(
-                "--param `{text}`: empty parameter path"
-            )));
-        }
-        Ok(Param {
-            path: path.to_string(),
-            values: parse_range(range, &format!("--param {path}"))?,
-        })
+/// Parses `--param path=range` (see [`crate::range`]).
+pub fn parse_param(text: &str) -> CliResult<Param> {
+    let (path, range) = text.split_once('=').ok_or_else(|| {
+        CliError::input(format!(
+            "--param `{text}`: expected PATH=RANGE, e.g. speed=500:8000:10"
+        ))
+    })?;
+    let path = path.trim();
+    if path.is_empty() {
+        return Err(CliError::input(format!(
+            "--param `{text}`: empty parameter path"
+        )));
     }
+    Ok(Param {
+        path: path.to_string(),
+        values: parse_range(range, &format!("--param {path}"))?,
+    })
 }
 
-/// Initial-condition policy.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
-#[serde(rename_all = "lowercase")]
-pub enum IcPolicy {
+/// The grid of the `--param` flags: at least one, no path twice.
+pub fn grid_of(params: Vec<Param>) -> CliResult<Grid> {
+    if params.is_empty() {
+        return Err(CliError::input(
+            "sweep: give at least one --param PATH=RANGE",
+        ));
+    }
+    for (i, p) in params.iter().enumerate() {
+        if params[..i].iter().any(|q| q.path == p.path) {
+            return Err(CliError::input(format!("--param {}: given twice", p.path)));
+        }
+    }
+    Ok(Grid::new(params)?)
+}
+
+/// Parses `--shard K/N`.
+pub fn parse_shard(text: &str) -> CliResult<Shard> {
+    let bad = || {
+        CliError::input(format!(
+            "--shard `{text}`: expected K/N with 0 ≤ K < N, e.g. 0/8"
+        ))
+    };
+    let (k, n) = text.split_once('/').ok_or_else(bad)?;
+    let k: usize = k.trim().parse().map_err(|_| bad())?;
+    let n: usize = n.trim().parse().map_err(|_| bad())?;
+    Shard::new(k, n).map_err(|_| bad())
+}
+
+/// The values of `--ic`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum IcArg {
     /// Every point from the same start.
     Cold,
     /// Each point from the previous point's final state along the first parameter.
     Continue,
 }
 
-/// Direction of travel along the first parameter.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
-#[serde(rename_all = "lowercase")]
-pub enum Direction {
+impl From<IcArg> for IcPolicy {
+    fn from(a: IcArg) -> IcPolicy {
+        match a {
+            IcArg::Cold => IcPolicy::Cold,
+            IcArg::Continue => IcPolicy::Continue,
+        }
+    }
+}
+
+/// The values of `--direction`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum DirectionArg {
     /// Increasing values.
     Up,
     /// Decreasing values.
     Down,
 }
 
-/// `--shard K/N`: this process runs shard K (0 ≤ K < N) of N.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Shard {
-    /// Shard index, from 0.
-    pub k: usize,
-    /// Number of shards.
-    pub n: usize,
-}
-
-impl Shard {
-    /// Parses `K/N`.
-    pub fn parse(text: &str) -> CliResult<Shard> {
-        let bad = || {
-            CliError::input(format!(
-                "--shard `{text}`: expected K/N with 0 ≤ K < N, e.g. 0/8"
-            ))
-        };
-        let (k, n) = text.split_once('/').ok_or_else(bad)?;
-        let k: usize = k.trim().parse().map_err(|_| bad())?;
-        let n: usize = n.trim().parse().map_err(|_| bad())?;
-        if n == 0 || k >= n {
-            return Err(bad());
+impl From<DirectionArg> for Direction {
+    fn from(a: DirectionArg) -> Direction {
+        match a {
+            DirectionArg::Up => Direction::Up,
+            DirectionArg::Down => Direction::Down,
         }
-        Ok(Shard { k, n })
-    }
-
-    /// The whole sweep.
-    pub fn all() -> Shard {
-        Shard { k: 0, n: 1 }
-    }
-}
-
-/// The full grid.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Grid {
-    /// Swept parameters, first varies fastest.
-    pub params: Vec<Param>,
-}
-
-impl Grid {
-    /// Builds a grid from 1 or 2 (or more) parameters.
-    pub fn new(params: Vec<Param>) -> CliResult<Grid> {
-        if params.is_empty() {
-            return Err(CliError::input(
-                "sweep: give at least one --param PATH=RANGE",
-            ));
-        }
-        for (i, p) in params.iter().enumerate() {
-            if params[..i].iter().any(|q| q.path == p.path) {
-                return Err(CliError::input(format!("--param {}: given twice", p.path)));
-            }
-        }
-        Ok(Grid { params })
-    }
-
-    /// Total number of points.
-    pub fn len(&self) -> usize {
-        self.params.iter().map(|p| p.values.len()).product()
-    }
-
-    /// True for an empty grid.
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
-    /// Parameter values of a point.
-    pub fn values(&self, index: usize) -> Vec<f64> {
-        let mut rest = index;
-        self.params
-            .iter()
-            .map(|p| {
-                let i = rest % p.values.len();
-                rest /= p.values.len();
-                p.values[i]
-            })
-            .collect()
-    }
-
-    /// Chains in canonical order; each chain lists point indices in run order.
-    pub fn chains(&self, ic: IcPolicy, dir: Direction) -> Vec<Vec<usize>> {
-        let n0 = self.params[0].values.len();
-        let outer = self.len() / n0.max(1);
-        let mut chains = Vec::new();
-        for o in 0..outer {
-            let mut chain: Vec<usize> = (0..n0).map(|i| i + n0 * o).collect();
-            if dir == Direction::Down {
-                chain.reverse();
-            }
-            match ic {
-                IcPolicy::Continue => chains.push(chain),
-                IcPolicy::Cold => chains.extend(chain.into_iter().map(|i| vec![i])),
-            }
-        }
-        chains
-    }
-
-    /// The chains belonging to one shard.
-    pub fn shard_chains(&self, ic: IcPolicy, dir: Direction, shard: Shard) -> Vec<Vec<usize>> {
-        self.chains(ic, dir)
-            .into_iter()
-            .enumerate()
-            .filter(|(i, _)| i % shard.n == shard.k)
-            .map(|(_, c)| c)
-            .collect()
     }
 }
 
@@ -172,39 +93,21 @@ impl Grid {
 mod tests {
     use super::*;
 
-    fn grid() -> Grid {
-        Grid::new(vec![
-            Param::parse("speed=1000:3000:1000").unwrap(),
-            Param::parse("rub.k_r=1e5,1e6").unwrap(),
-        ])
-        .unwrap()
-    }
-
     #[test]
-    fn indexing_and_chains() {
-        let g = grid();
-        assert_eq!(g.len(), 6);
-        assert_eq!(g.values(4), vec![2000.0, 1e6]);
-        assert_eq!(
-            g.chains(IcPolicy::Continue, Direction::Down),
-            vec![vec![2, 1, 0], vec![5, 4, 3]]
-        );
-        assert_eq!(g.chains(IcPolicy::Cold, Direction::Up).len(), 6);
-        let mut all: Vec<usize> = (0..3)
-            .flat_map(|k| g.shard_chains(IcPolicy::Cold, Direction::Up, Shard { k, n: 3 }))
-            .flatten()
-            .collect();
-        all.sort();
-        assert_eq!(all, (0..6).collect::<Vec<_>>());
-    }
-
-    #[test]
-    fn bad_input() {
-        assert!(Param::parse("speed").is_err());
-        assert!(Param::parse("speed=1:0:-1").is_err());
-        assert!(Shard::parse("3/3").is_err());
-        assert!(Shard::parse("a/3").is_err());
-        assert_eq!(Shard::parse("2/3").unwrap(), Shard { k: 2, n: 3 });
-        assert!(Grid::new(vec![]).is_err());
+    fn params_and_shards_parse() {
+        let p = parse_param("speed=1000:3000:1000").unwrap();
+        assert_eq!(p.path, "speed");
+        assert_eq!(p.values, vec![1000.0, 2000.0, 3000.0]);
+        assert_eq!(parse_param(" rub.k_r =1e5,1e6").unwrap().path, "rub.k_r");
+        assert!(parse_param("speed").is_err());
+        assert!(parse_param("=1,2").is_err());
+        assert!(parse_param("speed=1:0:-1").is_err());
+        assert!(parse_shard("3/3").is_err());
+        assert!(parse_shard("a/3").is_err());
+        assert!(parse_shard("0/0").is_err());
+        assert_eq!(parse_shard("2/3").unwrap(), Shard { k: 2, n: 3 });
+        assert!(grid_of(vec![]).is_err());
+        let twice = grid_of(vec![p.clone(), p]).unwrap_err();
+        assert_eq!(twice.message, "--param speed: given twice");
     }
 }

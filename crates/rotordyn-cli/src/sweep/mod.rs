@@ -1,4 +1,7 @@
-//! Parameter sweeps: grid → chains → parallel runs → journal → tables.
+//! Parameter sweeps: the library's ([`rotordyn_study::sweep`]: grid →
+//! chains → parallel runs → journal → tables) with the program's parts:
+//! the `--param`/`--shard` grammar and flag values ([`grid`]), the runner
+//! with a progress callback ([`runner`]) and the figures ([`figures`]).
 //!
 //! The sweep folder holds `sweep.json` (model, grid and settings: the sweep's
 //! identity), `journal.jsonl` (finished points, the resume record),
@@ -7,8 +10,6 @@
 
 pub mod figures;
 pub mod grid;
-pub mod journal;
-pub mod output;
-pub mod point;
-pub mod record;
 pub mod runner;
+
+pub use rotordyn_study::sweep::{journal, output, point, record};

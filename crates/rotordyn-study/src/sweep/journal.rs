@@ -8,7 +8,7 @@
 //! `NaN`, `inf`, `-inf`.
 
 use super::record::PointRecord;
-use crate::error::{CliError, CliResult};
+use crate::error::{Error, Result};
 use std::collections::BTreeMap;
 use std::fs::{File, OpenOptions};
 use std::io::{BufRead, BufReader, Write};
@@ -20,6 +20,7 @@ pub struct Journal {
     path: PathBuf,
     file: Mutex<File>,
     done: BTreeMap<usize, PointRecord>,
+    skipped: Option<String>,
 }
 
 /// One journal line.
@@ -30,9 +31,9 @@ struct Line {
     record: serde_json::Value,
 }
 
-fn encode(record: &PointRecord) -> CliResult<serde_json::Value> {
+fn encode(record: &PointRecord) -> Result<serde_json::Value> {
     serde_json::to_value(Shadow::from(record)).map_err(|e| {
-        CliError::runtime(format!(
+        Error::runtime(format!(
             "journal: cannot encode point {}: {e}",
             record.index
         ))
@@ -155,7 +156,7 @@ impl From<&PointRecord> for Shadow {
 
 impl TryFrom<Shadow> for PointRecord {
     type Error = String;
-    fn try_from(s: Shadow) -> Result<PointRecord, String> {
+    fn try_from(s: Shadow) -> std::result::Result<PointRecord, String> {
         let orders = vf(s.orders);
         let orders: [f64; 6] = orders
             .try_into()
@@ -189,8 +190,8 @@ impl Journal {
     /// Opens (or creates) the journal at `path` for the sweep identified by
     /// `sweep_id`, loading the finished points. Fails if the journal belongs to
     /// a different sweep (other model or settings).
-    pub fn open(path: &Path, sweep_id: &str) -> CliResult<Journal> {
-        let io = |e: std::io::Error| CliError::runtime(format!("{}: {e}", path.display()));
+    pub fn open(path: &Path, sweep_id: &str) -> Result<Journal> {
+        let io = |e: std::io::Error| Error::runtime(format!("{}: {e}", path.display()));
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir).map_err(io)?;
         }
@@ -219,21 +220,20 @@ impl Journal {
                     continue;
                 };
                 if parsed.sweep != sweep_id {
-                    return Err(CliError::input(format!(
+                    return Err(Error::input(format!(
                         "{}: this output folder holds a different sweep (other model, parameters or settings); use a new --out folder or delete it",
                         path.display()
                     )));
                 }
-                let shadow: Shadow = serde_json::from_value(parsed.record).map_err(|e| {
-                    CliError::runtime(format!("{}: bad record: {e}", path.display()))
-                })?;
+                let shadow: Shadow = serde_json::from_value(parsed.record)
+                    .map_err(|e| Error::runtime(format!("{}: bad record: {e}", path.display())))?;
                 let rec = PointRecord::try_from(shadow)
-                    .map_err(|e| CliError::runtime(format!("{}: {e}", path.display())))?;
+                    .map_err(|e| Error::runtime(format!("{}: {e}", path.display())))?;
                 done.insert(rec.index, rec);
             }
         }
-        if !bad_lines.is_empty() {
-            eprintln!(
+        let skipped = (!bad_lines.is_empty()).then(|| {
+            format!(
                 "warning [journal]: {}: {} line(s) do not parse and were skipped (line {}); the {} points of the other lines are kept, the skipped ones will be run again",
                 path.display(),
                 bad_lines.len(),
@@ -244,8 +244,8 @@ impl Journal {
                     .collect::<Vec<_>>()
                     .join(", "),
                 done.len()
-            );
-        }
+            )
+        });
         let file = OpenOptions::new()
             .create(true)
             .truncate(false)
@@ -262,7 +262,15 @@ impl Journal {
             path: path.to_path_buf(),
             file: Mutex::new(file),
             done,
+            skipped,
         })
+    }
+
+    /// The warning for complete lines that did not parse and were skipped
+    /// at open time (their points run again), if any: for the caller to
+    /// show (`warning [journal]: …`).
+    pub fn skipped_warning(&self) -> Option<&str> {
+        self.skipped.as_deref()
     }
 
     /// Finished points read at open time.
@@ -271,19 +279,19 @@ impl Journal {
     }
 
     /// Appends one finished point (whole line, then fsync).
-    pub fn append(&self, sweep_id: &str, record: &PointRecord) -> CliResult<()> {
+    pub fn append(&self, sweep_id: &str, record: &PointRecord) -> Result<()> {
         let line = Line {
             sweep: sweep_id.to_string(),
             record: encode(record)?,
         };
         let mut text =
-            serde_json::to_string(&line).map_err(|e| CliError::runtime(format!("journal: {e}")))?;
+            serde_json::to_string(&line).map_err(|e| Error::runtime(format!("journal: {e}")))?;
         text.push('\n');
-        let io = |e: std::io::Error| CliError::runtime(format!("{}: {e}", self.path.display()));
+        let io = |e: std::io::Error| Error::runtime(format!("{}: {e}", self.path.display()));
         let mut f = self
             .file
             .lock()
-            .map_err(|_| CliError::runtime("journal lock poisoned"))?;
+            .map_err(|_| Error::runtime("journal lock poisoned"))?;
         f.write_all(text.as_bytes()).map_err(io)?;
         f.sync_data().map_err(io)
     }
@@ -314,6 +322,8 @@ mod tests {
         std::fs::write(&path, &bytes[..first_end + 10]).unwrap();
         let j = Journal::open(&path, "id").unwrap();
         assert_eq!(j.done().len(), 1);
+        // a cut last line is a killed writer's, not a skipped line
+        assert!(j.skipped_warning().is_none());
         let back = &j.done()[&3];
         assert_eq!(back.values[0].to_bits(), (0.1f64 + 0.2).to_bits());
         assert_eq!(back.poincare[2].to_bits(), 5e-324f64.to_bits());
@@ -343,6 +353,11 @@ mod tests {
         let broken = format!("{}\n{spliced}\n{}\n{}", lines[0], lines[3], &lines[3][..10]);
         std::fs::write(&path, &broken).unwrap();
         let j = Journal::open(&path, "id").unwrap();
+        let warning = j.skipped_warning().unwrap();
+        assert!(
+            warning.contains("1 line(s)") && warning.contains("line 2"),
+            "{warning}"
+        );
         let kept: Vec<usize> = j.done().keys().copied().collect();
         assert_eq!(kept, vec![0, 3], "the point after the spliced line is lost");
         // only the cut last line is dropped

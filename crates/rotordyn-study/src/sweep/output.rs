@@ -9,7 +9,7 @@
 use super::grid::{Direction, Grid, IcPolicy};
 use super::journal::Journal;
 use super::record::PointRecord;
-use crate::error::{CliError, CliResult};
+use crate::error::{Error, Result};
 use rotordyn_io::{ColumnData, Table};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
@@ -158,11 +158,7 @@ pub fn tables(manifest: &SweepManifest, records: &[PointRecord]) -> (Table, Tabl
 }
 
 /// Writes `sweep.parquet` and `poincare.parquet` into `dir`.
-pub fn write_tables(
-    dir: &Path,
-    manifest: &SweepManifest,
-    records: &[PointRecord],
-) -> CliResult<()> {
+pub fn write_tables(dir: &Path, manifest: &SweepManifest, records: &[PointRecord]) -> Result<()> {
     let (main, pc) = tables(manifest, records);
     main.write_parquet(&dir.join("sweep.parquet"))?;
     pc.write_parquet(&dir.join("poincare.parquet"))?;
@@ -174,15 +170,15 @@ pub fn write_tables(
 /// `journal.jsonl`: a user's own data is never written over), and removes
 /// the temporary files of ended writers (a killed sweep's half-written
 /// table or figure). The journal and finished files stay: a sweep resumes.
-pub fn prepare_dir(dir: &Path) -> CliResult<()> {
+pub fn prepare_dir(dir: &Path) -> Result<()> {
     if dir.exists() {
         if !dir.is_dir() {
-            return Err(CliError::input(format!(
+            return Err(Error::input(format!(
                 "{}: exists and is not a folder; choose another --out",
                 dir.display()
             )));
         }
-        let io = |e: std::io::Error| CliError::runtime(format!("{}: {e}", dir.display()));
+        let io = |e: std::io::Error| Error::runtime(format!("{}: {e}", dir.display()));
         // a killed sweep may leave only its lock file or temporaries
         let empty = std::fs::read_dir(dir).map_err(io)?.flatten().all(|e| {
             let name = e.file_name().to_string_lossy().into_owned();
@@ -191,7 +187,7 @@ pub fn prepare_dir(dir: &Path) -> CliResult<()> {
         });
         let ours = dir.join("sweep.json").exists() || dir.join("journal.jsonl").exists();
         if !empty && !ours {
-            return Err(CliError::input(format!(
+            return Err(Error::input(format!(
                 "{}: is a folder that is not a sweep folder (no sweep.json nor journal.jsonl); choose another --out, or empty or delete it first",
                 dir.display()
             )));
@@ -202,26 +198,31 @@ pub fn prepare_dir(dir: &Path) -> CliResult<()> {
 }
 
 /// Reads a sweep folder's manifest.
-pub fn read_manifest(dir: &Path) -> CliResult<SweepManifest> {
+pub fn read_manifest(dir: &Path) -> Result<SweepManifest> {
     let path = dir.join("sweep.json");
     let text = std::fs::read_to_string(&path).map_err(|e| {
-        CliError::input(format!(
+        Error::input(format!(
             "{}: {e} (is this a sweep output folder?)",
             path.display()
         ))
     })?;
-    serde_json::from_str(&text).map_err(|e| CliError::input(format!("{}: {e}", path.display())))
+    serde_json::from_str(&text).map_err(|e| Error::input(format!("{}: {e}", path.display())))
 }
 
 /// Merges shard folders into `out`: checks they are shards of one sweep,
 /// that no point is missing or duplicated (a point in two folders is
 /// refused, naming both journals and the point, even when the two results
 /// are identical), and writes the same files an unsharded run writes.
-/// Returns the manifest and all records by index.
-pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<(SweepManifest, Vec<PointRecord>)> {
+/// Returns the manifest and all records by index. A shard journal's
+/// skipped lines (see [`Journal::skipped_warning`]) go to `warn`.
+pub fn merge(
+    dirs: &[&Path],
+    out: &Path,
+    warn: &dyn Fn(&str),
+) -> Result<(SweepManifest, Vec<PointRecord>)> {
     let first = dirs
         .first()
-        .ok_or_else(|| CliError::input("merge: give at least one shard folder"))?;
+        .ok_or_else(|| Error::input("merge: give at least one shard folder"))?;
     let manifest = read_manifest(first)?;
     let id = manifest.id();
     // every point with the folder it came from
@@ -229,13 +230,16 @@ pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<(SweepManifest, Vec<PointR
     for (k, d) in dirs.iter().enumerate() {
         let m = read_manifest(d)?;
         if m.id() != id {
-            return Err(CliError::input(format!(
+            return Err(Error::input(format!(
                 "merge: {} is a different sweep from {} (model, parameters or settings differ)",
                 d.display(),
                 first.display()
             )));
         }
         let j = Journal::open(&d.join("journal.jsonl"), &id)?;
+        if let Some(w) = j.skipped_warning() {
+            warn(w);
+        }
         for (i, r) in j.done() {
             if let Some((prev, from)) = all.get(i) {
                 // a point is in exactly one shard: overlapping shards (a shard
@@ -254,7 +258,7 @@ pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<(SweepManifest, Vec<PointR
                 } else {
                     "different results"
                 };
-                return Err(CliError::input(format!(
+                return Err(Error::input(format!(
                     "merge: point {i} ({at}) is in both {} and {} ({results}); the shards overlap: give each shard of one --shard K/N split once",
                     dirs[*from].join("journal.jsonl").display(),
                     d.join("journal.jsonl").display(),
@@ -266,7 +270,7 @@ pub fn merge(dirs: &[&Path], out: &Path) -> CliResult<(SweepManifest, Vec<PointR
     let total = manifest.grid.len();
     let missing: Vec<usize> = (0..total).filter(|i| !all.contains_key(i)).collect();
     if !missing.is_empty() {
-        return Err(CliError::input(format!(
+        return Err(Error::input(format!(
             "merge: {} of {total} points missing (first: {:?}); run the missing shards first",
             missing.len(),
             &missing[..missing.len().min(5)]

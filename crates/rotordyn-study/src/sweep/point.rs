@@ -1,7 +1,7 @@
 //! One sweep point: the model with the point's parameter values set →
-//! assembly → transient run ([`rotordyn_study::run_case`]) → [`PointRecord`].
+//! assembly → transient run ([`crate::run_case`]) → [`PointRecord`].
 //!
-//! Continuation (`--ic continue`) starts a point from its predecessor's final
+//! Continuation ([`IcPolicy::Continue`](super::grid::IcPolicy)) starts a point from its predecessor's final
 //! state `(q, v)` and rotor angle θ = Ω₁·t_end mod 2π: the new run starts at
 //! t₀ = θ/Ω₂, so the unbalance forcing `cos(Ω₂t₀) = cos θ` keeps its phase
 //! across a speed step. Contact measures come from the transient summary: the
@@ -11,15 +11,14 @@
 use super::record::{
     PointRecord, PointStatus, OUTSIDE_VALIDITY, SPECTRUM_MAX_BINS, SPECTRUM_MAX_ORDER,
 };
-use crate::commands::common::{assemble, rpm_to_rad_s};
-use crate::error::{CliError, CliResult};
+use crate::error::{Error, Result};
+use crate::{rpm_to_rad_s, run_case, settings_from_model, CaseOutcome, Observe};
 use rotordyn_fe::RotorSystem;
 use rotordyn_model::Model;
 use rotordyn_signals::classify::Motion;
-use rotordyn_study::{run_case, settings_from_model, CaseOutcome, Observe};
 use rotordyn_transient::{Start, TimeResponse, TransientSettings};
 
-pub use rotordyn_study::RunOverrides;
+pub use crate::RunOverrides;
 
 /// Everything needed to evaluate any point of a model-file sweep.
 #[derive(Clone, Debug)]
@@ -28,14 +27,18 @@ pub struct PointSetup {
     pub text: String,
     /// Model display name (file path or `preset:NAME`), for messages.
     pub source: String,
-    /// Swept parameter paths, in `--param` order.
+    /// Values set before the swept ones at every point (dotted path,
+    /// value): the overrides a model carried into the sweep (the Python
+    /// `Model.with_values`); empty for a model file as written.
+    pub fixed: Vec<(String, f64)>,
+    /// Swept parameter paths, in grid order.
     pub paths: Vec<String>,
     /// Integrator overrides.
     pub run: RunOverrides,
     /// Observed DOF or node (see [`Observe::parse`]).
     pub observe: String,
     /// Evidence for the verdicts (Δt/2 re-run, Lyapunov exponent).
-    pub checks: rotordyn_study::VerdictChecks,
+    pub checks: crate::VerdictChecks,
     /// Every fault switched off ([`Model::without_faults`]) after the
     /// point's values are applied.
     pub no_faults: bool,
@@ -56,15 +59,27 @@ pub struct Prepared {
 impl PointSetup {
     /// Builds the model for parameter `values`; a bad path or a value the
     /// model rejects is an input error.
-    pub fn prepare(&self, values: &[f64]) -> CliResult<Prepared> {
+    pub fn prepare(&self, values: &[f64]) -> Result<Prepared> {
+        self.prepare_with(values, &|_| {})
+    }
+
+    /// As [`PointSetup::prepare`], handing the model's warnings (a rotor
+    /// without bearings, see [`crate::load::free_free_warning`]) to `warn`
+    /// once the point's system is assembled.
+    pub fn prepare_with(&self, values: &[f64], warn: &dyn Fn(&str)) -> Result<Prepared> {
         let pairs: Vec<(&str, f64)> = self
-            .paths
+            .fixed
             .iter()
-            .map(String::as_str)
-            .zip(values.iter().copied())
+            .map(|(p, v)| (p.as_str(), *v))
+            .chain(
+                self.paths
+                    .iter()
+                    .map(String::as_str)
+                    .zip(values.iter().copied()),
+            )
             .collect();
         let mut model = rotordyn_model::apply_overrides(&self.text, &self.source, &pairs)
-            .map_err(|e| CliError::input(e.to_string()))?;
+            .map_err(|e| Error::input(e.to_string()))?;
         // a `start_file` is relative to the model file's folder
         if let Some(dir) = std::path::Path::new(&self.source).parent() {
             model.set_base_dir(dir);
@@ -72,7 +87,10 @@ impl PointSetup {
         if self.no_faults {
             model = model.without_faults();
         }
-        let sys = assemble(&model, &self.source)?;
+        let sys = crate::load::assemble(&model, &self.source)?;
+        if let Some(w) = crate::load::free_free_warning(&model, &self.source) {
+            warn(&w);
+        }
         let mut settings = settings_from_model(&model);
         // a point's record reads the summary's extrema and state times, which
         // are kept anyway: no element time series; and it has no energy
@@ -80,7 +98,7 @@ impl PointSetup {
         settings.record_elements = false;
         settings.energy_check = false;
         self.run.apply(&mut settings, &self.source)?;
-        rotordyn_study::check_modes(&sys, model.operating.speed_rpm, &settings)?;
+        crate::check_modes(&sys, model.operating.speed_rpm, &settings)?;
         let observe = Observe::parse_in(&model, &sys, &self.observe)?;
         Ok(Prepared {
             model,
@@ -93,10 +111,22 @@ impl PointSetup {
     /// Runs one point. Never fails: a point that cannot be built or run is a
     /// `failed` record, a diverging run a `diverged` record.
     pub fn evaluate(&self, index: usize, values: &[f64], initial: Option<&[f64]>) -> PointRecord {
+        self.evaluate_with(index, values, initial, &|_| {})
+    }
+
+    /// As [`PointSetup::evaluate`], handing the model's warnings to `warn`
+    /// (see [`PointSetup::prepare_with`]).
+    pub fn evaluate_with(
+        &self,
+        index: usize,
+        values: &[f64],
+        initial: Option<&[f64]>,
+        warn: &dyn Fn(&str),
+    ) -> PointRecord {
         let fail = |status, msg: String| PointRecord::failed(index, values.to_vec(), status, msg);
-        let p = match self.prepare(values) {
+        let p = match self.prepare_with(values, warn) {
             Ok(p) => p,
-            Err(e) => return fail(PointStatus::Failed, e.message),
+            Err(e) => return fail(PointStatus::Failed, e.to_string()),
         };
         let speed = p.model.operating.speed_rpm;
         let start = initial.and_then(|s| continuation_start(s, p.sys.dofs.len(), speed));
@@ -110,7 +140,7 @@ impl PointSetup {
             self.checks,
         ) {
             Ok(case) => record_from_case(index, values, &case),
-            Err(e) => fail(PointStatus::Failed, CliError::from(e).message),
+            Err(e) => fail(PointStatus::Failed, e.to_string()),
         }
     }
 }
@@ -218,7 +248,7 @@ pub fn record_from_case(index: usize, values: &[f64], case: &CaseOutcome) -> Poi
     let mut rec = PointRecord::failed(index, values.to_vec(), PointStatus::Ok, String::new());
     if let Some(b) = case.outside_validity() {
         rec.verdict = OUTSIDE_VALIDITY.to_string();
-        rec.validity = rotordyn_study::validity_label(b);
+        rec.validity = crate::validity_label(b);
     }
     match &case.classification {
         Some(c) => {
