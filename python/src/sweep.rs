@@ -183,8 +183,8 @@ fn drive<T: Send>(
 }
 
 /// Runs `Model.sweep`.
-pub fn run(
-    py: Python<'_>,
+pub fn run<'py>(
+    py: Python<'py>,
     loaded: &LoadedModel,
     fixed: &[(String, f64)],
     args: SweepArgs,
@@ -242,7 +242,7 @@ pub fn run(
         wake: Mutex::new(tx),
     };
     let sweep = Sweep::new(spec, &watch).map_err(py_err)?;
-    let bar = |total: usize, start: usize| -> PyResult<Option<Bound<'_, PyAny>>> {
+    let bar = |total: usize, start: usize| -> PyResult<Option<Bound<'py, PyAny>>> {
         if !args.progress {
             return Ok(None);
         }
