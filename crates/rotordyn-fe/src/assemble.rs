@@ -2,7 +2,9 @@
 //!
 //! DOFs: shaft node n (from 1) owns global indices 4(n−1)..4(n−1)+3 in the
 //! order `[x, y, rx, ry]`; pedestal DOFs follow all shaft DOFs, pedestal by
-//! pedestal, `x` before `y`.
+//! pedestal, `x` before `y`. A lumped rotor (no `[shaft]`,
+//! `rotordyn_model::lumped`) has x, y only: node n owns 2(n−1), 2(n−1)+1;
+//! its `[[couplings]]` add k, c between two nodes' x and y.
 //!
 //! - Shaft elements ([`crate::element`]) add M, K, G (rotary inertia and G as
 //!   [`Shaft::has_rotary_inertia`](rotordyn_model::Shaft::has_rotary_inertia) and
@@ -33,9 +35,10 @@ use rotordyn_model::{
 };
 use std::f64::consts::PI;
 
-/// Global index of (shaft node, direction).
-fn shaft_dof(node: usize, dir: Direction) -> usize {
-    4 * (node - 1)
+/// Global index of (shaft node, direction) with `per` DOFs per node (4 on
+/// a shaft, 2 — x, y — on a lumped rotor, whose nodes have no rx, ry).
+fn shaft_dof(per: usize, node: usize, dir: Direction) -> usize {
+    per * (node - 1)
         + match dir {
             Direction::X => 0,
             Direction::Y => 1,
@@ -112,11 +115,20 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
     model.validate()?;
     let mesh = model.mesh();
     let n_shaft = mesh.n_nodes();
+    let lumped = model.is_lumped();
+    let (per, dirs): (usize, &[Direction]) = if lumped {
+        (2, &[Direction::X, Direction::Y])
+    } else {
+        (
+            4,
+            &[Direction::X, Direction::Y, Direction::Rx, Direction::Ry],
+        )
+    };
 
     // DOF map
     let mut dofs = DofMap::new();
     for node in 1..=n_shaft {
-        for dir in [Direction::X, Direction::Y, Direction::Rx, Direction::Ry] {
+        for &dir in dirs {
             dofs.push(Dof {
                 node,
                 dir,
@@ -211,18 +223,23 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
         let (dm, id, ip) = model
             .disk_inertia(i)
             .ok_or_else(|| unresolved(&item, "incomplete disk data"))?;
-        let (ix, iy, irx, iry) = (
-            shaft_dof(node, Direction::X),
-            shaft_dof(node, Direction::Y),
-            shaft_dof(node, Direction::Rx),
-            shaft_dof(node, Direction::Ry),
+        let (ix, iy) = (
+            shaft_dof(per, node, Direction::X),
+            shaft_dof(per, node, Direction::Y),
         );
         m[(ix, ix)] += dm;
         m[(iy, iy)] += dm;
-        m[(irx, irx)] += id;
-        m[(iry, iry)] += id;
-        g[(irx, iry)] += ip;
-        g[(iry, irx)] -= ip;
+        if !lumped {
+            // a lumped node has no tilt DOFs (its Id = Ip = 0, validated)
+            let (irx, iry) = (
+                shaft_dof(per, node, Direction::Rx),
+                shaft_dof(per, node, Direction::Ry),
+            );
+            m[(irx, irx)] += id;
+            m[(iry, iry)] += id;
+            g[(irx, iry)] += ip;
+            g[(iry, irx)] -= ip;
+        }
         label(
             node,
             d.name.clone().unwrap_or_else(|| format!("disk {}", i + 1)),
@@ -243,8 +260,8 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
             .ok_or_else(|| unresolved(format!("unbalance[{i}]"), "position is not a shaft node"))?;
         unbalance.push(UnbalanceLoad {
             node,
-            dof_x: shaft_dof(node, Direction::X),
-            dof_y: shaft_dof(node, Direction::Y),
+            dof_x: shaft_dof(per, node, Direction::X),
+            dof_y: shaft_dof(per, node, Direction::Y),
             magnitude_kg_m: u.magnitude,
             phase_rad: u.phase_deg * PI / 180.0,
         });
@@ -264,7 +281,7 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
         };
         harmonic.push(HarmonicLoad {
             node,
-            dof: shaft_dof(node, dir),
+            dof: shaft_dof(per, node, dir),
             amplitude_n: h.amplitude,
             phase_rad: h.phase_deg * PI / 180.0,
         });
@@ -275,8 +292,14 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
         let node = model.locate(&mesh, p.z, p.node).ok_or_else(|| {
             unresolved(format!("point_masses[{i}]"), "position is not a shaft node")
         })?;
-        m[(shaft_dof(node, Direction::X), shaft_dof(node, Direction::X))] += p.m;
-        m[(shaft_dof(node, Direction::Y), shaft_dof(node, Direction::Y))] += p.m;
+        m[(
+            shaft_dof(per, node, Direction::X),
+            shaft_dof(per, node, Direction::X),
+        )] += p.m;
+        m[(
+            shaft_dof(per, node, Direction::Y),
+            shaft_dof(per, node, Direction::Y),
+        )] += p.m;
         label(
             node,
             p.name
@@ -295,8 +318,8 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
             .locate(&mesh, b.z, b.node)
             .ok_or_else(|| unresolved(&item, "position is not a shaft node"))?;
         let inner = (
-            Some(shaft_dof(node, Direction::X)),
-            Some(shaft_dof(node, Direction::Y)),
+            Some(shaft_dof(per, node, Direction::X)),
+            Some(shaft_dof(per, node, Direction::Y)),
         );
         let outer = match &b.pedestal {
             None => (None, None),
@@ -352,8 +375,8 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
                     c: ct[0],
                 });
                 tabulated.push(TabulatedBearing {
-                    dof_x: shaft_dof(node, Direction::X),
-                    dof_y: shaft_dof(node, Direction::Y),
+                    dof_x: shaft_dof(per, node, Direction::X),
+                    dof_y: shaft_dof(per, node, Direction::Y),
                     outer: outer_pair,
                     speeds_rad_s: speeds.iter().map(|s| s * 2.0 * PI / 60.0).collect(),
                     k: kt,
@@ -361,6 +384,19 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
                 });
             }
         }
+    }
+
+    // lumped-rotor couplings: isotropic k, c between two nodes' x and y
+    for cp in &model.couplings {
+        let [a, b] = cp.nodes;
+        let pair = |node: usize| {
+            (
+                Some(shaft_dof(per, node, Direction::X)),
+                Some(shaft_dof(per, node, Direction::Y)),
+            )
+        };
+        add_connection(&mut k, &[cp.k, 0.0, 0.0, cp.k], pair(a), pair(b));
+        add_connection(&mut c, &[cp.c, 0.0, 0.0, cp.c], pair(a), pair(b));
     }
 
     // pedestals
@@ -486,8 +522,8 @@ pub fn assemble(model: &Model) -> Result<RotorSystem, FeError> {
             .ok_or_else(|| unresolved(&item, "cannot resolve the contact radius"))?;
         faults.push(FaultSpec::Rub(RubSpec {
             node,
-            dof_x: shaft_dof(node, Direction::X),
-            dof_y: shaft_dof(node, Direction::Y),
+            dof_x: shaft_dof(per, node, Direction::X),
+            dof_y: shaft_dof(per, node, Direction::Y),
             clearance_m: r.clearance,
             normal,
             friction_coefficient: r.friction_coefficient,

@@ -96,6 +96,9 @@ impl Model {
     /// The subdivided shaft. Unknown materials map to index 0 (validation
     /// rejects them before any use).
     pub fn mesh(&self) -> Mesh {
+        if self.is_lumped() {
+            return crate::lumped::mesh(self);
+        }
         let mut nodes_z = vec![0.0];
         let mut elements = Vec::new();
         let mut z0 = 0.0;
@@ -127,6 +130,9 @@ impl Model {
 
     /// Number of shaft nodes after subdivision.
     pub fn n_shaft_nodes(&self) -> usize {
+        if self.is_lumped() {
+            return crate::lumped::mesh(self).n_nodes();
+        }
         1 + self
             .shaft
             .sections
@@ -195,6 +201,10 @@ pub fn shear_coefficient(choice: ShearCoefficient, nu: f64, d_o: f64, d_i: f64) 
 pub fn disk_properties(model: &Model, disk: &Disk) -> Option<(f64, f64, f64)> {
     if let (Some(m), Some(id), Some(ip)) = (disk.m, disk.id, disk.ip) {
         return Some((m, id, ip));
+    }
+    if model.is_lumped() {
+        // a lumped node has no tilt DOFs: Id, Ip are 0 or absent (validated)
+        return disk.m.map(|m| (m, 0.0, 0.0));
     }
     let (w, d, big_d) = (disk.width?, disk.bore?, disk.outer_diameter?);
     let mat_name = disk.material.as_deref().unwrap_or(&model.shaft.material);

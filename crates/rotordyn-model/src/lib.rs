@@ -33,6 +33,7 @@
 pub mod derived;
 pub mod error;
 pub mod harmonic;
+pub mod lumped;
 pub mod number;
 pub mod overrides;
 pub mod presets;

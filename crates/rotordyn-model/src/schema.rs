@@ -50,9 +50,15 @@ pub struct Model {
     /// Gravity (off by default; acts along −y).
     #[serde(default)]
     pub gravity: Gravity,
-    /// Materials, referenced by name.
+    /// Materials, referenced by name (at least one with a `[shaft]`; a
+    /// lumped rotor needs none unless a disk uses the geometry form).
+    #[serde(default)]
     pub materials: Vec<Material>,
-    /// The shaft: sections from left to right.
+    /// The shaft: sections from left to right. Absent: the rotor is lumped
+    /// (its nodes are the disks, see [`crate::lumped`]); an absent shaft is
+    /// left out of the canonical form, so models with a shaft serialise as
+    /// before.
+    #[serde(default, skip_serializing_if = "Shaft::is_absent")]
     pub shaft: Shaft,
     /// Rigid disks.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -66,6 +72,9 @@ pub struct Model {
     /// Pedestals: support masses with their own DOFs under bearings.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub pedestals: Vec<Pedestal>,
+    /// Springs between two nodes of a lumped rotor (no `[shaft]` only).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub couplings: Vec<Coupling>,
     /// Unbalances at arbitrary shaft nodes (in addition to the disks' own).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub unbalance: Vec<Unbalance>,
@@ -218,7 +227,26 @@ pub struct Shaft {
     pub sections: Vec<Section>,
 }
 
+impl Default for Shaft {
+    /// The absent shaft of a lumped rotor: no material, no sections.
+    fn default() -> Self {
+        Shaft {
+            material: String::new(),
+            theory: ElementTheory::default(),
+            shear_coefficient: ShearCoefficient::default(),
+            gyroscopic: true,
+            rotary_inertia: None,
+            sections: Vec::new(),
+        }
+    }
+}
+
 impl Shaft {
+    /// True for the absent shaft of a lumped rotor (no `[shaft]` table).
+    pub fn is_absent(&self) -> bool {
+        *self == Shaft::default()
+    }
+
     /// Whether the shaft elements carry rotary inertia ρI in M.
     pub fn has_rotary_inertia(&self) -> bool {
         self.rotary_inertia
@@ -379,6 +407,23 @@ pub struct Bearing {
     /// Directions the pedestal lacks connect to ground.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pedestal: Option<String>,
+}
+
+/// An isotropic translational spring (and damper) between two nodes of a
+/// lumped rotor: f_a = −k (q_a − q_b) − c (q̇_a − q̇_b) on x and y.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Coupling {
+    /// Label.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// The two node numbers it connects (distinct, 1 ≤ node ≤ number of disks).
+    pub nodes: [usize; 2],
+    /// Stiffness (N/m), > 0.
+    pub k: f64,
+    /// Damping (N·s/m), ≥ 0 (default 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub c: f64,
 }
 
 /// A lateral direction of a pedestal DOF.

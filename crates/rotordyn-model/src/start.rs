@@ -89,7 +89,8 @@ impl Model {
     pub fn has_dof(&self, node: usize, dir: &str) -> bool {
         let n_shaft = self.n_shaft_nodes();
         if (1..=n_shaft).contains(&node) {
-            return true;
+            // a lumped rotor's nodes have x and y only
+            return !self.is_lumped() || matches!(dir, "x" | "y");
         }
         let Some(p) = node
             .checked_sub(n_shaft + 1)

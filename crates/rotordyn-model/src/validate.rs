@@ -91,7 +91,7 @@ impl<'a> Checker<'a> {
         Ok(())
     }
 
-    fn positive(&self, path: &str, v: f64, unit: &str) -> R {
+    pub(crate) fn positive(&self, path: &str, v: f64, unit: &str) -> R {
         if v.is_finite() && v > 0.0 {
             self.in_range(path, v, unit, false)
         } else {
@@ -99,7 +99,7 @@ impl<'a> Checker<'a> {
         }
     }
 
-    fn nonneg(&self, path: &str, v: f64, unit: &str) -> R {
+    pub(crate) fn nonneg(&self, path: &str, v: f64, unit: &str) -> R {
         if v.is_finite() && v >= 0.0 {
             self.in_range(path, v, unit, false)
         } else {
@@ -183,9 +183,20 @@ pub(crate) fn validate(model: &Model, ck: &Checker<'_>) -> R {
     ck.nonneg("operating.speed_rpm", model.operating.speed_rpm, "rpm")?;
     ck.positive("gravity.g", model.gravity.g, "m/s^2")?;
     materials(model, ck)?;
-    shaft(model, ck)?;
-    let mesh = model.mesh();
-    disks(model, ck, &mesh)?;
+    let mesh = if model.is_lumped() {
+        crate::lumped::validate(model, ck)?
+    } else {
+        if !model.couplings.is_empty() {
+            return Err(ck.structure(
+                "couplings",
+                "[[couplings]] connect the nodes of a lumped rotor (no [shaft]); a shaft couples its nodes itself",
+            ));
+        }
+        shaft(model, ck)?;
+        let mesh = model.mesh();
+        disks(model, ck, &mesh)?;
+        mesh
+    };
     for (i, p) in model.point_masses.iter().enumerate() {
         let path = format!("point_masses[{i}]");
         ck.position(&path, p.z, p.node, &mesh)?;
@@ -194,6 +205,9 @@ pub(crate) fn validate(model: &Model, ck: &Checker<'_>) -> R {
     pedestals(model, ck)?;
     bearings(model, ck, &mesh)?;
     pedestals_carried(model, ck)?;
+    if model.is_lumped() {
+        crate::lumped::grounded(model, ck, &mesh)?;
+    }
     for (i, u) in model.unbalance.iter().enumerate() {
         let path = format!("unbalance[{i}]");
         ck.position(&path, u.z, u.node, &mesh)?;
@@ -208,7 +222,7 @@ pub(crate) fn validate(model: &Model, ck: &Checker<'_>) -> R {
 }
 
 fn materials(model: &Model, ck: &Checker<'_>) -> R {
-    if model.materials.is_empty() {
+    if model.materials.is_empty() && !model.is_lumped() {
         return Err(ck.structure("materials", "at least one [[materials]] entry is required"));
     }
     for (i, m) in model.materials.iter().enumerate() {
@@ -326,7 +340,7 @@ fn shaft(model: &Model, ck: &Checker<'_>) -> R {
     Ok(())
 }
 
-fn disks(model: &Model, ck: &Checker<'_>, mesh: &Mesh) -> R {
+pub(crate) fn disks(model: &Model, ck: &Checker<'_>, mesh: &Mesh) -> R {
     for (i, d) in model.disks.iter().enumerate() {
         let p = format!("disks[{i}]");
         ck.position(&p, d.z, d.node, mesh)?;
@@ -815,7 +829,9 @@ fn probes(model: &Model, ck: &Checker<'_>) -> R {
                 &p,
                 format!("\"{name}\""),
                 format!(
-                    "no such DOF: shaft nodes 1..={n_shaft} have x, y, rx, ry; pedestal nodes {} have only their directions (a rigid pedestal has none)",
+                    "no such DOF: {} nodes 1..={n_shaft} have {}; pedestal nodes {} have only their directions (a rigid pedestal has none)",
+                    if model.is_lumped() { "lumped" } else { "shaft" },
+                    if model.is_lumped() { "x, y" } else { "x, y, rx, ry" },
                     if model.pedestals.is_empty() {
                         "(none)".to_string()
                     } else {
