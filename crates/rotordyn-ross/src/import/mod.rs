@@ -364,6 +364,7 @@ pub fn import_rotor(
         point_masses,
         bearings,
         pedestals: Vec::new(),
+        couplings: Vec::new(),
         unbalance: Vec::new(),
         harmonic_forces: Vec::new(),
         faults: Default::default(),
