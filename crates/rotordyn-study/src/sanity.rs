@@ -31,7 +31,8 @@
 //!   at rest.
 //! - **`speed-past-last-mode`**: the running frequency f_rev = n/60 exceeds
 //!   the highest computed mode f_max at Ω, so the 1X excitation lies beyond
-//!   everything the mesh represents.
+//!   everything the mesh represents (beam shafts only: a lumped rotor has no
+//!   mesh, and running past its modes is a supercritical rotor).
 //! - **`modal-failed`**: the modal analysis itself failed (reported, and the
 //!   mode-based checks skipped).
 //! - **`stale-probe`** (no numbers): a `nodeN.dir` probe of a built-in preset whose item
@@ -129,7 +130,9 @@ pub fn check(
                         ));
                     }
                 }
-                if f_rev > m.wn_hz {
+                // a lumped rotor's modes are all it has, not a mesh's
+                // truncation: running past them is supercritical, not an error
+                if f_rev > m.wn_hz && !model.is_lumped() {
                     out.push(Warning::new(
                         "speed-past-last-mode",
                         format!(
@@ -592,6 +595,21 @@ mod tests {
         assert!((s.value - 1e6 / 60.0).abs() < 1e-6, "{s:?}");
         assert!(s.limit < s.value, "{s:?}");
         let w = check(&model, &sys, 4500.0, 1024);
+        assert!(!codes(&w).contains(&"speed-past-last-mode"), "{w:?}");
+    }
+
+    /// A lumped Jeffcott rotor (m = 10 kg, k = 1e6 N/m: f_n = 50.3 Hz) run
+    /// at 3× its critical speed is supercritical, not under-meshed: no
+    /// `speed-past-last-mode`, although f_rev = 151 Hz is past its only mode.
+    #[test]
+    fn a_supercritical_lumped_rotor_is_not_past_its_mesh() {
+        let text = "title = \"lumped Jeffcott\"\n[operating]\nspeed_rpm = 0.0\n\n[[disks]]\nz = 0.0\nm = 10.0\n\n[[bearings]]\nz = 0.0\nk = 1e6\nc = 300.0\n";
+        let model = Model::from_toml_str(text, "jeffcott.toml").expect("valid");
+        assert!(model.is_lumped());
+        let sys = rotordyn_fe::assemble(&model).expect("assembles");
+        let f_n = (1e6f64 / 10.0).sqrt() / (2.0 * PI);
+        let rpm = 3.0 * f_n * 60.0;
+        let w = check(&model, &sys, rpm, 1024);
         assert!(!codes(&w).contains(&"speed-past-last-mode"), "{w:?}");
     }
 }
