@@ -116,7 +116,7 @@ use faer::{c64, Mat};
 use rotordyn_fe::{FrictionLaw, NormalLaw, RotorSystem};
 use rotordyn_transient::{
     continue_branch, elements_from_faults, BifurcationKind, Branch, ContinuationSettings,
-    ForcedProblem, ShootingError, ShootingSettings, TransientSettings,
+    ForcedProblem, ShootingError,
 };
 use std::f64::consts::PI;
 
@@ -386,15 +386,7 @@ fn family(omega: f64) -> Result<ForcedProblem, ShootingError> {
 
 fn settings(n: usize) -> ContinuationSettings {
     ContinuationSettings {
-        shooting: ShootingSettings {
-            transient: TransientSettings {
-                steps_per_period: n,
-                event_location: false,
-                ..Default::default()
-            },
-            tolerance: 1e-11,
-            ..Default::default()
-        },
+        shooting: common::exact_shooting(n),
         p_start: P_START,
         p_end: P_END,
         ds_initial: 0.01,

@@ -18,7 +18,7 @@
 
 use rotordyn_linear::{harmonic_response, modal, Linearization};
 use rotordyn_model::Model;
-use rotordyn_transient::{elements_from_faults, shoot, ShootingSettings, TransientSettings};
+use rotordyn_transient::{elements_from_faults, shoot};
 use std::f64::consts::PI;
 
 mod common;
@@ -256,15 +256,7 @@ contact_radius = 0.04
     // continuation_jeffcott_rub): D_h = k + κ − mΩ̃² + i(cΩ̃ + μκ)
     let om = 330.0;
     let n = 128;
-    let settings = ShootingSettings {
-        transient: TransientSettings {
-            steps_per_period: n,
-            event_location: false,
-            ..Default::default()
-        },
-        tolerance: 1e-11,
-        ..Default::default()
-    };
+    let settings = common::exact_shooting(n);
     let elements = elements_from_faults(&sys.faults, &sys.dofs).expect("elements");
     // start on the contact branch: a circle of radius 1.2 δ in phase with
     // the forcing lag of the linear rotor

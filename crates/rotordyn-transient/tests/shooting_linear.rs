@@ -13,9 +13,7 @@
 //!   exp(λT) as h → 0 (the error falls ×4 per halving for the slow modes).
 
 use faer::{c64, Mat};
-use rotordyn_transient::{
-    linear_steady_state, shoot, PeriodMap, ShootingSettings, TransientSettings,
-};
+use rotordyn_transient::{linear_steady_state, shoot, PeriodMap, ShootingSettings};
 use std::time::Instant;
 
 mod common;
@@ -31,15 +29,7 @@ fn linear_paper() -> (rotordyn_fe::RotorSystem, f64) {
 }
 
 fn settings(n: usize) -> ShootingSettings {
-    ShootingSettings {
-        transient: TransientSettings {
-            steps_per_period: n,
-            event_location: false,
-            ..Default::default()
-        },
-        tolerance: 1e-11,
-        ..Default::default()
-    }
+    common::exact_shooting(n)
 }
 
 /// The state matrix A of the assembled system at Ω.

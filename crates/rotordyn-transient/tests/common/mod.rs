@@ -239,3 +239,17 @@ pub fn rest_span(run: &[(f64, Option<f64>)]) -> (usize, usize) {
             .expect("leaves");
     (start, end)
 }
+
+/// Shooting with `n` steps per period and no event location: the exact
+/// trapezoidal map and its exact tangent, Newton to 1e-11.
+pub fn exact_shooting(n: usize) -> rotordyn_transient::ShootingSettings {
+    rotordyn_transient::ShootingSettings {
+        transient: rotordyn_transient::TransientSettings {
+            steps_per_period: n,
+            event_location: false,
+            ..Default::default()
+        },
+        tolerance: 1e-11,
+        ..Default::default()
+    }
+}
